@@ -1,0 +1,1 @@
+//! `modelDescription.xml` and `documentation/index.html`, written from a model's variable table.

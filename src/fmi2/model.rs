@@ -1,0 +1,245 @@
+//! The contract between the generic FMI 2.0 layer and a model: the layer knows nothing else about the model.
+//!
+//! A model is a plain Rust value (`Default` gives the parameter defaults) plus one static table of
+//! [`Variable`]s. Each row declares a variable once: its FMI metadata and the accessor functions that
+//! read and write it. The layer uses the table for get/set (checking causality and variability against the
+//! current state), and the description writer uses the same table for `modelDescription.xml`.
+
+use serde::{de::DeserializeOwned, Serialize};
+
+/// FMI 2.0 `causality`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Causality {
+    Parameter,
+    CalculatedParameter,
+    Input,
+    Output,
+    Local,
+    Independent,
+}
+
+/// FMI 2.0 `variability`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Variability {
+    Constant,
+    Fixed,
+    Tunable,
+    Discrete,
+    Continuous,
+}
+
+/// FMI 2.0 `initial`.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Initial {
+    Exact,
+    Approx,
+    Calculated,
+}
+
+/// Result of a model operation that fails; the message is one sentence naming the variable, the value and the rule.
+#[derive(Clone, Debug, PartialEq)]
+pub struct ModelError {
+    pub message: String,
+}
+
+impl ModelError {
+    pub fn new(message: impl Into<String>) -> Self {
+        Self { message: message.into() }
+    }
+
+    /// "`name` = `value` is invalid: `rule`."
+    pub fn invalid(name: &str, value: impl std::fmt::Display, rule: &str) -> Self {
+        Self::new(format!("{name} = {value} is invalid: {rule}."))
+    }
+}
+
+impl std::fmt::Display for ModelError {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        f.write_str(&self.message)
+    }
+}
+
+impl std::error::Error for ModelError {}
+
+pub type ModelResult<T = ()> = Result<T, ModelError>;
+
+/// How a model reports events that are not errors (warnings, information) to the importer.
+pub trait Log {
+    /// `category` is one of the names in [`ModelInfo::log_categories`].
+    fn warning(&mut self, category: &'static str, message: &str);
+    fn info(&mut self, category: &'static str, message: &str);
+}
+
+/// A [`Log`] that drops everything (tests, benches).
+pub struct NoLog;
+
+impl Log for NoLog {
+    fn warning(&mut self, _: &'static str, _: &str) {}
+    fn info(&mut self, _: &'static str, _: &str) {}
+}
+
+/// Accessors and type-specific metadata of one variable.
+///
+/// The start value written to the description is read from `M::default()` through `get`, so the model's
+/// defaults are declared once, in the model. `set` is `None` for variables nobody may set
+/// (outputs, calculated parameters).
+pub enum Kind<M: 'static> {
+    Real {
+        unit: Option<&'static str>,
+        display_unit: Option<&'static str>,
+        min: Option<f64>,
+        max: Option<f64>,
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64) -> ModelResult>,
+    },
+    Integer {
+        min: Option<i32>,
+        max: Option<i32>,
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32) -> ModelResult>,
+    },
+    /// Read and written through `fmi2GetInteger`/`fmi2SetInteger`; `type_name` names an [`EnumType`].
+    Enumeration {
+        type_name: &'static str,
+        get: fn(&M) -> i32,
+        set: Option<fn(&mut M, i32) -> ModelResult>,
+    },
+    Boolean {
+        get: fn(&M) -> bool,
+        set: Option<fn(&mut M, bool) -> ModelResult>,
+    },
+}
+
+/// One row of the variable table.
+pub struct Variable<M: 'static> {
+    pub name: &'static str,
+    /// Unique among the variables of the same base type (Real; Integer and Enumeration; Boolean).
+    pub value_reference: u32,
+    pub description: &'static str,
+    pub causality: Causality,
+    pub variability: Variability,
+    /// `None` leaves `initial` out of the description (the standard's default for the combination).
+    pub initial: Option<Initial>,
+    pub kind: Kind<M>,
+    /// For outputs and calculated parameters: the names of the parameters and inputs the value depends on at
+    /// initialisation (`InitialUnknowns`). `None`: depends on all of them (attribute omitted).
+    pub initial_dependencies: Option<&'static [&'static str]>,
+}
+
+/// FMI base type used for value-reference look-up.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum BaseType {
+    Real,
+    Integer,
+    Boolean,
+    String,
+}
+
+impl<M> Variable<M> {
+    pub fn base_type(&self) -> BaseType {
+        match self.kind {
+            Kind::Real { .. } => BaseType::Real,
+            Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
+            Kind::Boolean { .. } => BaseType::Boolean,
+        }
+    }
+}
+
+/// An SI unit with its base-unit exponents and display units (`modelDescription.xml` `UnitDefinitions`).
+pub struct Unit {
+    pub name: &'static str,
+    /// Exponents of kg, m, s, A, K, mol, cd, rad.
+    pub base: [i8; 8],
+    pub display_units: &'static [DisplayUnit],
+}
+
+/// `value_in_display_unit = factor * value_in_unit + offset`.
+pub struct DisplayUnit {
+    pub name: &'static str,
+    pub factor: f64,
+    pub offset: f64,
+}
+
+/// An enumeration type; items are numbered by their `value`.
+pub struct EnumType {
+    pub name: &'static str,
+    pub description: &'static str,
+    pub items: &'static [EnumItem],
+}
+
+pub struct EnumItem {
+    pub name: &'static str,
+    pub value: i32,
+    pub description: &'static str,
+}
+
+/// FMI capabilities of the Co-Simulation implementation (only what is implemented and tested is true).
+#[derive(Clone, Copy, Debug, Default)]
+pub struct Capabilities {
+    pub can_handle_variable_communication_step_size: bool,
+    pub can_interpolate_inputs: bool,
+    pub max_output_derivative_order: u32,
+    pub can_get_and_set_fmu_state: bool,
+    pub can_serialize_fmu_state: bool,
+    pub provides_directional_derivative: bool,
+}
+
+/// `DefaultExperiment`.
+#[derive(Clone, Copy, Debug)]
+pub struct DefaultExperiment {
+    pub start_time: f64,
+    pub stop_time: f64,
+    pub step_size: f64,
+}
+
+/// Static facts about a model, beside its variable table.
+pub struct ModelInfo {
+    pub model_name: &'static str,
+    pub model_identifier: &'static str,
+    pub description: &'static str,
+    pub author: &'static str,
+    pub version: &'static str,
+    pub license: &'static str,
+    pub capabilities: Capabilities,
+    pub default_experiment: DefaultExperiment,
+    pub units: &'static [Unit],
+    pub enum_types: &'static [EnumType],
+    /// (name, description) of the model's log categories; the layer adds its own FMI categories.
+    pub log_categories: &'static [(&'static str, &'static str)],
+}
+
+/// The experiment as set by `fmi2SetupExperiment`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, serde::Deserialize)]
+pub struct Experiment {
+    pub start_time: f64,
+    pub stop_time: Option<f64>,
+    pub tolerance: Option<f64>,
+}
+
+/// A model the generic FMI layer can drive.
+///
+/// Everything the model is (parameters, state, caches) is in the value itself: the layer implements
+/// `fmi2GetFMUstate` with `Clone` and serialization with serde, and runs several instances side by side.
+pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static {
+    fn info() -> &'static ModelInfo;
+    /// The GUID written into the description and checked by `fmi2Instantiate`
+    /// (derived from the description's content by `crate::description::guid`).
+    fn guid() -> &'static str;
+    fn variables() -> &'static [Variable<Self>];
+
+    /// Called by `fmi2ExitInitializationMode`: check all parameters together, build what the run needs and
+    /// set the initial state at `experiment.start_time`.
+    fn exit_initialization(&mut self, experiment: &Experiment, log: &mut dyn Log) -> ModelResult;
+
+    /// Advance from the current time `current_time` (already checked by the layer against [`Model::time`])
+    /// to `current_time + step` (`step > 0`, checked by the layer).
+    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult;
+
+    /// Current simulation time (the last communication point reached).
+    fn time(&self) -> f64;
+
+    /// Called after an FMU state was restored by deserialization (caches skipped by serde may be rebuilt here).
+    fn after_deserialize(&mut self) -> ModelResult {
+        Ok(())
+    }
+}

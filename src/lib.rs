@@ -1,0 +1,9 @@
+//! VehicleRide: a 5-DOF half-vehicle ride-comfort model exported as an FMI 2.0 Co-Simulation FMU.
+//!
+//! Three rooms and a bridge: [`fmi2`] is a generic FMI layer that knows no vehicle, [`ride`] is the
+//! physics and knows no FMI, [`description`] writes `modelDescription.xml` from a variable table.
+#![deny(unsafe_op_in_unsafe_fn)]
+
+pub mod description;
+pub mod fmi2;
+pub mod ride;

@@ -1,0 +1,3 @@
+//! The physics: a 5-DOF half vehicle on a random road. Plain Rust, SI units, no FMI types.
+pub mod road;
+pub mod spectrum;

@@ -1,0 +1,1 @@
+//! Road profiles in distance (ISO 8608).

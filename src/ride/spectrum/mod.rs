@@ -1,0 +1,1 @@
+//! Spectral estimation (Welch) and related helpers.
