@@ -7,3 +7,10 @@
 pub mod description;
 pub mod fmi2;
 pub mod ride;
+pub mod ride_fmu;
+pub mod variables;
+
+/// The FMI 2.0 C API of `VehicleRide`, exported from the cdylib.
+pub mod exports {
+    crate::export_fmi2!(crate::ride_fmu::RideModel);
+}

@@ -1,1 +1,63 @@
 //! `modelDescription.xml` and `documentation/index.html`, written from a model's variable table.
+//!
+//! Everything here is derived from [`Model::info`], [`Model::variables`] and `M::default()` (start values),
+//! so the description, the documentation and the GUID change exactly when the table does. Output is
+//! deterministic: table order, fixed float formatting (shortest text that parses back to the same `f64`),
+//! 2-space indentation, trailing newline.
+//!
+//! The bodies of the `model-description` and `fmu-package` binaries are in [`cli`], generic over the model.
+
+pub mod cli;
+mod html;
+mod table;
+mod xml;
+
+use crate::fmi2::Model;
+
+pub use table::check;
+
+/// The FMI layer's standard log categories (name, description), written before the model's own
+/// [`crate::fmi2::ModelInfo::log_categories`] in `LogCategories`.
+pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
+    ("logEvents", "Log events: state changes, initialization, steps"),
+    ("logStatusWarning", "Log messages with status fmi2Warning"),
+    ("logStatusDiscard", "Log messages with status fmi2Discard"),
+    ("logStatusError", "Log messages with status fmi2Error"),
+    ("logStatusFatal", "Log messages with status fmi2Fatal"),
+    ("logAll", "Log all messages"),
+];
+
+/// `generationTool`: this crate and its version.
+pub fn generation_tool() -> String {
+    concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).to_owned()
+}
+
+/// The complete FMI 2.0 `modelDescription.xml` of `M`, with `guid` as its GUID (`M::guid()` is not called).
+///
+/// # Panics
+/// If the table breaks an FMI 2.0 rule or its own cross references (see [`check`]); the message lists
+/// every problem. Tables are static, so a test that writes the description catches this.
+pub fn model_description_xml<M: Model>(guid: &str) -> String {
+    let problems = check::<M>();
+    assert!(
+        problems.is_empty(),
+        "the variable table of {} is inconsistent:\n  {}",
+        M::info().model_name,
+        problems.join("\n  ")
+    );
+    xml::write(M::info(), M::variables(), &M::default(), guid)
+}
+
+/// Name-based (v5) UUID of the description written with an empty GUID, as `{xxxxxxxx-xxxx-...}`:
+/// it changes exactly when the description's content changes.
+pub fn guid<M: Model>() -> String {
+    // Namespace: the v5 UUID of this crate's name in the URL namespace (fixed forever).
+    let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:vehicle-ride:modelDescription");
+    let xml = model_description_xml::<M>("");
+    uuid::Uuid::new_v5(&namespace, xml.as_bytes()).braced().to_string()
+}
+
+/// Self-contained `documentation/index.html` (inline CSS, no scripts, no external links) from the same table.
+pub fn documentation_html<M: Model>() -> String {
+    html::write(M::info(), M::variables(), &M::default(), &guid::<M>())
+}

@@ -1,3 +1,21 @@
 //! The physics: a 5-DOF half vehicle on a random road. Plain Rust, SI units, no FMI types.
 pub mod road;
 pub mod spectrum;
+mod error;
+pub use error::InvalidParameter;
+mod discretize;
+mod half_car;
+mod params;
+
+pub use discretize::{augmented, Discrete, DiscreteCache, Augmented, NA};
+pub use half_car::{
+    dof, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace, NQ, NU, NX,
+    OSC_COS, OSC_SIN,
+};
+pub use params::{EngineParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ};
+mod simulation;
+
+pub use road::{Generator, Road, RoadClass, RoadParams};
+pub use simulation::{
+    check_height, check_internal_step, check_speed, engine_steady_state, Signal, Simulation, StepReport,
+};

@@ -1,0 +1,333 @@
+<?xml version="1.0" encoding="UTF-8"?>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{5235a3a1-e348-5bef-a333-8955794df715}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+  <UnitDefinitions>
+    <Unit name="1">
+      <BaseUnit/>
+    </Unit>
+    <Unit name="1/m">
+      <BaseUnit m="-1"/>
+    </Unit>
+    <Unit name="N">
+      <BaseUnit kg="1" m="1" s="-2"/>
+      <DisplayUnit name="kN" factor="0.001"/>
+    </Unit>
+    <Unit name="N.s/m">
+      <BaseUnit kg="1" s="-1"/>
+    </Unit>
+    <Unit name="N/m">
+      <BaseUnit kg="1" s="-2"/>
+      <DisplayUnit name="kN/m" factor="0.001"/>
+    </Unit>
+    <Unit name="Pa">
+      <BaseUnit kg="1" m="-1" s="-2"/>
+      <DisplayUnit name="MPa" factor="1e-6"/>
+      <DisplayUnit name="bar" factor="1e-5"/>
+    </Unit>
+    <Unit name="kg">
+      <BaseUnit kg="1"/>
+    </Unit>
+    <Unit name="kg.m">
+      <BaseUnit kg="1" m="1"/>
+    </Unit>
+    <Unit name="kg.m2">
+      <BaseUnit kg="1" m="2"/>
+    </Unit>
+    <Unit name="m">
+      <BaseUnit m="1"/>
+      <DisplayUnit name="mm" factor="1000"/>
+    </Unit>
+    <Unit name="m/s">
+      <BaseUnit m="1" s="-1"/>
+      <DisplayUnit name="km/h" factor="3.6"/>
+    </Unit>
+    <Unit name="m/s2">
+      <BaseUnit m="1" s="-2"/>
+    </Unit>
+    <Unit name="m3">
+      <BaseUnit m="3"/>
+    </Unit>
+    <Unit name="rad">
+      <BaseUnit rad="1"/>
+      <DisplayUnit name="deg" factor="57.29577951308232"/>
+    </Unit>
+    <Unit name="rad/s">
+      <BaseUnit s="-1" rad="1"/>
+    </Unit>
+    <Unit name="rad/s2">
+      <BaseUnit s="-2" rad="1"/>
+    </Unit>
+    <Unit name="rpm">
+      <BaseUnit s="-1"/>
+    </Unit>
+    <Unit name="s">
+      <BaseUnit s="1"/>
+    </Unit>
+  </UnitDefinitions>
+  <TypeDefinitions>
+    <SimpleType name="RoadClass" description="ISO 8608 road class">
+      <Enumeration>
+        <Item name="A" value="1" description="Gd(n0) = 16e-6 m3"/>
+        <Item name="B" value="2" description="Gd(n0) = 64e-6 m3"/>
+        <Item name="C" value="3" description="Gd(n0) = 256e-6 m3"/>
+        <Item name="D" value="4" description="Gd(n0) = 1024e-6 m3"/>
+        <Item name="E" value="5" description="Gd(n0) = 4096e-6 m3"/>
+        <Item name="F" value="6" description="Gd(n0) = 16384e-6 m3"/>
+        <Item name="G" value="7" description="Gd(n0) = 65536e-6 m3"/>
+        <Item name="H" value="8" description="Gd(n0) = 262144e-6 m3"/>
+        <Item name="Custom" value="9" description="Gd(n0) = road.roughness"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="RoadGenerator" description="Road profile generator">
+      <Enumeration>
+        <Item name="Spectral" value="1" description="Random-phase cosine sum (inverse FFT) on the band"/>
+        <Item name="Harmonic" value="2" description="One sine per 1/3-octave band (third source paper)"/>
+        <Item name="Wiener" value="3" description="Wiener process, optionally with a cut-off (first source paper)"/>
+        <Item name="External" value="4" description="Front height from road.heightInput; rear replays it one wheelbase later"/>
+      </Enumeration>
+    </SimpleType>
+  </TypeDefinitions>
+  <LogCategories>
+    <Category name="logEvents" description="Log events: state changes, initialization, steps"/>
+    <Category name="logStatusWarning" description="Log messages with status fmi2Warning"/>
+    <Category name="logStatusDiscard" description="Log messages with status fmi2Discard"/>
+    <Category name="logStatusError" description="Log messages with status fmi2Error"/>
+    <Category name="logStatusFatal" description="Log messages with status fmi2Fatal"/>
+    <Category name="logAll" description="Log all messages"/>
+  </LogCategories>
+  <DefaultExperiment startTime="0" stopTime="60" stepSize="0.001"/>
+  <ModelVariables>
+    <ScalarVariable name="body.mass" valueReference="1" description="Sprung mass without the engine" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="1013"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchInertia" valueReference="2" description="Body pitch inertia about its CG" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg.m2" min="0" start="1670"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.mass" valueReference="3" description="Engine (powertrain) mass on its mounts" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="160"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.front.mass" valueReference="4" description="Front unsprung mass (whole axle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="85"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.rear.mass" valueReference="5" description="Rear unsprung mass (whole axle)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="kg" min="0" start="75"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometry.frontAxle" valueReference="6" description="Body CG to front axle, ahead (positive)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.19"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometry.rearAxle" valueReference="7" description="Body CG to rear axle, behind (positive)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="1.41"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometry.engineMount" valueReference="8" description="Body CG to the engine-mount resultant, ahead positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="1.29"/>
+    </ScalarVariable>
+    <ScalarVariable name="geometry.seat" valueReference="9" description="Body CG to the driver-seat base, ahead positive" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="-0.15"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.stiffness" valueReference="10" description="Front suspension wheel rate (whole axle)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" start="45000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.stiffness" valueReference="11" description="Rear suspension wheel rate (whole axle)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" start="36000"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.damping" valueReference="12" description="Front damping (whole axle)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0" start="3400"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.damping" valueReference="13" description="Rear damping (whole axle)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0" start="2500"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.mountStiffness" valueReference="14" description="Engine mount stiffness (all mounts)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" start="510000"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.mountDamping" valueReference="15" description="Engine mount damping (all mounts)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N.s/m" min="0" start="1500"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.speed" valueReference="16" description="Crank speed" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="rpm" min="0" start="750"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.unbalance" valueReference="17" description="Unbalance U in P = U w^2 cos(w t), w = 2 pi order speed/60; 0 switches the engine excitation off" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="kg.m" min="0" start="0.00645"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.pressure" valueReference="18" description="Inflation pressure; sets the tyre stiffness by Rhyne's law k[kgf/mm] = 0.00028 p[kPa] sqrt(W[mm] D[mm]) + 3.45" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="Pa" displayUnit="MPa" min="0" start="250000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.width" valueReference="19" description="Tyre section width, for the stiffness law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.195"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rimDiameter" valueReference="20" description="Rim diameter, for the stiffness law" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.381"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.damping" valueReference="21" description="Tyre damping per axle (0 by default: with a white road velocity it makes axle accelerations unbounded)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="N.s/m" min="0" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.roughness" valueReference="22" description="Displacement PSD Gd(n0) at n0 = 0.1 cycle/m, used when road.class = Custom" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m3" min="0" start="0.000256"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.waviness" valueReference="23" description="Waviness w in Gd(n) = Gd(n0) (n/n0)^-w" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1" min="0" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.minFrequency" valueReference="24" description="Lower end of the generated band (spatial frequency)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="0.011"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.maxFrequency" valueReference="25" description="Upper end of the generated band (spatial frequency)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="2.83"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.cutoffFrequency" valueReference="26" description="Cut-off n_c of the Wiener generator; 0 = pure (drifting) Wiener process" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="1/m" min="0" start="0.011"/>
+    </ScalarVariable>
+    <ScalarVariable name="solver.internalStep" valueReference="27" description="Internal step (upper bound); the grid is fixed in time, t = t0 + n h" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" min="0" max="0.1" start="0.001"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.order" valueReference="1" description="Excitation order of the crank speed (2: an inline-4's second-order shaking force)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="16" start="2"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.class" valueReference="2" description="ISO 8608 road class (sets Gd(n0)); Custom uses road.roughness" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadClass" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.generator" valueReference="3" description="How the road profile is made (model spec section 4)" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="RoadGenerator" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.stiffness" valueReference="50" description="Vertical stiffness of one tyre from the pressure law" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="N/m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.frontAxleLoadShare" valueReference="51" description="Static front-axle share of the vehicle weight" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.effectiveRoughness" valueReference="52" description="Gd(n0) in force (from road.class, or road.roughness for Custom)" causality="calculatedParameter" variability="fixed" initial="calculated">
+      <Real unit="m3"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.speed" valueReference="60" description="Forward speed; may change during the run; 0 to 150 m/s" causality="input" variability="continuous">
+      <Real unit="m/s" displayUnit="km/h" min="0" max="150" start="16.666666666666668"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.heightInput" valueReference="61" description="Front-wheel road height when road.generator = External; the rear wheel replays it one wheelbase later" causality="input" variability="continuous">
+      <Real unit="m" min="-10" max="10" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.heave" valueReference="100" description="Body heave at the CG, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.heaveVelocity" valueReference="101" description="Body heave velocity at the CG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.heaveAcceleration" valueReference="102" description="Body vertical acceleration at the CG" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitch" valueReference="103" description="Body pitch, nose up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchRate" valueReference="104" description="Body pitch rate" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s"/>
+    </ScalarVariable>
+    <ScalarVariable name="body.pitchAcceleration" valueReference="105" description="Body pitch acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="seat.acceleration" valueReference="106" description="Vertical acceleration at the driver-seat base" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.heave" valueReference="107" description="Engine heave, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.acceleration" valueReference="108" description="Engine vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.force" valueReference="109" description="Engine shaking force P(t) = U w^2 cos(w t)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="engine.mountTravel" valueReference="110" description="Engine mount travel, compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.front.heave" valueReference="111" description="Front axle heave, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.front.acceleration" valueReference="112" description="Front axle vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.rear.heave" valueReference="113" description="Rear axle heave, up positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="axle.rear.acceleration" valueReference="114" description="Rear axle vertical acceleration" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.travel" valueReference="115" description="Front suspension travel, compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.travel" valueReference="116" description="Rear suspension travel, compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.load" valueReference="117" description="Dynamic front tyre load (whole axle), compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.load" valueReference="118" description="Dynamic rear tyre load (whole axle), compression positive" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.front.height" valueReference="119" description="Road height under the front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.rear.height" valueReference="120" description="Road height under the rear wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="vehicle.distance" valueReference="121" description="Distance travelled by the front wheel" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre's dynamic load has reached minus its static load during the run (the linear model no longer holds)" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+  </ModelVariables>
+  <ModelStructure>
+    <Outputs>
+      <Unknown index="37" dependencies=""/>
+      <Unknown index="38" dependencies=""/>
+      <Unknown index="39" dependencies=""/>
+      <Unknown index="40" dependencies=""/>
+      <Unknown index="41" dependencies=""/>
+      <Unknown index="42" dependencies=""/>
+      <Unknown index="43" dependencies=""/>
+      <Unknown index="44" dependencies=""/>
+      <Unknown index="45" dependencies=""/>
+      <Unknown index="46" dependencies=""/>
+      <Unknown index="47" dependencies=""/>
+      <Unknown index="48" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies=""/>
+      <Unknown index="51" dependencies=""/>
+      <Unknown index="52" dependencies=""/>
+      <Unknown index="53" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies=""/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies=""/>
+      <Unknown index="58" dependencies=""/>
+      <Unknown index="59" dependencies=""/>
+    </Outputs>
+    <InitialUnknowns>
+      <Unknown index="32" dependencies="18 19 20"/>
+      <Unknown index="33" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="34" dependencies="22 29"/>
+      <Unknown index="37"/>
+      <Unknown index="38"/>
+      <Unknown index="39"/>
+      <Unknown index="40"/>
+      <Unknown index="41"/>
+      <Unknown index="42"/>
+      <Unknown index="43"/>
+      <Unknown index="44"/>
+      <Unknown index="45"/>
+      <Unknown index="46"/>
+      <Unknown index="47"/>
+      <Unknown index="48"/>
+      <Unknown index="49"/>
+      <Unknown index="50"/>
+      <Unknown index="51"/>
+      <Unknown index="52"/>
+      <Unknown index="53"/>
+      <Unknown index="54"/>
+      <Unknown index="55"/>
+      <Unknown index="56"/>
+      <Unknown index="57"/>
+      <Unknown index="58"/>
+      <Unknown index="59"/>
+    </InitialUnknowns>
+  </ModelStructure>
+</fmiModelDescription>

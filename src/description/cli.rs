@@ -1,0 +1,253 @@
+//! Bodies of the `model-description` and `fmu-package` binaries, generic over the model so the binaries
+//! are three-line wrappers and the library needs no concrete model to compile.
+//!
+//! ```text
+//! model-description [--check] [PATH]      PATH defaults to modelDescription/modelDescription.xml
+//! fmu-package --lib PATH --out PATH [--description PATH]
+//! ```
+
+use super::{documentation_html, guid, model_description_xml};
+use crate::fmi2::Model;
+use std::collections::BTreeMap;
+use std::io::Write as _;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+
+/// Where the committed description lives, relative to the repository root.
+pub const DEFAULT_DESCRIPTION_PATH: &str = "modelDescription/modelDescription.xml";
+
+/// The command that regenerates the committed description.
+pub const REGENERATE: &str = "cargo run --bin model-description";
+
+/// The description of `M` with its content GUID, after checking that `M::guid()` returns that GUID
+/// (otherwise `fmi2Instantiate` would reject the FMU's own description).
+pub fn generate<M: Model>() -> Result<String, String> {
+    let guid = guid::<M>();
+    if M::guid() != guid {
+        return Err(format!(
+            "{}::guid() returns {} but the description's content GUID is {guid}; implement Model::guid with \
+             vehicle_ride::description::guid::<Self>() (cached in a OnceLock).",
+            std::any::type_name::<M>(),
+            M::guid()
+        ));
+    }
+    Ok(model_description_xml::<M>(&guid))
+}
+
+/// `Ok` when the file at `path` equals the description generated from `M`'s table; otherwise a message
+/// that names the file, the first differing line, and the command that regenerates it.
+pub fn check_file<M: Model>(path: &Path) -> Result<(), String> {
+    let generated = generate::<M>()?;
+    let committed = match std::fs::read_to_string(path) {
+        Ok(s) => s,
+        Err(e) => {
+            return Err(format!(
+                "{} cannot be read ({e}); run `{REGENERATE}` to write it from the variable table.",
+                path.display()
+            ))
+        }
+    };
+    if committed == generated {
+        return Ok(());
+    }
+    Err(format!(
+        "{} is out of date: it differs from what the variable table generates.\n{}\n\
+         Run `{REGENERATE}` to regenerate it, then review `git diff {}`.",
+        path.display(),
+        first_difference(&committed, &generated),
+        path.display()
+    ))
+}
+
+/// A short diff hint: the first line where the two texts differ.
+fn first_difference(committed: &str, generated: &str) -> String {
+    let mut c = committed.lines();
+    let mut g = generated.lines();
+    let mut line = 1;
+    loop {
+        match (c.next(), g.next()) {
+            (Some(a), Some(b)) if a == b => line += 1,
+            (None, None) => return "The files differ only in line endings or the final newline.".to_owned(),
+            (a, b) => {
+                return format!(
+                    "First difference at line {line} (committed {} lines, generated {}):\n  committed: {}\n  generated: {}",
+                    committed.lines().count(),
+                    generated.lines().count(),
+                    a.map(str::trim).unwrap_or("<end of file>"),
+                    b.map(str::trim).unwrap_or("<end of file>"),
+                )
+            }
+        }
+    }
+}
+
+fn fail(program: &str, message: impl std::fmt::Display) -> ExitCode {
+    eprintln!("{program}: {message}");
+    ExitCode::FAILURE
+}
+
+/// `model-description [--check] [PATH]`: writes the description of `M` to PATH (default
+/// [`DEFAULT_DESCRIPTION_PATH`]), or with `--check` exits 1 when PATH differs from it.
+pub fn model_description_main<M: Model>() -> ExitCode {
+    const P: &str = "model-description";
+    const USAGE: &str = "usage: model-description [--check] [PATH]\n\
+        Writes the FMI 2.0 modelDescription.xml generated from the variable table to PATH\n\
+        (default modelDescription/modelDescription.xml); with --check, exits 1 if PATH differs.";
+    let mut check = false;
+    let mut path: Option<PathBuf> = None;
+    for arg in std::env::args_os().skip(1) {
+        match arg.to_str() {
+            Some("--check") => check = true,
+            Some("-h" | "--help") => {
+                println!("{USAGE}");
+                return ExitCode::SUCCESS;
+            }
+            Some(s) if s.starts_with('-') => return fail(P, format!("unknown option {s}\n{USAGE}")),
+            _ if path.is_some() => return fail(P, format!("more than one PATH\n{USAGE}")),
+            _ => path = Some(arg.into()),
+        }
+    }
+    let path = path.unwrap_or_else(|| DEFAULT_DESCRIPTION_PATH.into());
+    if check {
+        return match check_file::<M>(&path) {
+            Ok(()) => {
+                println!("{} is current", path.display());
+                ExitCode::SUCCESS
+            }
+            Err(e) => fail(P, e),
+        };
+    }
+    let xml = match generate::<M>() {
+        Ok(x) => x,
+        Err(e) => return fail(P, e),
+    };
+    if std::fs::read_to_string(&path).is_ok_and(|old| old == xml) {
+        println!("{} is unchanged", path.display());
+        return ExitCode::SUCCESS;
+    }
+    if let Some(dir) = path.parent().filter(|d| !d.as_os_str().is_empty()) {
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            return fail(P, format!("cannot create {}: {e}", dir.display()));
+        }
+    }
+    match std::fs::write(&path, xml) {
+        Ok(()) => {
+            println!("wrote {}", path.display());
+            ExitCode::SUCCESS
+        }
+        Err(e) => fail(P, format!("cannot write {}: {e}", path.display())),
+    }
+}
+
+/// The FMI platform directory and shared-library extension of the platform this tool was built for.
+pub fn platform() -> Option<(&'static str, &'static str)> {
+    if cfg!(all(target_os = "linux", target_pointer_width = "64")) {
+        Some(("linux64", "so"))
+    } else if cfg!(all(target_os = "macos", target_pointer_width = "64")) {
+        Some(("darwin64", "dylib"))
+    } else if cfg!(all(target_os = "windows", target_pointer_width = "64")) {
+        Some(("win64", "dll"))
+    } else {
+        None
+    }
+}
+
+/// The files of the FMU of `M` (archive path → bytes), sorted by path: the freshly generated
+/// description, the shared library, the documentation.
+pub fn fmu_entries<M: Model>(library: &[u8]) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    let (platform, ext) = platform().ok_or("no FMI 2.0 platform name for this target")?;
+    let id = M::info().model_identifier;
+    let mut files = BTreeMap::new();
+    files.insert("modelDescription.xml".to_owned(), generate::<M>()?.into_bytes());
+    files.insert(format!("binaries/{platform}/{id}.{ext}"), library.to_vec());
+    files.insert("documentation/index.html".to_owned(), documentation_html::<M>().into_bytes());
+    Ok(files)
+}
+
+/// A reproducible zip of `files`: in the map's (sorted) order, deflated, regular files only, mode 0644,
+/// a fixed timestamp (1980-01-01 00:00, the zip epoch) and Unix as the creating system.
+pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
+    use zip::write::SimpleFileOptions;
+    let options = SimpleFileOptions::default()
+        .compression_method(zip::CompressionMethod::Deflated)
+        .compression_level(Some(9))
+        .last_modified_time(zip::DateTime::default())
+        .system(zip::System::Unix)
+        .unix_permissions(0o644);
+    let mut zip = zip::ZipWriter::new(std::io::Cursor::new(Vec::new()));
+    for (name, bytes) in files {
+        zip.start_file(name.as_str(), options).map_err(|e| format!("zip entry {name}: {e}"))?;
+        zip.write_all(bytes).map_err(|e| format!("zip entry {name}: {e}"))?;
+    }
+    Ok(zip.finish().map_err(|e| format!("zip: {e}"))?.into_inner())
+}
+
+/// `fmu-package --lib PATH --out PATH [--description PATH]`: packages `M` as an FMU, refusing when the
+/// committed description (default [`DEFAULT_DESCRIPTION_PATH`]) differs from the generated one.
+/// Prints the FMU's absolute path.
+pub fn package_main<M: Model>() -> ExitCode {
+    const P: &str = "fmu-package";
+    const USAGE: &str = "usage: fmu-package --lib PATH --out PATH [--description PATH]\n\
+        Writes the FMU (modelDescription.xml generated from the variable table, the shared library\n\
+        PATH as binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html) to --out.\n\
+        Refuses when the committed description (default modelDescription/modelDescription.xml) is out of date.";
+    let mut lib: Option<PathBuf> = None;
+    let mut out: Option<PathBuf> = None;
+    let mut description: PathBuf = DEFAULT_DESCRIPTION_PATH.into();
+    let mut args = std::env::args_os().skip(1);
+    while let Some(arg) = args.next() {
+        let slot = match arg.to_str() {
+            Some("-h" | "--help") => {
+                println!("{USAGE}");
+                return ExitCode::SUCCESS;
+            }
+            Some("--lib") => &mut lib,
+            Some("--out") => &mut out,
+            Some("--description") => match args.next() {
+                Some(v) => {
+                    description = v.into();
+                    continue;
+                }
+                None => return fail(P, format!("--description needs a PATH\n{USAGE}")),
+            },
+            _ => return fail(P, format!("unexpected argument {}\n{USAGE}", arg.to_string_lossy())),
+        };
+        match args.next() {
+            Some(v) => *slot = Some(v.into()),
+            None => return fail(P, format!("{} needs a PATH\n{USAGE}", arg.to_string_lossy())),
+        }
+    }
+    let (Some(lib), Some(out)) = (lib, out) else {
+        return fail(P, format!("--lib and --out are required\n{USAGE}"));
+    };
+
+    if let Err(e) = check_file::<M>(&description) {
+        return fail(P, format!("refusing to package: {e}"));
+    }
+    let library = match std::fs::read(&lib) {
+        Ok(b) => b,
+        Err(e) => return fail(P, format!("cannot read the shared library {}: {e}", lib.display())),
+    };
+    let bytes = match fmu_entries::<M>(&library).and_then(|files| zip_bytes(&files)) {
+        Ok(b) => b,
+        Err(e) => return fail(P, e),
+    };
+    if let Some(dir) = out.parent().filter(|d| !d.as_os_str().is_empty()) {
+        if let Err(e) = std::fs::create_dir_all(dir) {
+            return fail(P, format!("cannot create {}: {e}", dir.display()));
+        }
+    }
+    // Write next to the target and rename, so a failed run never leaves a half-written FMU.
+    let mut tmp = out.clone().into_os_string();
+    tmp.push(".partial");
+    let tmp = PathBuf::from(tmp);
+    if let Err(e) = std::fs::write(&tmp, &bytes).and_then(|()| std::fs::rename(&tmp, &out)) {
+        let _ = std::fs::remove_file(&tmp);
+        return fail(P, format!("cannot write {}: {e}", out.display()));
+    }
+    match std::fs::canonicalize(&out) {
+        Ok(abs) => println!("{}", abs.display()),
+        Err(_) => println!("{}", out.display()),
+    }
+    ExitCode::SUCCESS
+}

@@ -1,0 +1,285 @@
+//! Vehicle, engine and solver parameters with their defaults (spec §2) and rules.
+//!
+//! All values in SI units. Every field has one rule; [`VehicleParams::validate`] checks them all, and
+//! [`VehicleParams::check_one`] checks the one a caller has just changed.
+
+use serde::{Deserialize, Serialize};
+
+use super::InvalidParameter;
+
+/// Standard gravity (m/s²), for static loads and the tyre law's kgf.
+pub const GRAVITY: f64 = 9.80665;
+
+/// The rule a scalar parameter must satisfy.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Rule {
+    /// finite and > 0
+    Positive,
+    /// finite and ≥ 0
+    NonNegative,
+    /// finite
+    Finite,
+    /// finite and in [min, max]
+    Within(f64, f64),
+}
+
+impl Rule {
+    pub fn check(self, name: &'static str, value: f64) -> Result<(), InvalidParameter> {
+        let ok = value.is_finite()
+            && match self {
+                Rule::Positive => value > 0.0,
+                Rule::NonNegative => value >= 0.0,
+                Rule::Finite => true,
+                Rule::Within(lo, hi) => (lo..=hi).contains(&value),
+            };
+        if ok {
+            Ok(())
+        } else {
+            Err(InvalidParameter::new(name, value, self.describe()))
+        }
+    }
+
+    pub fn describe(self) -> String {
+        match self {
+            Rule::Positive => "must be a finite number greater than 0".into(),
+            Rule::NonNegative => "must be a finite number greater than or equal to 0".into(),
+            Rule::Finite => "must be a finite number".into(),
+            Rule::Within(lo, hi) => format!("must be a finite number between {lo} and {hi}"),
+        }
+    }
+
+    /// The inclusive lower bound this rule implies (for the description's `min`).
+    pub fn min(self) -> Option<f64> {
+        match self {
+            Rule::Positive | Rule::NonNegative => Some(0.0),
+            Rule::Finite => None,
+            Rule::Within(lo, _) => Some(lo),
+        }
+    }
+
+    pub fn max(self) -> Option<f64> {
+        match self {
+            Rule::Within(_, hi) => Some(hi),
+            _ => None,
+        }
+    }
+}
+
+/// Tyre of one wheel; the stiffness follows from the inflation pressure by Rhyne's law (spec §3).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct TireParams {
+    /// Inflation pressure, Pa (default 0.25 MPa).
+    pub pressure: f64,
+    /// Section width, m (default 0.195, a 195/65R15).
+    pub width: f64,
+    /// Rim diameter, m (default 0.381 = 15 in).
+    pub rim_diameter: f64,
+    /// Tyre damping per axle, N·s/m (default 0: with a white road velocity, tyre damping makes the axle
+    /// acceleration variance unbounded; spec §7).
+    pub damping: f64,
+}
+
+impl Default for TireParams {
+    fn default() -> Self {
+        Self { pressure: 250_000.0, width: 0.195, rim_diameter: 0.381, damping: 0.0 }
+    }
+}
+
+impl TireParams {
+    /// Vertical stiffness of one tyre, N/m: `k [kgf/mm] = 0.00028 · p[kPa] · √(W[mm] · D[mm]) + 3.45`
+    /// (Rhyne 2005). 220.9 kN/m for the defaults.
+    pub fn stiffness(&self) -> f64 {
+        let p_kpa = self.pressure / 1000.0;
+        let root = (self.width * 1000.0 * self.rim_diameter * 1000.0).sqrt();
+        let kgf_per_mm = 0.00028 * p_kpa * root + 3.45;
+        kgf_per_mm * GRAVITY * 1000.0
+    }
+}
+
+/// The engine's shaking force `P = U ω² cos ωt`, `ω = 2π · order · n / 60`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct EngineParams {
+    /// Crank speed, rpm (default 750, idle).
+    pub speed: f64,
+    /// Excitation order of the crank speed (default 2: an inline-4's second-order shaking force).
+    pub order: u32,
+    /// Unbalance U, kg·m (default 0.00645, about 159 N at 25 Hz); 0 switches the excitation off.
+    pub unbalance: f64,
+}
+
+impl Default for EngineParams {
+    fn default() -> Self {
+        Self { speed: 750.0, order: 2, unbalance: 0.00645 }
+    }
+}
+
+impl EngineParams {
+    /// Excitation circular frequency ω, rad/s.
+    pub fn omega(&self) -> f64 {
+        2.0 * std::f64::consts::PI * f64::from(self.order) * self.speed / 60.0
+    }
+
+    /// Force amplitude U ω², N.
+    pub fn amplitude(&self) -> f64 {
+        self.unbalance * self.omega().powi(2)
+    }
+}
+
+/// The 5-DOF half vehicle (spec §1, §2). Axle values lump both wheels of that axle.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct VehicleParams {
+    /// Sprung mass without the engine, kg (1013).
+    pub body_mass: f64,
+    /// Body pitch inertia about its CG, kg·m² (1670).
+    pub pitch_inertia: f64,
+    /// Engine (powertrain) mass, kg (160).
+    pub engine_mass: f64,
+    /// Front unsprung mass, kg (85).
+    pub front_axle_mass: f64,
+    /// Rear unsprung mass, kg (75).
+    pub rear_axle_mass: f64,
+    /// CG to front axle, m, ahead (1.19).
+    pub front_axle: f64,
+    /// CG to rear axle, m, behind (1.41).
+    pub rear_axle: f64,
+    /// CG to the engine-mount resultant, m, ahead + (1.29).
+    pub engine_mount: f64,
+    /// CG to the driver-seat base, m, ahead + (−0.15).
+    pub seat: f64,
+    /// Front suspension wheel rate per axle, N/m (45 000).
+    pub front_stiffness: f64,
+    /// Rear suspension wheel rate per axle, N/m (36 000).
+    pub rear_stiffness: f64,
+    /// Front damping per axle, N·s/m (3400).
+    pub front_damping: f64,
+    /// Rear damping per axle, N·s/m (2500).
+    pub rear_damping: f64,
+    /// Engine mount stiffness, N/m (510 000).
+    pub mount_stiffness: f64,
+    /// Engine mount damping, N·s/m (1500).
+    pub mount_damping: f64,
+    pub tire: TireParams,
+    pub engine: EngineParams,
+}
+
+impl Default for VehicleParams {
+    fn default() -> Self {
+        Self {
+            body_mass: 1013.0,
+            pitch_inertia: 1670.0,
+            engine_mass: 160.0,
+            front_axle_mass: 85.0,
+            rear_axle_mass: 75.0,
+            front_axle: 1.19,
+            rear_axle: 1.41,
+            engine_mount: 1.29,
+            seat: -0.15,
+            front_stiffness: 45_000.0,
+            rear_stiffness: 36_000.0,
+            front_damping: 3400.0,
+            rear_damping: 2500.0,
+            mount_stiffness: 510_000.0,
+            mount_damping: 1500.0,
+            tire: TireParams::default(),
+            engine: EngineParams::default(),
+        }
+    }
+}
+
+/// Highest engine excitation frequency accepted, Hz: far above anything a 1 ms grid should see, low
+/// enough that a typo (rpm entered as rad/s·1000) is caught.
+pub const MAX_ENGINE_FREQUENCY_HZ: f64 = 500.0;
+
+impl VehicleParams {
+    /// Every scalar with its interface name and rule.
+    pub fn rules(&self) -> [(&'static str, f64, Rule); 20] {
+        let t = &self.tire;
+        let e = &self.engine;
+        [
+            ("body.mass", self.body_mass, Rule::Positive),
+            ("body.pitchInertia", self.pitch_inertia, Rule::Positive),
+            ("engine.mass", self.engine_mass, Rule::Positive),
+            ("axle.front.mass", self.front_axle_mass, Rule::Positive),
+            ("axle.rear.mass", self.rear_axle_mass, Rule::Positive),
+            ("geometry.frontAxle", self.front_axle, Rule::Positive),
+            ("geometry.rearAxle", self.rear_axle, Rule::Positive),
+            ("geometry.engineMount", self.engine_mount, Rule::Finite),
+            ("geometry.seat", self.seat, Rule::Finite),
+            ("suspension.front.stiffness", self.front_stiffness, Rule::Positive),
+            ("suspension.rear.stiffness", self.rear_stiffness, Rule::Positive),
+            ("suspension.front.damping", self.front_damping, Rule::NonNegative),
+            ("suspension.rear.damping", self.rear_damping, Rule::NonNegative),
+            ("engine.mountStiffness", self.mount_stiffness, Rule::Positive),
+            ("engine.mountDamping", self.mount_damping, Rule::NonNegative),
+            ("tire.pressure", t.pressure, Rule::Positive),
+            ("tire.width", t.width, Rule::Positive),
+            ("tire.rimDiameter", t.rim_diameter, Rule::Positive),
+            ("tire.damping", t.damping, Rule::NonNegative),
+            ("engine.unbalance", e.unbalance, Rule::NonNegative),
+        ]
+    }
+
+    /// The rule of the parameter called `name` (interface name), if it is one of [`Self::rules`].
+    pub fn rule_of(name: &str) -> Option<Rule> {
+        Self::default().rules().into_iter().find(|(n, _, _)| *n == name).map(|(_, _, r)| r)
+    }
+
+    /// Check the parameter called `name` alone (after a setter changed it).
+    pub fn check_one(&self, name: &str) -> Result<(), InvalidParameter> {
+        for (n, v, r) in self.rules() {
+            if n == name {
+                r.check(n, v)?;
+            }
+        }
+        if name == "engine.speed" || name == "engine.order" {
+            self.check_engine()?;
+        }
+        Ok(())
+    }
+
+    fn check_engine(&self) -> Result<(), InvalidParameter> {
+        let e = &self.engine;
+        Rule::NonNegative.check("engine.speed", e.speed)?;
+        if e.order == 0 || e.order > 16 {
+            return Err(InvalidParameter::new("engine.order", e.order, "must be an integer from 1 to 16"));
+        }
+        let f = e.omega() / (2.0 * std::f64::consts::PI);
+        if f > MAX_ENGINE_FREQUENCY_HZ {
+            return Err(InvalidParameter::new(
+                "engine.speed",
+                e.speed,
+                format!(
+                    "engine.order × engine.speed / 60 must not exceed {MAX_ENGINE_FREQUENCY_HZ} Hz (it is {f} Hz)"
+                ),
+            ));
+        }
+        Ok(())
+    }
+
+    /// All rules, including those between parameters.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        for (n, v, r) in self.rules() {
+            r.check(n, v)?;
+        }
+        self.check_engine()
+    }
+
+    /// Wheelbase L = a + b, m.
+    pub fn wheelbase(&self) -> f64 {
+        self.front_axle + self.rear_axle
+    }
+
+    /// Static axle loads [front, rear], kg (800.5 / 532.5 for the defaults).
+    pub fn static_axle_masses(&self) -> [f64; 2] {
+        let sprung = self.body_mass + self.engine_mass;
+        // Moments about the body CG: a·Ff − b·Fr − e·me·g = 0, Ff + Fr = (mb + me)·g.
+        let front = (self.rear_axle * sprung + self.engine_mount * self.engine_mass) / self.wheelbase();
+        [front + self.front_axle_mass, sprung - front + self.rear_axle_mass]
+    }
+
+    /// Static front-axle share of the total weight, 0…1 (0.6005 for the defaults).
+    pub fn front_axle_load_share(&self) -> f64 {
+        let [f, r] = self.static_axle_masses();
+        f / (f + r)
+    }
+}

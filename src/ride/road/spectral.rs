@@ -1,0 +1,225 @@
+//! Spectral (random-phase) road: independent inverse-FFT segments blended with power-complementary windows.
+//!
+//! **Lines.** A segment of `N` samples at spacing `dx` (length `L = N dx`) is one period of
+//! `s(x) = Σ_k A_k cos(2π n_k x + φ_k)`, `n_k = k / L`, `A_k = √(2 Gd(n_k) / L)`, `φ_k = 2π U_k`, for every line
+//! in the band (two-sided PSD `Gd/2` on the FFT's grid, one complex inverse FFT, real part).
+//!
+//! **Blending.** Segment `j` starts at grid index `j H` (`H = N/2`) and is multiplied by `w(t) = sin(π t / N)`,
+//! `t = 0 … N−1`. Every grid point is covered by exactly two segments whose windows satisfy `w₁² + w₂² = 1`, so the
+//! variance is exactly stationary, and since the segments are independent the autocorrelation is `R(τ) cos(π τ / L)`
+//! at every position: the PSD is the line spectrum smeared by ±1/(2L) (half a line), with no seam and no repeat.
+//!
+//! **Grid and interpolation.** `dx = 0.1 / n_hi` (10 samples per shortest wave); between samples the profile is
+//! Catmull-Rom (Keys a = −½) cubic. Its power gain at `n dx = 0.1` is 0.99624: the PSD loss at the band's upper edge
+//! is 0.38 %; image power (aliases above the band) is 1.0e-5 of the in-band power there.
+//!
+//! **Segment length.** `N` is the power of two ≥ 16 (n_hi/n_lo)/0.1, so `L ≥ 16 / n_lo` (the lowest line sits at
+//! ≥ 16 lines; a 1/3 octave at n_lo holds ≥ 3.7 lines). Defaults (0.011…2.83): `dx = 35.3 mm`, `N = 65536`,
+//! `L = 2316 m` (25.5 / n_lo), line spacing 4.3e-4 cycle/m, 6550 lines.
+//!
+//! **Sub-bands.** If n_hi/n_lo exceeds 409.6 (so that `N` would exceed 65536), the band is split geometrically into
+//! the fewest sub-bands with ratio ≤ 409.6, each its own independent generator with its own grid; the profile is
+//! their sum (independent parts: the PSDs add). Lines of a sub-band are `lo ≤ n < hi` (the top one `≤ hi`).
+//!
+//! **Seeding.** Key (seed, Spectral); segment `j` of sub-band `b` uses stream `(b << 56) | (j mod 2^56)` (j two's
+//! complement, so negative x works), one uniform per line in increasing frequency.
+//!
+//! **Memory.** At most [`CACHE_SEGMENTS`] segments per sub-band are cached (enough for two wheels whose cubic
+//! stencils each straddle a segment boundary), so ≤ 6 × 65536 × 8 B = 3 MiB per sub-band whatever the distance;
+//! two or three in steady driving. The cache is not serialized: it regenerates bit-identically.
+use std::fmt;
+use std::sync::Arc;
+
+use rustfft::num_complex::Complex;
+use rustfft::{Fft, FftPlannerScalar};
+use serde::{Deserialize, Serialize};
+
+use super::params::{Generator, RoadParams};
+use super::rng::{stream_rng, uniform};
+
+/// Samples per shortest wave is 1 / SAMPLE_FRACTION: `dx = SAMPLE_FRACTION / n_hi`.
+pub const SAMPLE_FRACTION: f64 = 0.1;
+/// Minimum segment length in wavelengths of the lowest frequency.
+pub const MIN_WAVES: f64 = 16.0;
+/// Largest segment, samples.
+pub const MAX_SEGMENT: usize = 65536;
+/// Smallest segment, samples.
+pub const MIN_SEGMENT: usize = 256;
+/// Segments cached per sub-band.
+pub const CACHE_SEGMENTS: usize = 6;
+
+/// Layout of one spectral sub-band, for documentation and tests.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct SegmentLayout {
+    /// Lowest line included, cycle/m (≥ the sub-band's lower edge).
+    pub min_frequency: f64,
+    /// Highest line included, cycle/m.
+    pub max_frequency: f64,
+    /// Grid spacing, m.
+    pub dx: f64,
+    /// Samples per segment.
+    pub samples: usize,
+    /// Segment length `samples · dx`, m; segment `j` spans [j·length/2, j·length/2 + length).
+    pub length: f64,
+    /// Number of random-phase lines per segment.
+    pub lines: usize,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub(super) struct Spectral {
+    bands: Vec<Band>,
+}
+
+#[derive(Clone, Debug, Serialize, Deserialize)]
+struct Band {
+    index: u64,
+    seed: u32,
+    roughness: f64,
+    waviness: f64,
+    dx: f64,
+    n: usize,
+    k_lo: usize,
+    k_hi: usize,
+    #[serde(skip)]
+    cache: Cache,
+}
+
+#[derive(Clone, Default)]
+struct Cache {
+    clock: u64,
+    /// (segment index, last use, windowed samples)
+    segs: Vec<(i64, u64, Vec<f64>)>,
+    plan: Option<Arc<dyn Fft<f64>>>,
+}
+
+impl fmt::Debug for Cache {
+    fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
+        let idx: Vec<i64> = self.segs.iter().map(|s| s.0).collect();
+        f.debug_struct("Cache").field("segments", &idx).finish()
+    }
+}
+
+impl Spectral {
+    pub fn new(p: &RoadParams) -> Spectral {
+        let (lo, hi) = (p.min_frequency, p.max_frequency);
+        let ratio = hi / lo;
+        let r_max = MAX_SEGMENT as f64 * SAMPLE_FRACTION / MIN_WAVES;
+        let nb = ((ratio.ln() / r_max.ln()) - 1e-12).ceil().max(1.0) as usize;
+        let edge = |b: usize| if b == 0 { lo } else if b == nb { hi } else { lo * ratio.powf(b as f64 / nb as f64) };
+        let bands = (0..nb)
+            .map(|b| {
+                let (e0, e1) = (edge(b), edge(b + 1));
+                let dx = SAMPLE_FRACTION / e1;
+                let need = (MIN_WAVES * (e1 / e0) / SAMPLE_FRACTION).ceil() as usize;
+                let n = need.next_power_of_two().clamp(MIN_SEGMENT, MAX_SEGMENT);
+                let len = n as f64 * dx;
+                let k_lo = ((e0 * len).ceil() as usize).max(1);
+                let k_hi = if b + 1 == nb { (e1 * len).floor() as usize } else { (e1 * len).ceil() as usize - 1 };
+                Band {
+                    index: b as u64,
+                    seed: p.seed,
+                    roughness: p.effective_roughness(),
+                    waviness: p.waviness,
+                    dx,
+                    n,
+                    k_lo,
+                    k_hi: k_hi.min(n / 2 - 1),
+                    cache: Cache::default(),
+                }
+            })
+            .collect();
+        Spectral { bands }
+    }
+
+    pub fn profile(&mut self, x: f64) -> f64 {
+        self.bands.iter_mut().map(|b| b.profile(x)).sum()
+    }
+
+    pub fn cached_samples(&self) -> usize {
+        self.bands.iter().map(|b| b.cache.segs.len() * b.n).sum()
+    }
+
+    pub fn layout(&self) -> Vec<SegmentLayout> {
+        self.bands
+            .iter()
+            .map(|b| {
+                let len = b.n as f64 * b.dx;
+                SegmentLayout {
+                    min_frequency: b.k_lo as f64 / len,
+                    max_frequency: b.k_hi as f64 / len,
+                    dx: b.dx,
+                    samples: b.n,
+                    length: len,
+                    lines: b.k_hi + 1 - b.k_lo,
+                }
+            })
+            .collect()
+    }
+}
+
+impl Band {
+    /// Catmull-Rom interpolation of the blended grid.
+    fn profile(&mut self, x: f64) -> f64 {
+        let f = x / self.dx;
+        let fl = f.floor();
+        let t = f - fl;
+        let i = fl as i64;
+        let p0 = self.grid(i - 1);
+        let p1 = self.grid(i);
+        let p2 = self.grid(i + 1);
+        let p3 = self.grid(i + 2);
+        0.5 * (2.0 * p1
+            + t * ((p2 - p0) + t * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + t * (3.0 * (p1 - p2) + p3 - p0))))
+    }
+
+    /// Blended value at grid index `i` (x = i dx).
+    fn grid(&mut self, i: i64) -> f64 {
+        let h = (self.n / 2) as i64;
+        let j = i.div_euclid(h);
+        let t = (i - j * h) as usize;
+        let a = self.slot(j);
+        let va = self.cache.segs[a].2[t];
+        let b = self.slot(j - 1);
+        va + self.cache.segs[b].2[t + h as usize]
+    }
+
+    /// Cache slot of segment `j`, generating it (and evicting the least recently used) if needed.
+    fn slot(&mut self, j: i64) -> usize {
+        self.cache.clock += 1;
+        let clock = self.cache.clock;
+        if let Some(s) = self.cache.segs.iter().position(|s| s.0 == j) {
+            self.cache.segs[s].1 = clock;
+            return s;
+        }
+        let data = self.generate(j);
+        if self.cache.segs.len() < CACHE_SEGMENTS {
+            self.cache.segs.push((j, clock, data));
+            self.cache.segs.len() - 1
+        } else {
+            let s = (0..self.cache.segs.len()).min_by_key(|&s| self.cache.segs[s].1).unwrap();
+            self.cache.segs[s] = (j, clock, data);
+            s
+        }
+    }
+
+    /// Segment `j`: windowed real part of one inverse FFT.
+    fn generate(&mut self, j: i64) -> Vec<f64> {
+        let n = self.n;
+        let len = n as f64 * self.dx;
+        let dn = 1.0 / len;
+        let stream = (self.index << 56) | (j as u64 & ((1u64 << 56) - 1));
+        let mut rng = stream_rng(self.seed, Generator::Spectral, stream);
+        let mut buf = vec![Complex::new(0.0, 0.0); n];
+        for (k, c) in buf.iter_mut().enumerate().take(self.k_hi + 1).skip(self.k_lo) {
+            let nk = k as f64 * dn;
+            let gd = self.roughness * (nk / super::params::N0).powf(-self.waviness);
+            let a = (2.0 * gd * dn).sqrt();
+            let (s, co) = (std::f64::consts::TAU * uniform(&mut rng)).sin_cos();
+            *c = Complex::new(a * co, a * s);
+        }
+        let plan = self.cache.plan.get_or_insert_with(|| FftPlannerScalar::new().plan_fft_inverse(n)).clone();
+        plan.process(&mut buf);
+        let w = std::f64::consts::PI / n as f64;
+        buf.iter().enumerate().map(|(t, c)| c.re * (w * t as f64).sin()).collect()
+    }
+}

@@ -1,0 +1,458 @@
+//! A run of the half vehicle on its road: the fixed internal time grid, exact steps between grid points,
+//! and the outputs.
+//!
+//! Time is computed, not accumulated: grid point `n` is at `t0 + n·h`. The road is sampled once per grid
+//! point (at the distance the front wheel has then reached) and is linear in time between grid points,
+//! so a communication point between two grid points splits one exact step into two exact steps over the
+//! same input line: results at shared times do not depend on how an importer chooses its steps.
+
+use nalgebra::{DMatrix, DVector, SVector};
+use serde::{Deserialize, Serialize};
+
+use super::discretize::DiscreteCache;
+use super::half_car::{
+    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NX, OSC_COS, OSC_SIN,
+};
+use super::params::{VehicleParams, GRAVITY};
+use super::road::{Road, RoadParams};
+use super::InvalidParameter;
+
+/// The signals a run reports, each a linear function of state and road input.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Signal {
+    BodyHeave,
+    BodyHeaveVelocity,
+    BodyHeaveAcceleration,
+    Pitch,
+    PitchRate,
+    PitchAcceleration,
+    SeatAcceleration,
+    EngineHeave,
+    EngineAcceleration,
+    EngineForce,
+    MountTravel,
+    FrontAxleHeave,
+    FrontAxleAcceleration,
+    RearAxleHeave,
+    RearAxleAcceleration,
+    FrontTravel,
+    RearTravel,
+    FrontTireLoad,
+    RearTireLoad,
+}
+
+impl Signal {
+    pub const ALL: [Signal; 19] = [
+        Signal::BodyHeave,
+        Signal::BodyHeaveVelocity,
+        Signal::BodyHeaveAcceleration,
+        Signal::Pitch,
+        Signal::PitchRate,
+        Signal::PitchAcceleration,
+        Signal::SeatAcceleration,
+        Signal::EngineHeave,
+        Signal::EngineAcceleration,
+        Signal::EngineForce,
+        Signal::MountTravel,
+        Signal::FrontAxleHeave,
+        Signal::FrontAxleAcceleration,
+        Signal::RearAxleHeave,
+        Signal::RearAxleAcceleration,
+        Signal::FrontTravel,
+        Signal::RearTravel,
+        Signal::FrontTireLoad,
+        Signal::RearTireLoad,
+    ];
+
+    pub fn quantity(self) -> Quantity {
+        use dof::*;
+        use Quantity as Q;
+        match self {
+            Signal::BodyHeave => Q::Position(BODY),
+            Signal::BodyHeaveVelocity => Q::Velocity(BODY),
+            Signal::BodyHeaveAcceleration => Q::Acceleration(BODY),
+            Signal::Pitch => Q::Position(PITCH),
+            Signal::PitchRate => Q::Velocity(PITCH),
+            Signal::PitchAcceleration => Q::Acceleration(PITCH),
+            Signal::SeatAcceleration => Q::SeatAcceleration,
+            Signal::EngineHeave => Q::Position(ENGINE),
+            Signal::EngineAcceleration => Q::Acceleration(ENGINE),
+            Signal::EngineForce => Q::EngineForce,
+            Signal::MountTravel => Q::MountTravel,
+            Signal::FrontAxleHeave => Q::Position(FRONT),
+            Signal::FrontAxleAcceleration => Q::Acceleration(FRONT),
+            Signal::RearAxleHeave => Q::Position(REAR),
+            Signal::RearAxleAcceleration => Q::Acceleration(REAR),
+            Signal::FrontTravel => Q::FrontTravel,
+            Signal::RearTravel => Q::RearTravel,
+            Signal::FrontTireLoad => Q::FrontTireLoad,
+            Signal::RearTireLoad => Q::RearTireLoad,
+        }
+    }
+}
+
+/// Everything derived from the parameters and the internal step; rebuilt, never stored.
+#[derive(Clone, Debug)]
+struct Derived {
+    ss: StateSpace,
+    outputs: Vec<OutputMap>,
+    discrete: DiscreteCache,
+    front_tire: OutputMap,
+    rear_tire: OutputMap,
+    /// Static axle loads, N.
+    static_loads: [f64; 2],
+}
+
+impl Derived {
+    fn new(p: &VehicleParams, h: f64) -> Self {
+        let mats = Matrices::new(p);
+        let ss = StateSpace::new(&mats, p);
+        let outs = Outputs::new(&ss, p);
+        let outputs = Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect();
+        let [mf, mr] = p.static_axle_masses();
+        Self {
+            discrete: DiscreteCache::new(&ss, h),
+            front_tire: outs.map(Quantity::FrontTireLoad),
+            rear_tire: outs.map(Quantity::RearTireLoad),
+            ss,
+            outputs,
+            static_loads: [mf * GRAVITY, mr * GRAVITY],
+        }
+    }
+}
+
+/// What happened during an [`Simulation::advance_to`] that the caller should report.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct StepReport {
+    /// A tyre's dynamic load reached minus its static load for the first time in this run:
+    /// `(time, axle 0 front / 1 rear, load N, static load N)`.
+    pub lift_off: Option<(f64, usize, f64, f64)>,
+}
+
+/// A run in progress.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct Simulation {
+    params: VehicleParams,
+    road: Road,
+    /// Internal step h, s.
+    h: f64,
+    /// Start time t0, s.
+    t0: f64,
+    /// Index of the last grid point at or before `t`.
+    n: u64,
+    /// Current time (a communication point), s.
+    t: f64,
+    /// Whether `t` is grid point `n` (as opposed to inside the cell after it).
+    on_grid: bool,
+    x: State,
+    /// Road heights at grid point n, and at n+1 once sampled.
+    u_n: Input,
+    u_next: Option<Input>,
+    /// Road heights at `t` and their rate on the current cell.
+    u_t: Input,
+    w: Input,
+    /// Distance travelled by the front wheel, m.
+    distance: f64,
+    /// Speed, m/s (input).
+    speed: f64,
+    /// Front road height for the External generator, m (input).
+    height_input: f64,
+    lift_off: bool,
+    #[serde(skip)]
+    derived: Option<Derived>,
+}
+
+impl Simulation {
+    /// Start a run at `t0` with the vehicle at rest in static equilibrium on the initial road heights,
+    /// with the engine's periodic steady response already established (no start-up jolt).
+    pub fn new(
+        params: &VehicleParams,
+        road: &RoadParams,
+        internal_step: f64,
+        t0: f64,
+        speed: f64,
+        height_input: f64,
+    ) -> Result<Self, InvalidParameter> {
+        params.validate()?;
+        check_internal_step(internal_step)?;
+        check_speed(speed)?;
+        check_height(height_input)?;
+        if !t0.is_finite() {
+            return Err(InvalidParameter::new("startTime", t0, "must be a finite number"));
+        }
+        let mut road = Road::new(road, params.wheelbase())?;
+        let u0 = Input::from(road.heights(0.0, height_input));
+        let derived = Derived::new(params, internal_step);
+        let x = initial_state(params, &derived.ss, &u0, t0);
+        Ok(Self {
+            params: params.clone(),
+            road,
+            h: internal_step,
+            t0,
+            n: 0,
+            t: t0,
+            on_grid: true,
+            x,
+            u_n: u0,
+            u_next: None,
+            u_t: u0,
+            w: Input::zeros(),
+            distance: 0.0,
+            speed,
+            height_input,
+            lift_off: false,
+            derived: Some(derived),
+        })
+    }
+
+    /// Rebuild what is not stored (after deserialization); idempotent.
+    pub fn rebuild(&mut self) {
+        if self.derived.is_none() {
+            self.derived = Some(Derived::new(&self.params, self.h));
+        }
+    }
+
+    fn derived(&mut self) -> &mut Derived {
+        self.rebuild();
+        self.derived.as_mut().expect("rebuilt above")
+    }
+
+    /// Change tunable parameters; the discretisation is rebuilt only if they differ from those in force.
+    pub fn set_params(&mut self, params: &VehicleParams) -> Result<(), InvalidParameter> {
+        if *params != self.params {
+            params.validate()?;
+            if params.wheelbase() != self.params.wheelbase() {
+                return Err(InvalidParameter::new(
+                    "geometry.frontAxle",
+                    params.front_axle,
+                    "the wheelbase cannot change during a run (the road under the rear wheel depends on it)",
+                ));
+            }
+            self.params = params.clone();
+            self.derived = None;
+            self.rebuild();
+        }
+        Ok(())
+    }
+
+    pub fn set_speed(&mut self, v: f64) -> Result<(), InvalidParameter> {
+        check_speed(v)?;
+        self.speed = v;
+        Ok(())
+    }
+
+    pub fn set_height_input(&mut self, h: f64) -> Result<(), InvalidParameter> {
+        check_height(h)?;
+        self.height_input = h;
+        Ok(())
+    }
+
+    pub fn time(&self) -> f64 {
+        self.t
+    }
+
+    pub fn distance(&self) -> f64 {
+        self.distance
+    }
+
+    pub fn road_heights(&self) -> [f64; 2] {
+        [self.u_t[0], self.u_t[1]]
+    }
+
+    pub fn lift_off(&self) -> bool {
+        self.lift_off
+    }
+
+    pub fn state(&self) -> &State {
+        &self.x
+    }
+
+    pub fn params(&self) -> &VehicleParams {
+        &self.params
+    }
+
+    pub fn internal_step(&self) -> f64 {
+        self.h
+    }
+
+    /// The value of `signal` now.
+    pub fn output(&self, signal: Signal) -> f64 {
+        let i = Signal::ALL.iter().position(|s| *s == signal).expect("every signal is in ALL");
+        match &self.derived {
+            Some(d) => d.outputs[i].eval(&self.x, &self.u_t, &self.w),
+            None => Derived::new(&self.params, self.h).outputs[i].eval(&self.x, &self.u_t, &self.w),
+        }
+    }
+
+    /// All signals now, in [`Signal::ALL`] order.
+    pub fn outputs(&self) -> [f64; Signal::ALL.len()] {
+        let fresh;
+        let d = match &self.derived {
+            Some(d) => d,
+            None => {
+                fresh = Derived::new(&self.params, self.h);
+                &fresh
+            }
+        };
+        std::array::from_fn(|i| d.outputs[i].eval(&self.x, &self.u_t, &self.w))
+    }
+
+    fn grid_time(&self, n: u64) -> f64 {
+        self.t0 + n as f64 * self.h
+    }
+
+    /// Advance to `target` (≥ the current time).
+    pub fn advance_to(&mut self, target: f64) -> StepReport {
+        let mut report = StepReport::default();
+        // A target this close to a grid point is that grid point.
+        let snap = 1e-9 * self.h;
+        loop {
+            let t_grid = self.grid_time(self.n + 1);
+            let reaches_grid = target >= t_grid - snap;
+            let end = if reaches_grid { t_grid } else { target };
+            let full = self.on_grid && reaches_grid;
+            let dt = if full { self.h } else { end - self.t };
+            if dt > 0.0 {
+                let u_next = match self.u_next {
+                    Some(u) => u,
+                    None => {
+                        let x_next = self.distance + self.speed * (t_grid - self.t);
+                        let u = Input::from(self.road.heights(x_next, self.height_input));
+                        self.u_next = Some(u);
+                        u
+                    }
+                };
+                let w = (u_next - self.u_n) / self.h;
+                let (x, u_t) = (self.x, self.u_t);
+                let d = self.derived();
+                let x_new = if full {
+                    d.discrete.full.step(&x, &u_t, &w)
+                } else {
+                    let ss = d.ss.clone();
+                    d.discrete.partial(&ss, dt).step(&x, &u_t, &w)
+                };
+                self.x = x_new;
+                self.w = w;
+                self.distance += self.speed * dt;
+                self.u_t = if reaches_grid { u_next } else { self.u_n + w * (end - self.grid_time(self.n)) };
+            }
+            if reaches_grid {
+                self.n += 1;
+                self.u_n = self.u_next.take().unwrap_or(self.u_t);
+                self.u_t = self.u_n;
+                self.on_grid = true;
+                self.t = t_grid;
+                if report.lift_off.is_none() {
+                    report.lift_off = self.check_lift_off();
+                }
+                if (target - t_grid).abs() <= snap {
+                    self.t = target;
+                    return report;
+                }
+            } else {
+                self.t = target;
+                self.on_grid = false;
+                return report;
+            }
+        }
+    }
+
+    fn check_lift_off(&mut self) -> Option<(f64, usize, f64, f64)> {
+        if self.lift_off {
+            return None;
+        }
+        let (x, u, w, t) = (self.x, self.u_t, self.w, self.t);
+        let d = self.derived();
+        let loads = [d.front_tire.eval(&x, &u, &w), d.rear_tire.eval(&x, &u, &w)];
+        let statics = d.static_loads;
+        for axle in 0..2 {
+            if loads[axle] <= -statics[axle] {
+                self.lift_off = true;
+                return Some((t, axle, loads[axle], statics[axle]));
+            }
+        }
+        None
+    }
+}
+
+/// Internal step: (0, 0.1] s. The upper bound keeps the engine oscillator (≤ 500 Hz) meaningful... only
+/// in the exact sense: any step is exact for the linear system, but outputs are reported on this grid.
+pub fn check_internal_step(h: f64) -> Result<(), InvalidParameter> {
+    if h.is_finite() && h > 0.0 && h <= 0.1 {
+        Ok(())
+    } else {
+        Err(InvalidParameter::new("solver.internalStep", h, "must be greater than 0 and at most 0.1 s"))
+    }
+}
+
+/// Speed: finite, ≥ 0, at most 150 m/s.
+pub fn check_speed(v: f64) -> Result<(), InvalidParameter> {
+    if v.is_finite() && (0.0..=150.0).contains(&v) {
+        Ok(())
+    } else {
+        Err(InvalidParameter::new("vehicle.speed", v, "must be a finite number from 0 to 150 m/s (the vehicle does not reverse)"))
+    }
+}
+
+/// External road height: finite, |h| ≤ 10 m.
+pub fn check_height(h: f64) -> Result<(), InvalidParameter> {
+    if h.is_finite() && h.abs() <= 10.0 {
+        Ok(())
+    } else {
+        Err(InvalidParameter::new("road.heightInput", h, "must be a finite number between -10 and 10 m"))
+    }
+}
+
+/// Static equilibrium on road heights `u0` plus the engine's periodic steady response at `t0`.
+fn initial_state(p: &VehicleParams, ss: &StateSpace, u0: &Input, t0: f64) -> State {
+    let mats = Matrices::new(p);
+    let q0 = mats.static_position(u0);
+    let omega = p.engine.omega();
+    let (c, s) = ((omega * t0).cos(), (omega * t0).sin());
+    let mut x = State::zeros();
+    x.fixed_rows_mut::<NQ>(0).copy_from(&q0);
+    x[OSC_COS] = c;
+    x[OSC_SIN] = s;
+    if let Some(t) = engine_steady_state(ss) {
+        let xm = t * SVector::<f64, 2>::new(c, s);
+        for i in 0..2 * NQ {
+            x[i] += xm[i];
+        }
+    }
+    x
+}
+
+/// `T` with `x_mech = T·[c, s]` the periodic response to the engine: `A_m T − T Ω = −E`, solved in
+/// vectorised form `(I ⊗ A_m − Ωᵀ ⊗ I) vec T = −vec E`. `None` if the system is singular (undamped resonance).
+pub fn engine_steady_state(ss: &StateSpace) -> Option<nalgebra::SMatrix<f64, { 2 * NQ }, 2>> {
+    const N: usize = 2 * NQ;
+    let am = ss.a.fixed_view::<N, N>(0, 0).into_owned();
+    let e = ss.a.fixed_view::<N, 2>(0, OSC_COS).into_owned();
+    let omega = ss.a[(OSC_SIN, OSC_COS)];
+    if e.iter().all(|v| *v == 0.0) {
+        return Some(nalgebra::SMatrix::zeros());
+    }
+    // Ω = [[0, −ω], [ω, 0]]; Ωᵀ ⊗ I has blocks Ωᵀ[i][j]·I.
+    let omega_t = [[0.0, omega], [-omega, 0.0]];
+    let mut big = DMatrix::<f64>::zeros(2 * N, 2 * N);
+    for bi in 0..2 {
+        for bj in 0..2 {
+            for r in 0..N {
+                for c in 0..N {
+                    let kron_a = if bi == bj { am[(r, c)] } else { 0.0 };
+                    let kron_o = if r == c { omega_t[bi][bj] } else { 0.0 };
+                    big[(bi * N + r, bj * N + c)] = kron_a - kron_o;
+                }
+            }
+        }
+    }
+    let rhs = DVector::from_iterator(2 * N, e.iter().map(|v| -v));
+    let sol = big.lu().solve(&rhs)?;
+    if sol.iter().any(|v| !v.is_finite()) {
+        return None;
+    }
+    Some(nalgebra::SMatrix::<f64, N, 2>::from_column_slice(sol.as_slice()))
+}
+
+#[allow(dead_code)]
+const _: () = assert!(NX == 2 * NQ + 2);

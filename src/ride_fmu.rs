@@ -1,0 +1,205 @@
+//! The bridge: the vehicle model as an FMI [`Model`]. Maps the variable table onto the physics.
+
+use std::sync::OnceLock;
+
+use serde::{Deserialize, Serialize};
+
+use crate::fmi2::{Experiment, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
+use crate::ride::{
+    check_height, check_internal_step, check_speed, Generator, InvalidParameter, RoadClass, RoadParams,
+    Signal, Simulation, VehicleParams,
+};
+
+/// Default internal step, s.
+pub const DEFAULT_INTERNAL_STEP: f64 = 0.001;
+/// Default speed: 60 km/h, m/s.
+pub const DEFAULT_SPEED: f64 = 60.0 / 3.6;
+
+/// The FMU's whole state: parameters, inputs and, after initialisation, the run.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct RideModel {
+    pub vehicle: VehicleParams,
+    pub road: RoadParams,
+    pub internal_step: f64,
+    pub speed: f64,
+    pub height_input: f64,
+    start_time: f64,
+    sim: Option<Simulation>,
+}
+
+impl Default for RideModel {
+    fn default() -> Self {
+        Self {
+            vehicle: VehicleParams::default(),
+            road: RoadParams::default(),
+            internal_step: DEFAULT_INTERNAL_STEP,
+            speed: DEFAULT_SPEED,
+            height_input: 0.0,
+            start_time: 0.0,
+            sim: None,
+        }
+    }
+}
+
+fn model_error(e: InvalidParameter) -> ModelError {
+    ModelError::new(e.to_string())
+}
+
+impl RideModel {
+    /// Apply a change to the vehicle parameters if the changed one (`name`) keeps its rule; during a run the
+    /// discretisation is rebuilt at once.
+    pub fn set_vehicle(&mut self, name: &str, apply: impl FnOnce(&mut VehicleParams)) -> ModelResult {
+        let mut candidate = self.vehicle.clone();
+        apply(&mut candidate);
+        candidate.check_one(name).map_err(model_error)?;
+        if let Some(sim) = &mut self.sim {
+            sim.set_params(&candidate).map_err(model_error)?;
+        }
+        self.vehicle = candidate;
+        Ok(())
+    }
+
+    /// Road parameters are fixed: checked together when the run starts.
+    pub fn set_road(&mut self, apply: impl FnOnce(&mut RoadParams)) -> ModelResult {
+        apply(&mut self.road);
+        Ok(())
+    }
+
+    pub fn set_speed(&mut self, v: f64) -> ModelResult {
+        check_speed(v).map_err(model_error)?;
+        if let Some(sim) = &mut self.sim {
+            sim.set_speed(v).map_err(model_error)?;
+        }
+        self.speed = v;
+        Ok(())
+    }
+
+    pub fn set_height_input(&mut self, h: f64) -> ModelResult {
+        check_height(h).map_err(model_error)?;
+        if let Some(sim) = &mut self.sim {
+            sim.set_height_input(h).map_err(model_error)?;
+        }
+        self.height_input = h;
+        Ok(())
+    }
+
+    pub fn set_internal_step(&mut self, h: f64) -> ModelResult {
+        check_internal_step(h).map_err(model_error)?;
+        self.internal_step = h;
+        Ok(())
+    }
+
+    fn start(&self, t0: f64) -> Result<Simulation, InvalidParameter> {
+        Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)
+    }
+
+    /// The run, or, before it starts (initialisation mode), what it would be at the start time.
+    fn with_sim<T>(&self, f: impl FnOnce(&Simulation) -> T, otherwise: T) -> T {
+        match &self.sim {
+            Some(sim) => f(sim),
+            None => match self.start(self.start_time) {
+                Ok(sim) => f(&sim),
+                Err(_) => otherwise,
+            },
+        }
+    }
+
+    pub fn signal(&self, s: Signal) -> f64 {
+        self.with_sim(|sim| sim.output(s), f64::NAN)
+    }
+
+    pub fn road_height(&self, wheel: usize) -> f64 {
+        self.with_sim(|sim| sim.road_heights()[wheel], f64::NAN)
+    }
+
+    pub fn distance(&self) -> f64 {
+        self.sim.as_ref().map_or(0.0, Simulation::distance)
+    }
+
+    pub fn lift_off(&self) -> bool {
+        self.sim.as_ref().is_some_and(Simulation::lift_off)
+    }
+
+    pub fn simulation(&self) -> Option<&Simulation> {
+        self.sim.as_ref()
+    }
+
+    pub fn road_class(&self) -> i32 {
+        self.road.class as i32
+    }
+
+    pub fn set_road_class(&mut self, v: i32) -> ModelResult {
+        let class = RoadClass::from_i32(v)
+            .ok_or_else(|| ModelError::invalid("road.class", v, "must be 1 (A) to 8 (H) or 9 (Custom)"))?;
+        self.set_road(|r| r.class = class)
+    }
+
+    pub fn set_generator(&mut self, v: i32) -> ModelResult {
+        let g = Generator::from_i32(v).ok_or_else(|| {
+            ModelError::invalid("road.generator", v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)")
+        })?;
+        self.set_road(|r| r.generator = g)
+    }
+
+    pub fn set_seed(&mut self, v: i32) -> ModelResult {
+        if v < 0 {
+            return Err(ModelError::invalid("road.seed", v, "must be 0 or greater"));
+        }
+        self.set_road(|r| r.seed = v as u32)
+    }
+
+    pub fn set_engine_order(&mut self, v: i32) -> ModelResult {
+        if v < 1 {
+            return Err(ModelError::invalid("engine.order", v, "must be an integer from 1 to 16"));
+        }
+        self.set_vehicle("engine.order", |p| p.engine.order = v as u32)
+    }
+}
+
+impl Model for RideModel {
+    fn info() -> &'static ModelInfo {
+        &crate::variables::INFO
+    }
+
+    fn guid() -> &'static str {
+        static GUID: OnceLock<String> = OnceLock::new();
+        GUID.get_or_init(crate::description::guid::<RideModel>)
+    }
+
+    fn variables() -> &'static [Variable<Self>] {
+        crate::variables::VARIABLES
+    }
+
+    fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
+        self.start_time = experiment.start_time;
+        self.sim = Some(self.start(experiment.start_time).map_err(model_error)?);
+        Ok(())
+    }
+
+    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
+        let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
+        let report = sim.advance_to(current_time + step);
+        if let Some((t, axle, load, static_load)) = report.lift_off {
+            let which = ["front", "rear"][axle];
+            log.warning(
+                "logStatusWarning",
+                &format!(
+                    "Tyre lift-off at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
+                     axle load ({static_load:.1} N); the linear model no longer holds (tire.liftOff is now true)."
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, Simulation::time)
+    }
+
+    fn after_deserialize(&mut self) -> ModelResult {
+        if let Some(sim) = &mut self.sim {
+            sim.rebuild();
+        }
+        Ok(())
+    }
+}

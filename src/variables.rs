@@ -1,0 +1,340 @@
+//! The one table of the FMU's variables. Each row declares a variable once (name, value reference,
+//! causality, variability, unit, description, limits) with the accessors that read and write it; the FMI
+//! layer's get/set and the description writer both read this table. Start values are the physics
+//! defaults, read through the getters from `RideModel::default()`.
+
+use crate::fmi2::{
+    Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Initial, Kind, ModelInfo,
+    Unit, Variability, Variable,
+};
+use crate::ride::Signal;
+use crate::ride_fmu::RideModel;
+
+/// A parameter (initial exact) of type Real.
+macro_rules! real_parameter {
+    ($name:literal, $vr:literal, $variability:ident, $unit:expr, $display:expr, $min:expr, $max:expr, $desc:literal,
+     get: $get:expr, set: $set:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            description: $desc,
+            causality: Causality::Parameter,
+            variability: Variability::$variability,
+            initial: Some(Initial::Exact),
+            kind: Kind::Real { unit: $unit, display_unit: $display, min: $min, max: $max, get: $get, set: Some($set) },
+            initial_dependencies: None,
+        }
+    };
+}
+
+/// A vehicle parameter stored in `RideModel::vehicle` at `$($field).+`.
+macro_rules! vehicle_parameter {
+    ($name:literal, $vr:literal, $variability:ident, $unit:expr, $display:expr, $min:expr, $desc:literal, $($field:ident).+) => {
+        real_parameter!($name, $vr, $variability, $unit, $display, $min, None, $desc,
+            get: |m: &RideModel| m.vehicle.$($field).+,
+            set: |m: &mut RideModel, v: f64| m.set_vehicle($name, |p| p.$($field).+ = v))
+    };
+}
+
+/// A road parameter stored in `RideModel::road`.
+macro_rules! road_parameter {
+    ($name:literal, $vr:literal, $unit:expr, $min:expr, $desc:literal, $field:ident) => {
+        real_parameter!($name, $vr, Fixed, $unit, None, $min, None, $desc,
+            get: |m: &RideModel| m.road.$field,
+            set: |m: &mut RideModel, v: f64| m.set_road(|r| r.$field = v))
+    };
+}
+
+/// A continuous Real output computed from the run's state.
+macro_rules! output {
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, get: $get:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            description: $desc,
+            causality: Causality::Output,
+            variability: Variability::Continuous,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Real { unit: $unit, display_unit: None, min: None, max: None, get: $get, set: None },
+            initial_dependencies: None,
+        }
+    };
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $signal:ident) => {
+        output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.signal(Signal::$signal))
+    };
+}
+
+/// A calculated parameter with its true dependencies.
+macro_rules! calculated {
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $deps:expr, get: $get:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            description: $desc,
+            causality: Causality::CalculatedParameter,
+            variability: Variability::Fixed,
+            initial: Some(Initial::Calculated),
+            kind: Kind::Real { unit: $unit, display_unit: None, min: None, max: None, get: $get, set: None },
+            initial_dependencies: Some($deps),
+        }
+    };
+}
+
+const M: Option<&str> = Some("m");
+const KG: Option<&str> = Some("kg");
+const N_PER_M: Option<&str> = Some("N/m");
+const NS_PER_M: Option<&str> = Some("N.s/m");
+const ZERO: Option<f64> = Some(0.0);
+
+pub static VARIABLES: &[Variable<RideModel>] = &[
+    // Vehicle parameters (spec §2).
+    vehicle_parameter!("body.mass", 1, Fixed, KG, None, ZERO, "Sprung mass without the engine", body_mass),
+    vehicle_parameter!("body.pitchInertia", 2, Fixed, Some("kg.m2"), None, ZERO, "Body pitch inertia about its CG", pitch_inertia),
+    vehicle_parameter!("engine.mass", 3, Fixed, KG, None, ZERO, "Engine (powertrain) mass on its mounts", engine_mass),
+    vehicle_parameter!("axle.front.mass", 4, Fixed, KG, None, ZERO, "Front unsprung mass (whole axle)", front_axle_mass),
+    vehicle_parameter!("axle.rear.mass", 5, Fixed, KG, None, ZERO, "Rear unsprung mass (whole axle)", rear_axle_mass),
+    vehicle_parameter!("geometry.frontAxle", 6, Fixed, M, None, ZERO, "Body CG to front axle, ahead (positive)", front_axle),
+    vehicle_parameter!("geometry.rearAxle", 7, Fixed, M, None, ZERO, "Body CG to rear axle, behind (positive)", rear_axle),
+    vehicle_parameter!("geometry.engineMount", 8, Fixed, M, None, None, "Body CG to the engine-mount resultant, ahead positive", engine_mount),
+    vehicle_parameter!("geometry.seat", 9, Fixed, M, None, None, "Body CG to the driver-seat base, ahead positive", seat),
+    vehicle_parameter!("suspension.front.stiffness", 10, Tunable, N_PER_M, None, ZERO, "Front suspension wheel rate (whole axle)", front_stiffness),
+    vehicle_parameter!("suspension.rear.stiffness", 11, Tunable, N_PER_M, None, ZERO, "Rear suspension wheel rate (whole axle)", rear_stiffness),
+    vehicle_parameter!("suspension.front.damping", 12, Tunable, NS_PER_M, None, ZERO, "Front damping (whole axle)", front_damping),
+    vehicle_parameter!("suspension.rear.damping", 13, Tunable, NS_PER_M, None, ZERO, "Rear damping (whole axle)", rear_damping),
+    vehicle_parameter!("engine.mountStiffness", 14, Tunable, N_PER_M, None, ZERO, "Engine mount stiffness (all mounts)", mount_stiffness),
+    vehicle_parameter!("engine.mountDamping", 15, Tunable, NS_PER_M, None, ZERO, "Engine mount damping (all mounts)", mount_damping),
+    vehicle_parameter!("engine.speed", 16, Tunable, Some("rpm"), None, ZERO, "Crank speed", engine.speed),
+    vehicle_parameter!("engine.unbalance", 17, Tunable, Some("kg.m"), None, ZERO, "Unbalance U in P = U w^2 cos(w t), w = 2 pi order speed/60; 0 switches the engine excitation off", engine.unbalance),
+    vehicle_parameter!("tire.pressure", 18, Tunable, Some("Pa"), Some("MPa"), ZERO, "Inflation pressure; sets the tyre stiffness by Rhyne's law k[kgf/mm] = 0.00028 p[kPa] sqrt(W[mm] D[mm]) + 3.45", tire.pressure),
+    vehicle_parameter!("tire.width", 19, Fixed, M, None, ZERO, "Tyre section width, for the stiffness law", tire.width),
+    vehicle_parameter!("tire.rimDiameter", 20, Fixed, M, None, ZERO, "Rim diameter, for the stiffness law", tire.rim_diameter),
+    vehicle_parameter!("tire.damping", 21, Fixed, NS_PER_M, None, ZERO, "Tyre damping per axle (0 by default: with a white road velocity it makes axle accelerations unbounded)", tire.damping),
+    // Road parameters (spec §4).
+    road_parameter!("road.roughness", 22, Some("m3"), ZERO, "Displacement PSD Gd(n0) at n0 = 0.1 cycle/m, used when road.class = Custom", roughness),
+    road_parameter!("road.waviness", 23, Some("1"), ZERO, "Waviness w in Gd(n) = Gd(n0) (n/n0)^-w", waviness),
+    road_parameter!("road.minFrequency", 24, Some("1/m"), ZERO, "Lower end of the generated band (spatial frequency)", min_frequency),
+    road_parameter!("road.maxFrequency", 25, Some("1/m"), ZERO, "Upper end of the generated band (spatial frequency)", max_frequency),
+    road_parameter!("road.cutoffFrequency", 26, Some("1/m"), ZERO, "Cut-off n_c of the Wiener generator; 0 = pure (drifting) Wiener process", cutoff_frequency),
+    real_parameter!("solver.internalStep", 27, Fixed, Some("s"), None, ZERO, Some(0.1), "Internal step (upper bound); the grid is fixed in time, t = t0 + n h",
+        get: |m: &RideModel| m.internal_step,
+        set: |m: &mut RideModel, v: f64| m.set_internal_step(v)),
+    // Integer and enumeration parameters.
+    Variable {
+        name: "engine.order",
+        value_reference: 1,
+        description: "Excitation order of the crank speed (2: an inline-4's second-order shaking force)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer {
+            min: Some(1),
+            max: Some(16),
+            get: |m: &RideModel| m.vehicle.engine.order as i32,
+            set: Some(|m: &mut RideModel, v: i32| m.set_engine_order(v)),
+        },
+        initial_dependencies: None,
+    },
+    Variable {
+        name: "road.class",
+        value_reference: 2,
+        description: "ISO 8608 road class (sets Gd(n0)); Custom uses road.roughness",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Enumeration {
+            type_name: "RoadClass",
+            get: |m: &RideModel| m.road_class(),
+            set: Some(|m: &mut RideModel, v: i32| m.set_road_class(v)),
+        },
+        initial_dependencies: None,
+    },
+    Variable {
+        name: "road.generator",
+        value_reference: 3,
+        description: "How the road profile is made (model spec section 4)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Enumeration {
+            type_name: "RoadGenerator",
+            get: |m: &RideModel| m.road.generator as i32,
+            set: Some(|m: &mut RideModel, v: i32| m.set_generator(v)),
+        },
+        initial_dependencies: None,
+    },
+    Variable {
+        name: "road.seed",
+        value_reference: 4,
+        description: "Seed of the road generator: the same seed gives the same road at any speed, on every platform",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer {
+            min: Some(0),
+            max: None,
+            get: |m: &RideModel| m.road.seed as i32,
+            set: Some(|m: &mut RideModel, v: i32| m.set_seed(v)),
+        },
+        initial_dependencies: None,
+    },
+    // Calculated parameters.
+    calculated!("tire.stiffness", 50, N_PER_M, "Vertical stiffness of one tyre from the pressure law", &["tire.pressure", "tire.width", "tire.rimDiameter"],
+        get: |m: &RideModel| m.vehicle.tire.stiffness()),
+    calculated!("vehicle.frontAxleLoadShare", 51, Some("1"), "Static front-axle share of the vehicle weight",
+        &["body.mass", "engine.mass", "axle.front.mass", "axle.rear.mass", "geometry.frontAxle", "geometry.rearAxle", "geometry.engineMount"],
+        get: |m: &RideModel| m.vehicle.front_axle_load_share()),
+    calculated!("road.effectiveRoughness", 52, Some("m3"), "Gd(n0) in force (from road.class, or road.roughness for Custom)", &["road.roughness", "road.class"],
+        get: |m: &RideModel| m.road.effective_roughness()),
+    // Inputs.
+    Variable {
+        name: "vehicle.speed",
+        value_reference: 60,
+        description: "Forward speed; may change during the run; 0 to 150 m/s",
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        kind: Kind::Real {
+            unit: Some("m/s"),
+            display_unit: Some("km/h"),
+            min: ZERO,
+            max: Some(150.0),
+            get: |m: &RideModel| m.speed,
+            set: Some(|m: &mut RideModel, v: f64| m.set_speed(v)),
+        },
+        initial_dependencies: None,
+    },
+    Variable {
+        name: "road.heightInput",
+        value_reference: 61,
+        description: "Front-wheel road height when road.generator = External; the rear wheel replays it one wheelbase later",
+        causality: Causality::Input,
+        variability: Variability::Continuous,
+        initial: None,
+        kind: Kind::Real {
+            unit: M,
+            display_unit: None,
+            min: Some(-10.0),
+            max: Some(10.0),
+            get: |m: &RideModel| m.height_input,
+            set: Some(|m: &mut RideModel, v: f64| m.set_height_input(v)),
+        },
+        initial_dependencies: None,
+    },
+    // Outputs.
+    output!("body.heave", 100, M, "Body heave at the CG, up positive", BodyHeave),
+    output!("body.heaveVelocity", 101, Some("m/s"), "Body heave velocity at the CG", BodyHeaveVelocity),
+    output!("body.heaveAcceleration", 102, Some("m/s2"), "Body vertical acceleration at the CG", BodyHeaveAcceleration),
+    output!("body.pitch", 103, Some("rad"), "Body pitch, nose up positive", Pitch),
+    output!("body.pitchRate", 104, Some("rad/s"), "Body pitch rate", PitchRate),
+    output!("body.pitchAcceleration", 105, Some("rad/s2"), "Body pitch acceleration", PitchAcceleration),
+    output!("seat.acceleration", 106, Some("m/s2"), "Vertical acceleration at the driver-seat base", SeatAcceleration),
+    output!("engine.heave", 107, M, "Engine heave, up positive", EngineHeave),
+    output!("engine.acceleration", 108, Some("m/s2"), "Engine vertical acceleration", EngineAcceleration),
+    output!("engine.force", 109, Some("N"), "Engine shaking force P(t) = U w^2 cos(w t)", EngineForce),
+    output!("engine.mountTravel", 110, M, "Engine mount travel, compression positive", MountTravel),
+    output!("axle.front.heave", 111, M, "Front axle heave, up positive", FrontAxleHeave),
+    output!("axle.front.acceleration", 112, Some("m/s2"), "Front axle vertical acceleration", FrontAxleAcceleration),
+    output!("axle.rear.heave", 113, M, "Rear axle heave, up positive", RearAxleHeave),
+    output!("axle.rear.acceleration", 114, Some("m/s2"), "Rear axle vertical acceleration", RearAxleAcceleration),
+    output!("suspension.front.travel", 115, M, "Front suspension travel, compression positive", FrontTravel),
+    output!("suspension.rear.travel", 116, M, "Rear suspension travel, compression positive", RearTravel),
+    output!("tire.front.load", 117, Some("N"), "Dynamic front tyre load (whole axle), compression positive", FrontTireLoad),
+    output!("tire.rear.load", 118, Some("N"), "Dynamic rear tyre load (whole axle), compression positive", RearTireLoad),
+    output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0)),
+    output!("road.rear.height", 120, M, "Road height under the rear wheel", get: |m: &RideModel| m.road_height(1)),
+    output!("vehicle.distance", 121, M, "Distance travelled by the front wheel", get: |m: &RideModel| m.distance()),
+    Variable {
+        name: "tire.liftOff",
+        value_reference: 1,
+        description: "A tyre's dynamic load has reached minus its static load during the run (the linear model no longer holds)",
+        causality: Causality::Output,
+        variability: Variability::Discrete,
+        initial: Some(Initial::Calculated),
+        kind: Kind::Boolean { get: |m: &RideModel| m.lift_off(), set: None },
+        initial_dependencies: None,
+    },
+];
+
+const fn base(kg: i8, m: i8, s: i8, rad: i8) -> [i8; 8] {
+    [kg, m, s, 0, 0, 0, 0, rad]
+}
+
+const NO_DISPLAY: &[DisplayUnit] = &[];
+
+static UNITS: &[Unit] = &[
+    Unit { name: "1", base: base(0, 0, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "1/m", base: base(0, -1, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "N", base: base(1, 1, -2, 0), display_units: &[DisplayUnit { name: "kN", factor: 1e-3, offset: 0.0 }] },
+    Unit { name: "N.s/m", base: base(1, 0, -1, 0), display_units: NO_DISPLAY },
+    Unit { name: "N/m", base: base(1, 0, -2, 0), display_units: &[DisplayUnit { name: "kN/m", factor: 1e-3, offset: 0.0 }] },
+    Unit {
+        name: "Pa",
+        base: base(1, -1, -2, 0),
+        display_units: &[
+            DisplayUnit { name: "MPa", factor: 1e-6, offset: 0.0 },
+            DisplayUnit { name: "bar", factor: 1e-5, offset: 0.0 },
+        ],
+    },
+    Unit { name: "kg", base: base(1, 0, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "kg.m", base: base(1, 1, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "kg.m2", base: base(1, 2, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "m", base: base(0, 1, 0, 0), display_units: &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }] },
+    Unit { name: "m/s", base: base(0, 1, -1, 0), display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }] },
+    Unit { name: "m/s2", base: base(0, 1, -2, 0), display_units: NO_DISPLAY },
+    Unit { name: "m3", base: base(0, 3, 0, 0), display_units: NO_DISPLAY },
+    Unit { name: "rad", base: base(0, 0, 0, 1), display_units: &[DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }] },
+    Unit { name: "rad/s", base: base(0, 0, -1, 1), display_units: NO_DISPLAY },
+    Unit { name: "rad/s2", base: base(0, 0, -2, 1), display_units: NO_DISPLAY },
+    // Revolutions per minute: 1 rpm = 2π/60 rad/s. The description declares it with its display unit only.
+    Unit { name: "rpm", base: base(0, 0, -1, 0), display_units: NO_DISPLAY },
+    Unit { name: "s", base: base(0, 0, 1, 0), display_units: NO_DISPLAY },
+];
+
+static ENUM_TYPES: &[EnumType] = &[
+    EnumType {
+        name: "RoadClass",
+        description: "ISO 8608 road class",
+        items: &[
+            EnumItem { name: "A", value: 1, description: "Gd(n0) = 16e-6 m3" },
+            EnumItem { name: "B", value: 2, description: "Gd(n0) = 64e-6 m3" },
+            EnumItem { name: "C", value: 3, description: "Gd(n0) = 256e-6 m3" },
+            EnumItem { name: "D", value: 4, description: "Gd(n0) = 1024e-6 m3" },
+            EnumItem { name: "E", value: 5, description: "Gd(n0) = 4096e-6 m3" },
+            EnumItem { name: "F", value: 6, description: "Gd(n0) = 16384e-6 m3" },
+            EnumItem { name: "G", value: 7, description: "Gd(n0) = 65536e-6 m3" },
+            EnumItem { name: "H", value: 8, description: "Gd(n0) = 262144e-6 m3" },
+            EnumItem { name: "Custom", value: 9, description: "Gd(n0) = road.roughness" },
+        ],
+    },
+    EnumType {
+        name: "RoadGenerator",
+        description: "Road profile generator",
+        items: &[
+            EnumItem { name: "Spectral", value: 1, description: "Random-phase cosine sum (inverse FFT) on the band" },
+            EnumItem { name: "Harmonic", value: 2, description: "One sine per 1/3-octave band (third source paper)" },
+            EnumItem { name: "Wiener", value: 3, description: "Wiener process, optionally with a cut-off (first source paper)" },
+            EnumItem { name: "External", value: 4, description: "Front height from road.heightInput; rear replays it one wheelbase later" },
+        ],
+    },
+];
+
+pub static INFO: ModelInfo = ModelInfo {
+    model_name: "VehicleRide",
+    model_identifier: "VehicleRide",
+    description: "5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation",
+    author: "VehicleRide developers",
+    version: env!("CARGO_PKG_VERSION"),
+    license: "MIT OR Apache-2.0",
+    capabilities: Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    },
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, step_size: 0.001 },
+    units: UNITS,
+    enum_types: ENUM_TYPES,
+    log_categories: &[],
+};
