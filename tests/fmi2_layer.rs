@@ -46,7 +46,20 @@ struct Toy {
 
 impl Default for Toy {
     fn default() -> Self {
-        Toy { k: 2.0, gain: 1.0, u: 0.0, x0: 1.0, mode: 1, flag: false, count: 3, crash: false, x: 0.0, t: 0.0, steps: 0, cache_rebuilt: false }
+        Toy {
+            k: 2.0,
+            gain: 1.0,
+            u: 0.0,
+            x0: 1.0,
+            mode: 1,
+            flag: false,
+            count: 3,
+            crash: false,
+            x: 0.0,
+            t: 0.0,
+            steps: 0,
+            cache_rebuilt: false,
+        }
     }
 }
 
@@ -96,7 +109,17 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Tunable,
         initial: None,
-        kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.gain, set: Some(|m, v| { m.gain = v; Ok(()) }) },
+        kind: Kind::Real {
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| m.gain,
+            set: Some(|m, v| {
+                m.gain = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -106,7 +129,17 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Input,
         variability: Variability::Continuous,
         initial: None,
-        kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.u, set: Some(|m, v| { m.u = v; Ok(()) }) },
+        kind: Kind::Real {
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| m.u,
+            set: Some(|m, v| {
+                m.u = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -116,7 +149,14 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Output,
         variability: Variability::Continuous,
         initial: None,
-        kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.gain * m.x + m.u, set: None },
+        kind: Kind::Real {
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| m.gain * m.x + m.u,
+            set: None,
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -126,7 +166,14 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::CalculatedParameter,
         variability: Variability::Fixed,
         initial: None,
-        kind: Kind::Real { unit: Some("s"), display_unit: None, min: None, max: None, get: |m| 1.0 / m.k, set: Some(|_, _| Ok(())) },
+        kind: Kind::Real {
+            unit: Some("s"),
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| 1.0 / m.k,
+            set: Some(|_, _| Ok(())),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -136,7 +183,17 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
-        kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.x0, set: Some(|m, v| { m.x0 = v; Ok(()) }) },
+        kind: Kind::Real {
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| m.x0,
+            set: Some(|m, v| {
+                m.x0 = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -146,7 +203,17 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Local,
         variability: Variability::Continuous,
         initial: None,
-        kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.x, set: Some(|m, v| { m.x = v; Ok(()) }) },
+        kind: Kind::Real {
+            unit: None,
+            display_unit: None,
+            min: None,
+            max: None,
+            get: |m| m.x,
+            set: Some(|m, v| {
+                m.x = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -156,7 +223,14 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: None,
-        kind: Kind::Enumeration { type_name: "Mode", get: |m| m.mode, set: Some(|m, v| { m.mode = v; Ok(()) }) },
+        kind: Kind::Enumeration {
+            type_name: "Mode",
+            get: |m| m.mode,
+            set: Some(|m, v| {
+                m.mode = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -166,7 +240,15 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Tunable,
         initial: None,
-        kind: Kind::Integer { min: Some(0), max: Some(10), get: |m| m.count, set: Some(|m, v| { m.count = v; Ok(()) }) },
+        kind: Kind::Integer {
+            min: Some(0),
+            max: Some(10),
+            get: |m| m.count,
+            set: Some(|m, v| {
+                m.count = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -186,7 +268,13 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Tunable,
         initial: None,
-        kind: Kind::Boolean { get: |m| m.flag, set: Some(|m, v| { m.flag = v; Ok(()) }) },
+        kind: Kind::Boolean {
+            get: |m| m.flag,
+            set: Some(|m, v| {
+                m.flag = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
     Variable {
@@ -196,7 +284,13 @@ static VARIABLES: &[Variable<Toy>] = &[
         causality: Causality::Parameter,
         variability: Variability::Tunable,
         initial: None,
-        kind: Kind::Boolean { get: |m| m.crash, set: Some(|m, v| { m.crash = v; Ok(()) }) },
+        kind: Kind::Boolean {
+            get: |m| m.crash,
+            set: Some(|m, v| {
+                m.crash = v;
+                Ok(())
+            }),
+        },
         initial_dependencies: None,
     },
 ];
@@ -293,7 +387,8 @@ struct Sink {
     records: Mutex<Vec<Record>>,
 }
 
-type FixedLogger = unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
+type FixedLogger =
+    unsafe extern "C" fn(fmi2ComponentEnvironment, fmi2String, fmi2Status, fmi2String, fmi2String, *const c_char);
 
 unsafe fn text(p: *const c_char) -> String {
     if p.is_null() {
@@ -374,7 +469,6 @@ impl Fmu {
         std::mem::take(&mut *self.sink.records.lock().unwrap())
     }
 
-
     /// Takes the log and checks it is exactly one error sentence; returns it.
     fn one_error(&self) -> String {
         let records = self.take();
@@ -387,7 +481,8 @@ impl Fmu {
     }
 
     fn setup(&self, start: f64, stop: Option<f64>) {
-        let st = unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) };
+        let st =
+            unsafe { fmi2SetupExperiment(self.c, fmi2False, 0.0, start, stop.is_some() as i32, stop.unwrap_or(0.0)) };
         assert_eq!(st, fmi2Status::fmi2OK);
     }
 
@@ -538,8 +633,14 @@ fn in_state(state: State) -> Fmu {
     fmu
 }
 
-const REACHABLE: [State; 6] =
-    [State::Instantiated, State::InitializationMode, State::StepComplete, State::Terminated, State::Error, State::Fatal];
+const REACHABLE: [State; 6] = [
+    State::Instantiated,
+    State::InitializationMode,
+    State::StepComplete,
+    State::Terminated,
+    State::Error,
+    State::Fatal,
+];
 
 // -------------------------------------------------------------------------------------------------------------
 // Tests
@@ -627,13 +728,15 @@ fn every_state_table_violation_is_an_error_with_one_sentence() {
             checked += 1;
         }
     }
+    eprintln!("{checked} state-table violations checked");
     assert!(checked > 80, "{checked} violations checked");
 }
 
 #[test]
 fn calls_allowed_by_the_table_are_accepted_in_each_state() {
     // The harmless calls that must succeed where the table allows them.
-    let ok_when_allowed = [Func::SetDebugLogging, Func::GetReal, Func::SetReal, Func::GetFMUstate, Func::FreeFMUstate, Func::Reset];
+    let ok_when_allowed =
+        [Func::SetDebugLogging, Func::GetReal, Func::SetReal, Func::GetFMUstate, Func::FreeFMUstate, Func::Reset];
     for state in REACHABLE {
         for func in ok_when_allowed {
             if func.allowed_in(state) {
@@ -732,7 +835,11 @@ fn instantiate_rejects_bad_arguments() {
     assert_eq!(records.len(), 1);
     assert_eq!(records[0].status, ERROR);
     assert_eq!(records[0].instance, "wrong");
-    assert!(records[0].message.starts_with("fmi2Instantiate: the GUID \"{not-the-guid}\" does not match"), "{:?}", records[0]);
+    assert!(
+        records[0].message.starts_with("fmi2Instantiate: the GUID \"{not-the-guid}\" does not match"),
+        "{:?}",
+        records[0]
+    );
     assert!(records[0].message.contains(GUID));
 
     let sink = Box::<Sink>::default();
@@ -744,13 +851,17 @@ fn instantiate_rejects_bad_arguments() {
         componentEnvironment: &*sink as *const Sink as *mut c_void,
     };
     let guid = CString::new(GUID).unwrap();
-    let me = unsafe { fmi2Instantiate(c"me".as_ptr(), fmi2Type::fmi2ModelExchange, guid.as_ptr(), null(), &callbacks, 0, 0) };
+    let me = unsafe {
+        fmi2Instantiate(c"me".as_ptr(), fmi2Type::fmi2ModelExchange, guid.as_ptr(), null(), &callbacks, 0, 0)
+    };
     assert!(me.is_null());
     let odd = unsafe { fmi2Instantiate(c"odd".as_ptr(), fmi2Type(7), guid.as_ptr(), null(), &callbacks, 0, 0) };
     assert!(odd.is_null());
-    let no_name = unsafe { fmi2Instantiate(null(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), &callbacks, 0, 0) };
+    let no_name =
+        unsafe { fmi2Instantiate(null(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), &callbacks, 0, 0) };
     assert!(no_name.is_null());
-    let no_guid = unsafe { fmi2Instantiate(c"g".as_ptr(), fmi2Type::fmi2CoSimulation, null(), null(), &callbacks, 0, 0) };
+    let no_guid =
+        unsafe { fmi2Instantiate(c"g".as_ptr(), fmi2Type::fmi2CoSimulation, null(), null(), &callbacks, 0, 0) };
     assert!(no_guid.is_null());
     let messages: Vec<String> = sink.records.lock().unwrap().iter().map(|r| r.message.clone()).collect();
     assert_eq!(
@@ -764,18 +875,30 @@ fn instantiate_rejects_bad_arguments() {
     );
 
     // NULL callbacks, NULL logger, NULL resource location: works, logs nothing, crashes nothing.
-    let c = unsafe { fmi2Instantiate(c"quiet".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 1) };
+    let c =
+        unsafe { fmi2Instantiate(c"quiet".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 1) };
     assert!(!c.is_null());
     assert_eq!(unsafe { fmi2DoStep(c, 0.0, 1.0, 0) }, ERROR);
     unsafe { fmi2FreeInstance(c) };
     let no_logger = fmi2CallbackFunctions { logger: None, ..callbacks };
-    let c = unsafe { fmi2Instantiate(c"quiet".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), &no_logger, 0, 1) };
+    let c = unsafe {
+        fmi2Instantiate(c"quiet".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), &no_logger, 0, 1)
+    };
     assert!(!c.is_null());
-    let bad = unsafe { fmi2Instantiate(c"bad".as_ptr(), fmi2Type::fmi2CoSimulation, c"x".as_ptr(), null(), &no_logger, 0, 1) };
+    let bad = unsafe {
+        fmi2Instantiate(c"bad".as_ptr(), fmi2Type::fmi2CoSimulation, c"x".as_ptr(), null(), &no_logger, 0, 1)
+    };
     assert!(bad.is_null());
     unsafe { fmi2FreeInstance(c) };
     // A NULL componentEnvironment is passed back as is.
-    unsafe extern "C" fn null_env(env: fmi2ComponentEnvironment, _: fmi2String, _: fmi2Status, _: fmi2String, _: fmi2String, _: *const c_char) {
+    unsafe extern "C" fn null_env(
+        env: fmi2ComponentEnvironment,
+        _: fmi2String,
+        _: fmi2Status,
+        _: fmi2String,
+        _: fmi2String,
+        _: *const c_char,
+    ) {
         assert!(env.is_null());
         NULL_ENV_CALLS.fetch_add(1, std::sync::atomic::Ordering::SeqCst);
     }
@@ -828,7 +951,10 @@ fn settability_follows_causality_variability_and_state() {
     // Instantiated.
     let fmu = in_state(State::Instantiated);
     assert_eq!(fmu.set_real(VR_Y, 1.0), ERROR);
-    assert_eq!(fmu.one_error(), "fmi2SetReal: y (value reference 3) cannot be set in state Instantiated: outputs cannot be set.");
+    assert_eq!(
+        fmu.one_error(),
+        "fmi2SetReal: y (value reference 3) cannot be set in state Instantiated: outputs cannot be set."
+    );
     let fmu = in_state(State::Instantiated);
     assert_eq!(fmu.set_real(VR_TAU, 1.0), ERROR);
     assert_eq!(
@@ -879,7 +1005,10 @@ fn settability_follows_causality_variability_and_state() {
     assert_eq!(fmu.one_error(), "fmi2SetInteger: count = -1 is invalid: it is below its min = 0.");
     let fmu = in_state(State::Instantiated);
     assert_eq!(fmu.set_int(VR_MODE, 4), ERROR);
-    assert_eq!(fmu.one_error(), "fmi2SetInteger: mode = 4 is invalid: it is no item of the enumeration Mode (A=1, B=2, C=3).");
+    assert_eq!(
+        fmu.one_error(),
+        "fmi2SetInteger: mode = 4 is invalid: it is no item of the enumeration Mode (A=1, B=2, C=3)."
+    );
 }
 
 #[test]
@@ -939,7 +1068,10 @@ fn reset_after_error_returns_to_instantiated_with_defaults() {
     fmu.init(0.0, Some(1.0));
     let records = fmu.take();
     assert_eq!(records.len(), 1);
-    assert_eq!((records[0].instance.as_str(), records[0].category.as_str(), records[0].message.as_str()), ("reset", "logToy", "initialized"));
+    assert_eq!(
+        (records[0].instance.as_str(), records[0].category.as_str(), records[0].message.as_str()),
+        ("reset", "logToy", "initialized")
+    );
     assert_eq!(fmu.step(0.0, 1.0), OK);
     assert_eq!(fmu.real(VR_X), (-2.0f64).exp());
 }
@@ -1114,6 +1246,19 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
     junk.extend_from_slice(&[0xff, 0xff, 0xff]);
     junk.extend_from_slice(&[0; 4]);
     check(&reseal(junk), "could not be decoded");
+    // A valid frame around a valid payload with a byte left over.
+    let snapshot = Snapshot { state: State::StepComplete, experiment: None, model: Toy::default() };
+    let mut payload = postcard::to_allocvec(&snapshot).unwrap();
+    payload.push(0);
+    let mut extra = Vec::new();
+    extra.extend_from_slice(b"VRFS");
+    extra.extend_from_slice(&1u32.to_le_bytes());
+    extra.extend_from_slice(&(guid.len() as u32).to_le_bytes());
+    extra.extend_from_slice(guid);
+    extra.extend_from_slice(&(payload.len() as u64).to_le_bytes());
+    extra.extend_from_slice(&payload);
+    extra.extend_from_slice(&[0; 4]);
+    check(&reseal(extra), "1 bytes of its payload are left over");
     // The layer's own encoding of the snapshot round-trips.
     let snapshot = Snapshot { state: State::StepComplete, experiment: None, model: Toy::default() };
     let encoded = fmu_state::serialize(&snapshot).unwrap();
@@ -1181,7 +1326,12 @@ fn percent_signs_arrive_intact_and_warnings_are_warnings() {
     // An error message with a % in it (the unknown category's name).
     assert_eq!(unsafe { fmi2SetDebugLogging(fmu.c, fmi2True, 1, [c"log%s%n".as_ptr()].as_ptr()) }, ERROR);
     let message = fmu.one_error();
-    assert!(message.starts_with("fmi2SetDebugLogging: the log category \"log%s%n\" is unknown; known categories are logEvents,"), "{message}");
+    assert!(
+        message.starts_with(
+            "fmi2SetDebugLogging: the log category \"log%s%n\" is unknown; known categories are logEvents,"
+        ),
+        "{message}"
+    );
     assert!(message.contains("logToy"));
 }
 
@@ -1256,9 +1406,18 @@ fn status_queries() {
 #[test]
 fn unsupported_functions_are_errors_with_a_sentence() {
     let expected = [
-        (Func::GetDirectionalDerivative, "fmi2GetDirectionalDerivative: this FMU does not support it (providesDirectionalDerivative is false)."),
-        (Func::SetRealInputDerivatives, "fmi2SetRealInputDerivatives: this FMU does not support it (canInterpolateInputs is false)."),
-        (Func::GetRealOutputDerivatives, "fmi2GetRealOutputDerivatives: this FMU does not support it (maxOutputDerivativeOrder > 0 is false)."),
+        (
+            Func::GetDirectionalDerivative,
+            "fmi2GetDirectionalDerivative: this FMU does not support it (providesDirectionalDerivative is false).",
+        ),
+        (
+            Func::SetRealInputDerivatives,
+            "fmi2SetRealInputDerivatives: this FMU does not support it (canInterpolateInputs is false).",
+        ),
+        (
+            Func::GetRealOutputDerivatives,
+            "fmi2GetRealOutputDerivatives: this FMU does not support it (maxOutputDerivativeOrder > 0 is false).",
+        ),
     ];
     for (func, message) in expected {
         let fmu = in_state(State::StepComplete);
@@ -1297,11 +1456,19 @@ fn the_state_table_matches_the_standard_for_key_functions() {
     assert_eq!(allowed(Func::Terminate), [StepComplete, StepFailed]);
     assert_eq!(allowed(Func::GetReal), [InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
     assert_eq!(allowed(Func::SetReal), [Instantiated, InitializationMode, StepComplete]);
-    assert_eq!(allowed(Func::Reset), [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]);
+    assert_eq!(
+        allowed(Func::Reset),
+        [Instantiated, InitializationMode, StepComplete, StepFailed, StepCanceled, Terminated, Error]
+    );
     assert_eq!(allowed(Func::GetStatus), [StepComplete, StepInProgress, StepFailed, Terminated]);
     assert_eq!(allowed(Func::CancelStep), [StepInProgress]);
     assert_eq!(allowed(Func::FreeInstance).last(), Some(&Fatal));
     for &f in Func::ALL {
         assert_eq!(f.allowed_in(Fatal), f == Func::FreeInstance, "{f}");
     }
+}
+
+#[test]
+fn the_description_writes_the_categories_the_layer_accepts() {
+    assert_eq!(vehicle_ride::description::STANDARD_LOG_CATEGORIES, vehicle_ride::fmi2::STANDARD_LOG_CATEGORIES);
 }

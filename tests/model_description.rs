@@ -759,10 +759,10 @@ fn fmu_is_reproducible_and_well_formed() {
         vec![format!("binaries/{platform}/Toy.{ext}"), "documentation/index.html".into(), "modelDescription.xml".into()];
     expected.sort();
     assert_eq!(sorted, expected);
-    for i in 0..archive.len() {
+    for (i, expected_name) in expected.iter().enumerate() {
         let mut f = archive.by_index(i).unwrap();
         let name = f.name().unwrap().into_owned();
-        assert_eq!(name, expected[i], "entries in sorted order");
+        assert_eq!(&name, expected_name, "entries in sorted order");
         assert_eq!(f.compression(), zip::CompressionMethod::Deflated);
         assert_eq!(f.unix_mode().map(|m| m & 0o7777), Some(0o644));
         assert!(f.is_file());
@@ -881,16 +881,12 @@ fn guid_mismatch_and_stale_file_are_explained() {
 
 // ---------------------------------------------------------------------------------------------------------
 // (b) The committed description is what the real table generates.
-//
-// LEAD: enable by deleting the `#[cfg(any())]` line once `vehicle_ride::ride_fmu::RideModel` exists.
-#[cfg(any())]
 #[test]
 fn committed_model_description_is_current() {
     committed_description_is_current::<vehicle_ride::ride_fmu::RideModel>();
 }
 
 /// Fails with the first differing line and the command to run when the committed file is stale.
-#[allow(dead_code)]
 fn committed_description_is_current<M: Model>() {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(cli::DEFAULT_DESCRIPTION_PATH);
     if let Err(e) = cli::check_file::<M>(&path) {

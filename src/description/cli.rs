@@ -42,8 +42,9 @@ pub fn check_file<M: Model>(path: &Path) -> Result<(), String> {
         Ok(s) => s,
         Err(e) => {
             return Err(format!(
-                "{} cannot be read ({e}); run `{REGENERATE}` to write it from the variable table.",
-                path.display()
+                "{} cannot be read ({e}); run `{}` to write it from the variable table.",
+                path.display(),
+                regenerate(path)
             ))
         }
     };
@@ -52,11 +53,21 @@ pub fn check_file<M: Model>(path: &Path) -> Result<(), String> {
     }
     Err(format!(
         "{} is out of date: it differs from what the variable table generates.\n{}\n\
-         Run `{REGENERATE}` to regenerate it, then review `git diff {}`.",
+         Run `{}` to regenerate it, then review `git diff {}`.",
         path.display(),
         first_difference(&committed, &generated),
+        regenerate(path),
         path.display()
     ))
+}
+
+/// [`REGENERATE`], with the path when it is not the default one.
+fn regenerate(path: &Path) -> String {
+    if path == Path::new(DEFAULT_DESCRIPTION_PATH) {
+        REGENERATE.to_owned()
+    } else {
+        format!("{REGENERATE} -- {}", path.display())
+    }
 }
 
 /// A short diff hint: the first line where the two texts differ.

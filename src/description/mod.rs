@@ -17,15 +17,9 @@ use crate::fmi2::Model;
 pub use table::check;
 
 /// The FMI layer's standard log categories (name, description), written before the model's own
-/// [`crate::fmi2::ModelInfo::log_categories`] in `LogCategories`.
-pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
-    ("logEvents", "Log events: state changes, initialization, steps"),
-    ("logStatusWarning", "Log messages with status fmi2Warning"),
-    ("logStatusDiscard", "Log messages with status fmi2Discard"),
-    ("logStatusError", "Log messages with status fmi2Error"),
-    ("logStatusFatal", "Log messages with status fmi2Fatal"),
-    ("logAll", "Log all messages"),
-];
+/// [`crate::fmi2::ModelInfo::log_categories`] in `LogCategories`. One list, owned by the FMI layer, so the
+/// description declares exactly the categories the layer accepts.
+pub use crate::fmi2::STANDARD_LOG_CATEGORIES;
 
 /// `generationTool`: this crate and its version.
 pub fn generation_tool() -> String {

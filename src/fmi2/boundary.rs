@@ -6,7 +6,7 @@
 //! A NULL array with length 0 is an empty slice (the standard allows `nvr = 0` with NULL arrays).
 
 use std::any::Any;
-use std::ffi::{CStr, c_void};
+use std::ffi::{c_void, CStr};
 use std::marker::PhantomData;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
@@ -77,11 +77,6 @@ impl Callbacks {
         Some(Self { logger: functions.logger?, environment: functions.componentEnvironment })
     }
 
-    /// A logger from a Rust function (tests, or importers written in Rust).
-    pub fn new(logger: fmi2CallbackLogger, environment: fmi2ComponentEnvironment) -> Self {
-        Self { logger, environment }
-    }
-
     /// Calls `logger(env, instance, status, category, "%s", message)`: the message is never a format.
     pub fn log(&self, instance: &CStr, status: fmi2Status, category: &CStr, message: &CStr) {
         // SAFETY: `from_raw`'s contract makes `logger` callable; every string is NUL-terminated and outlives
@@ -142,7 +137,7 @@ pub unsafe fn slice_mut<'a, T>(ptr: *mut T, len: usize, name: &str) -> Arg<&'a m
 /// A byte buffer (`fmi2Byte` is `char`) as `&[u8]`.
 ///
 /// # Safety
-/// As [`slice`].
+/// As [`slice()`].
 pub unsafe fn bytes<'a>(ptr: *const fmi2Byte, len: usize, name: &str) -> Arg<&'a [u8]> {
     // SAFETY: `c_char` and `u8` have the same size and alignment; the caller's contract carries over.
     unsafe { slice(ptr.cast::<u8>(), len, name) }
@@ -185,7 +180,7 @@ pub unsafe fn opt_c_string(ptr: fmi2String) -> Option<String> {
 /// An array of `len` C strings; a NULL array (with `len > 0`) or element is a failure.
 ///
 /// # Safety
-/// As [`slice`] for the array, and as [`c_str`] for each element.
+/// As [`slice()`] for the array, and as [`c_str`] for each element.
 pub unsafe fn c_str_array<'a>(ptr: *const fmi2String, len: usize, name: &str) -> Arg<Vec<&'a str>> {
     // SAFETY: forwarded contract.
     let items = unsafe { slice(ptr, len, name) }?;

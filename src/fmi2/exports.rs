@@ -1,4 +1,4 @@
-//! Every FMI 2.0 common and Co-Simulation function, generic over the model, and [`export_fmi2!`] which
+//! Every FMI 2.0 common and Co-Simulation function, generic over the model, and [`export_fmi2!`](crate::export_fmi2) which
 //! exports them as C symbols for one model.
 //!
 //! Each function here is one call into a safe [`Instance`] method, with its pointer arguments converted by
@@ -8,7 +8,7 @@
 use libc::size_t;
 
 use super::boundary::{self, ffi_guard, with_instance, StateSlot};
-use super::instance::{InstantiateArgs, Instance};
+use super::instance::{Instance, InstantiateArgs};
 use super::model::Model;
 use super::state_table::Func;
 use super::types::*;
@@ -596,9 +596,7 @@ pub unsafe fn setup_experiment<M: Model>(
 ) -> fmi2Status {
     let tolerance = (tolerance_defined != fmi2False).then_some(tolerance);
     let stop_time = (stop_time_defined != fmi2False).then_some(stop_time);
-    unsafe {
-        with_instance::<M>(c, Func::SetupExperiment, |i| i.setup_experiment(tolerance, start_time, stop_time))
-    }
+    unsafe { with_instance::<M>(c, Func::SetupExperiment, |i| i.setup_experiment(tolerance, start_time, stop_time)) }
 }
 
 /// # Safety
@@ -748,9 +746,7 @@ pub unsafe fn set_string<M: Model>(
 /// # Safety
 /// See the section comment above.
 pub unsafe fn get_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstate) -> fmi2Status {
-    unsafe {
-        with_instance::<M>(c, Func::GetFMUstate, |i| i.get_fmu_state(StateSlot::from_raw(state, "FMUstate")))
-    }
+    unsafe { with_instance::<M>(c, Func::GetFMUstate, |i| i.get_fmu_state(StateSlot::from_raw(state, "FMUstate"))) }
 }
 
 /// # Safety
@@ -778,9 +774,7 @@ pub unsafe fn free_fmu_state<M: Model>(c: fmi2Component, state: *mut fmi2FMUstat
             }
         });
     }
-    unsafe {
-        with_instance::<M>(c, Func::FreeFMUstate, |i| i.free_fmu_state(StateSlot::from_raw(state, "FMUstate")))
-    }
+    unsafe { with_instance::<M>(c, Func::FreeFMUstate, |i| i.free_fmu_state(StateSlot::from_raw(state, "FMUstate"))) }
 }
 
 /// # Safety

@@ -69,8 +69,7 @@ const TRAILER: usize = 4; // CRC-32
 
 /// Serializes a snapshot of model `M` (layout in the module docs).
 pub fn serialize<M: Model>(snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {
-    let payload = postcard::to_allocvec(snapshot)
-        .map_err(|e| format!("the FMU state could not be encoded: {e}."))?;
+    let payload = postcard::to_allocvec(snapshot).map_err(|e| format!("the FMU state could not be encoded: {e}."))?;
     let guid = M::guid().as_bytes();
     let mut out = Vec::with_capacity(HEADER_FIXED + guid.len() + 8 + payload.len() + TRAILER);
     out.extend_from_slice(&MAGIC);
@@ -150,6 +149,13 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
             "the serialized FMU state is corrupted: its CRC-32 is {stored:#010x}, its content gives {computed:#010x}."
         ));
     }
-    postcard::from_bytes(&bytes[payload_start..crc_at])
-        .map_err(|e| format!("the serialized FMU state could not be decoded: {e}."))
+    let (snapshot, rest) = postcard::take_from_bytes(&bytes[payload_start..crc_at])
+        .map_err(|e| format!("the serialized FMU state could not be decoded: {e}."))?;
+    if !rest.is_empty() {
+        return Err(format!(
+            "the serialized FMU state could not be decoded: {} bytes of its payload are left over.",
+            rest.len()
+        ));
+    }
+    Ok(snapshot)
 }

@@ -114,7 +114,9 @@ impl VarIndex {
                 BaseType::String => {}
             }
         }
-        for (list, base) in [(&mut index.real, "Real"), (&mut index.integer, "Integer"), (&mut index.boolean, "Boolean")] {
+        for (list, base) in
+            [(&mut index.real, "Real"), (&mut index.integer, "Integer"), (&mut index.boolean, "Boolean")]
+        {
             list.sort_unstable();
             if let Some(w) = list.windows(2).find(|w| w[0].0 == w[1].0) {
                 return Err(format!(
@@ -196,7 +198,10 @@ impl<M: Model> Instance<M> {
             } else {
                 format!("the unknown value {}", args.fmu_type.0)
             };
-            return refuse(format!("fmuType is {what}; {} supports fmi2CoSimulation only.", M::info().model_identifier));
+            return refuse(format!(
+                "fmuType is {what}; {} supports fmi2CoSimulation only.",
+                M::info().model_identifier
+            ));
         }
         let index = match VarIndex::build(M::variables()) {
             Ok(i) => i,
@@ -383,20 +388,16 @@ impl<M: Model> Instance<M> {
     fn variable(&self, base: BaseType, vr: u32) -> Result<&'static Variable<M>, Failure> {
         match self.index.find(base, vr) {
             Some(i) => Ok(&M::variables()[i]),
-            None => Err(Failure::error(format!(
-                "value reference {vr} is unknown: no {} variable has it.",
-                base_name(base)
-            ))),
+            None => {
+                Err(Failure::error(format!("value reference {vr} is unknown: no {} variable has it.", base_name(base))))
+            }
         }
     }
 
     fn check_lengths(vr: &[u32], n: usize) -> Result<(), Failure> {
         // The boundary builds both slices from the same nvr; this guards direct Rust callers.
         if vr.len() != n {
-            return Err(Failure::error(format!(
-                "{} value references but {n} values were passed.",
-                vr.len()
-            )));
+            return Err(Failure::error(format!("{} value references but {n} values were passed.", vr.len())));
         }
         Ok(())
     }
@@ -492,12 +493,18 @@ impl<M: Model> Instance<M> {
                 }
                 if let Some(lo) = min {
                     if x < *lo {
-                        return Err(Failure::error(format!("{} = {x} is invalid: it is below its min = {lo}.", v.name)));
+                        return Err(Failure::error(format!(
+                            "{} = {x} is invalid: it is below its min = {lo}.",
+                            v.name
+                        )));
                     }
                 }
                 if let Some(hi) = max {
                     if x > *hi {
-                        return Err(Failure::error(format!("{} = {x} is invalid: it is above its max = {hi}.", v.name)));
+                        return Err(Failure::error(format!(
+                            "{} = {x} is invalid: it is above its max = {hi}.",
+                            v.name
+                        )));
                     }
                 }
                 set(m, x).map_err(Failure::from)
@@ -512,12 +519,18 @@ impl<M: Model> Instance<M> {
             Kind::Integer { min, max, set: Some(set), .. } => {
                 if let Some(lo) = min {
                     if x < *lo {
-                        return Err(Failure::error(format!("{} = {x} is invalid: it is below its min = {lo}.", v.name)));
+                        return Err(Failure::error(format!(
+                            "{} = {x} is invalid: it is below its min = {lo}.",
+                            v.name
+                        )));
                     }
                 }
                 if let Some(hi) = max {
                     if x > *hi {
-                        return Err(Failure::error(format!("{} = {x} is invalid: it is above its max = {hi}.", v.name)));
+                        return Err(Failure::error(format!(
+                            "{} = {x} is invalid: it is above its max = {hi}.",
+                            v.name
+                        )));
                     }
                 }
                 set(m, x).map_err(Failure::from)
@@ -675,9 +688,7 @@ impl<M: Model> Instance<M> {
     // -----------------------------------------------------------------------------------------------------
 
     fn unsupported(&mut self, func: Func, capability: &str) -> Status {
-        self.call(func, |_| {
-            Err(Failure::error(format!("this FMU does not support it ({capability} is false).")))
-        })
+        self.call(func, |_| Err(Failure::error(format!("this FMU does not support it ({capability} is false)."))))
     }
 
     /// `fmi2GetDirectionalDerivative`: not supported.

@@ -1,5 +1,6 @@
 //! The physics: a 5-DOF half vehicle on a random road. Plain Rust, SI units, no FMI types.
 pub mod road;
+pub mod comfort;
 pub mod spectrum;
 mod error;
 pub use error::InvalidParameter;

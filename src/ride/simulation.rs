@@ -14,7 +14,7 @@ use super::half_car::{
     dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NX, OSC_COS, OSC_SIN,
 };
 use super::params::{VehicleParams, GRAVITY};
-use super::road::{Road, RoadParams};
+use super::road::{Generator, Road, RoadParams};
 use super::InvalidParameter;
 
 /// The signals a run reports, each a linear function of state and road input.
@@ -145,8 +145,7 @@ pub struct Simulation {
     /// Whether `t` is grid point `n` (as opposed to inside the cell after it).
     on_grid: bool,
     x: State,
-    /// Road heights at grid point n, and at n+1 once sampled.
-    u_n: Input,
+    /// Road heights at grid point n+1, once sampled.
     u_next: Option<Input>,
     /// Road heights at `t` and their rate on the current cell.
     u_t: Input,
@@ -193,7 +192,6 @@ impl Simulation {
             t: t0,
             on_grid: true,
             x,
-            u_n: u0,
             u_next: None,
             u_t: u0,
             w: Input::zeros(),
@@ -235,15 +233,32 @@ impl Simulation {
         Ok(())
     }
 
+    /// A new speed acts from now on: a road sample already taken for the next grid point (at the distance the
+    /// old speed predicted) is taken again.
     pub fn set_speed(&mut self, v: f64) -> Result<(), InvalidParameter> {
         check_speed(v)?;
-        self.speed = v;
+        if v != self.speed {
+            self.speed = v;
+            self.u_next = None;
+        }
         Ok(())
     }
 
+    /// External road: the front wheel is on the new height from now on (FMI: an input holds from the
+    /// communication point at which it is set), and the rear wheel will see that height one wheelbase later.
     pub fn set_height_input(&mut self, h: f64) -> Result<(), InvalidParameter> {
         check_height(h)?;
         self.height_input = h;
+        if self.road.params().generator == Generator::External {
+            // The newest record is the wheel's current grid point or the next one already sampled.
+            if self.on_grid || self.u_next.is_some() {
+                self.road.amend_external_front(h);
+            }
+            self.u_t[0] = h;
+            if let Some(u) = &mut self.u_next {
+                u[0] = h;
+            }
+        }
         Ok(())
     }
 
@@ -322,24 +337,19 @@ impl Simulation {
                         u
                     }
                 };
-                let w = (u_next - self.u_n) / self.h;
+                // The input runs on a straight line from its value now to the next grid sample.
+                let w = (u_next - self.u_t) / if full { self.h } else { t_grid - self.t };
                 let (x, u_t) = (self.x, self.u_t);
-                let d = self.derived();
-                let x_new = if full {
-                    d.discrete.full.step(&x, &u_t, &w)
-                } else {
-                    let ss = d.ss.clone();
-                    d.discrete.partial(&ss, dt).step(&x, &u_t, &w)
-                };
+                let Derived { ss, discrete, .. } = self.derived();
+                let x_new = if full { discrete.full.step(&x, &u_t, &w) } else { discrete.partial(ss, dt).step(&x, &u_t, &w) };
                 self.x = x_new;
                 self.w = w;
                 self.distance += self.speed * dt;
-                self.u_t = if reaches_grid { u_next } else { self.u_n + w * (end - self.grid_time(self.n)) };
+                self.u_t = if reaches_grid { u_next } else { self.u_t + w * dt };
             }
             if reaches_grid {
                 self.n += 1;
-                self.u_n = self.u_next.take().unwrap_or(self.u_t);
-                self.u_t = self.u_n;
+                self.u_next = None;
                 self.on_grid = true;
                 self.t = t_grid;
                 if report.lift_off.is_none() {

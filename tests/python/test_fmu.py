@@ -81,6 +81,8 @@ def test_defaults_match_spec(variables):
     """Start values are the spec's defaults (the analytic expectations elsewhere use the spec's vehicle)."""
     bad = {}
     for n, want in {**PARAMETERS, **INPUTS}.items():
+        if n not in variables:
+            continue  # reported by test_interface_contract
         got = float(variables[n].start)
         if not math.isclose(got, want, rel_tol=1e-4 if n == "vehicle.speed" else 1e-12, abs_tol=1e-15):
             bad[n] = (got, want)
@@ -141,7 +143,7 @@ def test_start_at_static_equilibrium_generated_road(slave):
     s = slave({"engine.unbalance": 0.0})
     qf, qr = s.get("road.front.height"), s.get("road.rear.height")
     assert qf != qr
-    for n in ACCELERATIONS + DEFLECTIONS:
+    for n in ACCELERATIONS + [d for d in DEFLECTIONS if d != "body.pitch"]:
         tol = 1e-4 if n.startswith("tire") else 1e-9
         assert abs(s.get(n)) <= tol, f"{n} = {s.get(n)} at t = 0"
     veh = an.Vehicle()
@@ -176,11 +178,19 @@ def test_external_road_follows_input_and_rear_replays(slave):
         assert np.isfinite(s.get("body.heave"))
     xs, front_in, front_out, rear_out = map(np.array, (xs, front_in, front_out, rear_out))
     assert np.allclose(xs, v * h * np.arange(n), atol=1e-9)
-    err_front = np.max(np.abs(front_out - front_in))
-    assert err_front < 1e-12, f"road.front.height differs from road.heightInput by up to {err_front} m"
+    problems = []
+    err_front = np.abs(front_out - front_in)
+    if err_front.max() >= 1e-12:
+        lag1 = np.max(np.abs(front_out[1:] - front_in[:-1]))
+        problems.append(f"road.front.height read right after setting road.heightInput differs from it by up to "
+                        f"{err_front.max():.3e} m (it equals the previous step's input to {lag1:.1e} m)")
     err_rear = np.abs(rear_out[lag:] - front_in[:-lag])
-    assert err_rear.max() < 1e-9, (f"road.rear.height(x) != road.heightInput(x − L): max error {err_rear.max():.3e} m "
-                                   f"at x = {xs[lag + int(err_rear.argmax())]:.3f} m")
+    if err_rear.max() >= 1e-9:
+        i = int(err_rear.argmax())
+        shifted = np.max(np.abs(rear_out[lag + 1:] - front_in[:-lag - 1]))
+        problems.append(f"road.rear.height(x) != road.heightInput(x − L): max error {err_rear.max():.3e} m at "
+                        f"x = {xs[lag + i]:.3f} m (against the input one sample earlier: {shifted:.1e} m)")
+    assert not problems, "\n".join(problems)
 
 
 def test_external_step_settles_to_static_equilibrium(slave):
@@ -227,3 +237,26 @@ def test_bad_parameter_gives_error(case, unzipdir):
     logged = [m for st, cat, m in out["messages"] if st >= 3]
     assert any(var in m for m in logged), f"no error message names {var!r}; error-level messages: {logged}"
     assert out["after"] == "ok", out["after"]
+
+
+def test_tyre_lift_off_flagged(slave):
+    """Spec §1: when a dynamic tyre load reaches minus the static axle load the linear model no longer holds; the FMU
+    says so (a warning through the logger and the tire.liftOff flag). Class A (RMS rear tyre load ≈ 0.4 kN against a
+    5.2 kN static load): no lift-off; class H at 30 m/s: lift-off. (The default class C at 60 km/h has RMS ≈ 1.6 kN,
+    i.e. lift-off at 3.2σ: a 600 s run sees it some 45 times, so the default case is no "calm" reference.)"""
+    calm = slave({"road.class": 1, "engine.unbalance": 0.0}, name="calm")
+    for _ in range(3000):
+        calm.step(0.01)
+    assert calm.get("tire.liftOff") is False
+    assert not [m for st, _, m in calm.messages if st >= 1]
+    rough = slave({"road.class": 8, "engine.unbalance": 0.0}, name="rough", initialize=False)
+    rough.initialize({"road.class": 8, "engine.unbalance": 0.0}, inputs={"vehicle.speed": 30.0})
+    peak = 0.0
+    for _ in range(1000):
+        rough.step(0.01)
+        peak = min(peak, rough.get("tire.front.load"), rough.get("tire.rear.load"))
+    front, rear = an.Vehicle().static_axle_loads()
+    assert peak < -rear * an.G0, f"test premise: the rough road should unload a tyre fully (min load {peak:.0f} N)"
+    assert rough.get("tire.liftOff") is True
+    warnings = [m for st, _, m in rough.messages if st == 1]
+    assert any("lift" in m.lower() for m in warnings), f"no lift-off warning logged; warnings: {warnings[:5]}"

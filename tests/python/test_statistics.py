@@ -80,3 +80,27 @@ def test_reference_case_wiener_cutoff(simulate):
     road = an.Road(kind="ar1", v=V, n_c=0.011, dx=WIENER_DX)
     _check(simulate, {**BASE, "road.generator": 3, "road.cutoffFrequency": 0.011}, road, SPEC_CUTOFF,
            "Wiener n_c = 0.011, class C, 60 km/h")
+
+
+def test_wiener_mean_over_seeds(simulate):
+    """Eight independent Wiener roads (seeds 11…18): the mean of the eight RMS ratios is within 4σ/√8 (+ bias
+    allowance) of 1 — a sharper check for a systematic error than one record."""
+    road = an.Road(kind="ar1", v=V, n_c=0.011, dx=WIENER_DX)
+    expect = an.expected_rms_and_sigma(an.Vehicle(), road, SIGNALS, T=T, dt=DT)
+    seeds = range(11, 19)
+    ratios = {n: [] for n in SIGNALS}
+    for seed in seeds:
+        res = simulate({**BASE, "road.generator": 3, "road.cutoffFrequency": 0.011, "road.seed": seed},
+                       output=SIGNALS, stop_time=T, output_interval=DT)
+        for n in SIGNALS:
+            ratios[n].append(rms(res[n]) / expect[n][0])
+    failures, lines = [], [f"Wiener, {len(seeds)} seeds, mean RMS ratio − 1:"]
+    for n in SIGNALS:
+        dev = float(np.mean(ratios[n])) - 1
+        bound = N_SIGMA * expect[n][1] / np.sqrt(len(seeds)) + BIAS_ALLOWANCE
+        lines.append(f"  {n:26s} {dev:+.3%}  bound ±{bound:.3%}  (spread of single runs {np.std(ratios[n]):.3%},"
+                     f" σ predicted {expect[n][1]:.3%})")
+        if abs(dev) > bound:
+            failures.append(f"{n}: mean deviation {dev:+.3%} > ±{bound:.3%}")
+    print("\n".join(lines))
+    assert not failures, "\n".join(failures)

@@ -61,3 +61,12 @@ impl External {
         self.rec.len()
     }
 }
+
+impl External {
+    /// The newest record takes height `h` (the input changed at the distance it was recorded at).
+    pub fn amend_last(&mut self, h: f64) {
+        if let Some(last) = self.rec.back_mut() {
+            last.1 = h;
+        }
+    }
+}

@@ -47,7 +47,7 @@ pub use external::MERGE_DISTANCE;
 enum Source {
     Spectral(spectral::Spectral),
     Harmonic(harmonic::Harmonic),
-    Wiener(wiener::Wiener),
+    Wiener(Box<wiener::Wiener>),
     External(external::External),
 }
 
@@ -74,7 +74,7 @@ impl Road {
         let source = match params.generator {
             Generator::Spectral => Source::Spectral(spectral::Spectral::new(params)),
             Generator::Harmonic => Source::Harmonic(harmonic::Harmonic::new(params)),
-            Generator::Wiener => Source::Wiener(wiener::Wiener::new(params)),
+            Generator::Wiener => Source::Wiener(Box::new(wiener::Wiener::new(params))),
             Generator::External => Source::External(external::External::default()),
         };
         Ok(Road { params: params.clone(), wheelbase, source })
@@ -167,6 +167,16 @@ impl Road {
         match &self.source {
             Source::Wiener(w) => w.sigma(),
             _ => None,
+        }
+    }
+}
+
+impl Road {
+    /// External generator: the front height recorded last (at the front wheel's newest grid point) becomes `h`,
+    /// because the input changed before the wheel left that point. No effect for the other generators.
+    pub fn amend_external_front(&mut self, h: f64) {
+        if let Source::External(e) = &mut self.source {
+            e.amend_last(h);
         }
     }
 }

@@ -183,7 +183,7 @@ impl RoadParams {
             return Err(InvalidParameter::new("road.minFrequency", lo, format!("must be less than road.maxFrequency ({hi})")));
         }
         let c = self.cutoff_frequency;
-        if !c.is_finite() || c < 0.0 || c > MAX_FREQUENCY_LIMIT {
+        if !c.is_finite() || !(0.0..=MAX_FREQUENCY_LIMIT).contains(&c) {
             return Err(InvalidParameter::new(
                 "road.cutoffFrequency",
                 c,

@@ -1,0 +1,205 @@
+//! Figures of a frequency-weighted record (ISO 2631-1:1997 §6): a_w, running RMS, MTVV, VDV, crest factor.
+use serde::{Deserialize, Serialize};
+
+/// Integration time of the running RMS, τ = 1 s (ISO 2631-1 eq. 2, linear integration).
+pub const DEFAULT_TAU: f64 = 1.0;
+
+/// Neumaier (improved Kahan) compensated sum: error bounded by ~2ε Σ|xᵢ| + ε|S| for any number of terms, in O(1)
+/// per term, so sums of 10⁸ and more samples neither drift nor lose small terms.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+struct Compensated {
+    sum: f64,
+    comp: f64,
+}
+
+impl Compensated {
+    #[inline]
+    fn add(&mut self, x: f64) {
+        let t = self.sum + x;
+        if self.sum.abs() >= x.abs() {
+            self.comp += (self.sum - t) + x;
+        } else {
+            self.comp += (x - t) + self.sum;
+        }
+        self.sum = t;
+    }
+    #[inline]
+    fn value(&self) -> f64 {
+        self.sum + self.comp
+    }
+}
+
+/// The standard's criteria for the additional evaluation methods (ISO 2631-1 §6.2, §6.3).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Advisories {
+    /// Crest factor (peak / a_w) > 9: the basic method may underestimate.
+    pub crest_factor_above_9: bool,
+    /// MTVV / a_w > 1.5.
+    pub mtvv_ratio_above_1_5: bool,
+    /// VDV / (a_w T^¼) > 1.75.
+    pub vdv_ratio_above_1_75: bool,
+}
+
+/// Running figures of a weighted signal sampled at a fixed step `h` (s); the caller pushes the samples it wants
+/// evaluated (e.g. from `comfort.startTime` on), in m/s² (or rad/s² for rotations).
+///
+/// * a_w: RMS of all pushed samples, `√(Σa²/N)` (= `√(∫a² dt / T)` with `T = N h`).
+/// * Running RMS (ISO 2631-1 eq. 2, **linear** integration): `√(h Σ a² / (n h))` over the last
+///   `n = ⌈τ/h⌉` samples (so over exactly τ when τ/h is an integer, which is the intended use; a ratio within
+///   1e-9 of an integer is taken as that integer). Before n samples have been pushed, the sum of what is there is
+///   still divided by `n h` (the integral over the first τ with the signal zero before the start), so the value
+///   rises from 0 and is continuous when the window fills.
+/// * MTVV: maximum of the running RMS over all samples pushed so far (including the filling phase).
+/// * VDV: `(Σ a⁴ h)^¼` (m/s^1.75). Crest factor: `max |a| / a_w`.
+///
+/// Numerics: every sum (Σa², Σa⁴, the window sum) is a Neumaier compensated sum. The window sum adds the new and
+/// subtracts the leaving squared sample in compensated form, and is recomputed exactly from the ring (compensated)
+/// once per revolution of the ring, so its error never accumulates beyond one window, even after 10⁸ samples or a
+/// drop of many decades in level; cost O(1) per sample on average (two passes' worth of additions). Memory: the
+/// ring of n squared samples plus a few scalars.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunningStatistics {
+    h: f64,
+    tau: f64,
+    ring: Vec<f64>,
+    /// Next slot of the ring to write.
+    pos: usize,
+    count: u64,
+    window: Compensated,
+    sum2: Compensated,
+    sum4: Compensated,
+    peak: f64,
+    mtvv: f64,
+}
+
+impl RunningStatistics {
+    /// Statistics for samples at step `h` (s), running RMS over τ = [`DEFAULT_TAU`] = 1 s.
+    /// Panics unless `h` is finite and positive.
+    pub fn new(h: f64) -> Self {
+        Self::with_tau(h, DEFAULT_TAU)
+    }
+
+    /// Statistics for samples at step `h` (s), running RMS over `tau` (s). Panics unless both are finite and
+    /// positive (the caller validates parameters; the ring holds `⌈tau/h⌉` values).
+    pub fn with_tau(h: f64, tau: f64) -> Self {
+        assert!(h.is_finite() && h > 0.0, "sample step must be finite and positive, got {h}");
+        assert!(tau.is_finite() && tau > 0.0, "running RMS time must be finite and positive, got {tau}");
+        let r = tau / h;
+        let n = if (r - r.round()).abs() <= 1e-9 * r { r.round() } else { r.ceil() };
+        let n = (n as usize).max(1);
+        RunningStatistics {
+            h,
+            tau,
+            ring: vec![0.0; n],
+            pos: 0,
+            count: 0,
+            window: Compensated::default(),
+            sum2: Compensated::default(),
+            sum4: Compensated::default(),
+            peak: 0.0,
+            mtvv: 0.0,
+        }
+    }
+
+    /// Push the next sample `a`.
+    pub fn push(&mut self, a: f64) {
+        let a2 = a * a;
+        let old = self.ring[self.pos];
+        self.ring[self.pos] = a2;
+        self.pos += 1;
+        if self.pos == self.ring.len() {
+            self.pos = 0;
+            // Exact recomputation once per revolution.
+            let mut w = Compensated::default();
+            for &v in &self.ring {
+                w.add(v);
+            }
+            self.window = w;
+        } else {
+            self.window.add(a2);
+            self.window.add(-old);
+        }
+        self.count += 1;
+        self.sum2.add(a2);
+        self.sum4.add(a2 * a2);
+        self.peak = self.peak.max(a.abs());
+        self.mtvv = self.mtvv.max(self.running_rms());
+    }
+
+    /// Sample step h (s).
+    pub fn step(&self) -> f64 {
+        self.h
+    }
+
+    /// Running RMS integration time τ (s).
+    pub fn tau(&self) -> f64 {
+        self.tau
+    }
+
+    /// Samples in the running-RMS window, `n = ⌈τ/h⌉`.
+    pub fn window_len(&self) -> usize {
+        self.ring.len()
+    }
+
+    /// Number of samples pushed.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    /// Duration `T = N h` of the pushed record (s).
+    pub fn duration(&self) -> f64 {
+        self.count as f64 * self.h
+    }
+
+    /// a_w: RMS of all pushed samples (0 before the first).
+    pub fn aw(&self) -> f64 {
+        if self.count == 0 {
+            0.0
+        } else {
+            (self.sum2.value().max(0.0) / self.count as f64).sqrt()
+        }
+    }
+
+    /// Running RMS at the last sample, linear integration over τ (see the type's docs for the filling phase).
+    pub fn running_rms(&self) -> f64 {
+        (self.window.value().max(0.0) / self.ring.len() as f64).sqrt()
+    }
+
+    /// MTVV: maximum running RMS so far.
+    pub fn mtvv(&self) -> f64 {
+        self.mtvv
+    }
+
+    /// VDV = (Σ a⁴ h)^¼ (m/s^1.75).
+    pub fn vdv(&self) -> f64 {
+        (self.sum4.value().max(0.0) * self.h).powf(0.25)
+    }
+
+    /// Peak |a| so far.
+    pub fn peak(&self) -> f64 {
+        self.peak
+    }
+
+    /// Crest factor = peak |a| / a_w (0 while a_w = 0).
+    pub fn crest_factor(&self) -> f64 {
+        let aw = self.aw();
+        if aw > 0.0 {
+            self.peak / aw
+        } else {
+            0.0
+        }
+    }
+
+    /// The standard's criteria for the additional methods (all false while a_w = 0).
+    pub fn advisories(&self) -> Advisories {
+        let aw = self.aw();
+        if aw <= 0.0 {
+            return Advisories::default();
+        }
+        Advisories {
+            crest_factor_above_9: self.crest_factor() > 9.0,
+            mtvv_ratio_above_1_5: self.mtvv / aw > 1.5,
+            vdv_ratio_above_1_75: self.vdv() / (aw * self.duration().powf(0.25)) > 1.75,
+        }
+    }
+}
