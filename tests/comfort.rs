@@ -122,7 +122,7 @@ fn matvec(phi: &[f64], x: &[f64], y: &mut [f64]) {
 }
 
 /// Block system [oscillator (c, s) at ω; filter driven by u = s = sin ωt], discretised by the matrix exponential at
-/// step h, run from a given filter state for `settle` s, then the output amplitude fitted by least squares
+/// step h, run from a given filter state for `settle` s (Φ^N by squaring), then the output amplitude fitted by least squares
 /// against the (exact) oscillator states over `measure` s.
 fn discrete_amplitude(ss: &FilterStateSpace, f: f64, h: f64, x0: &[f64], settle: f64, measure: f64) -> (f64, f64) {
     let n = ss.order();
@@ -136,16 +136,27 @@ fn discrete_amplitude(ss: &FilterStateSpace, f: f64, h: f64, x0: &[f64], settle:
             m[(2 + i, 2 + j)] = ss.a[(i, j)];
         }
     }
-    let phi = flat(&(m * h).exp());
-    let mut x = vec![0.0; n + 2];
-    x[0] = 1.0; // c = cos 0, s = sin 0
-    x[2..].copy_from_slice(x0);
-    let mut y = vec![0.0; n + 2];
+    let phi_m = (m * h).exp();
+    let phi = flat(&phi_m);
+    let mut xv = DVector::zeros(n + 2);
+    xv[0] = 1.0; // c = cos 0, s = sin 0
+    xv.rows_mut(2, n).copy_from_slice(x0);
+    // Settling: x(ns h) = Φ^ns x(0), the same steps taken at once by repeated squaring.
     let ns = (settle / h).round() as usize;
+    let (mut p, mut e) = (phi_m, ns);
+    while e > 0 {
+        if e & 1 == 1 {
+            xv = &p * xv;
+        }
+        p = &p * &p;
+        e >>= 1;
+    }
+    let mut x: Vec<f64> = xv.iter().copied().collect();
+    let mut y = vec![0.0; n + 2];
     let nm = (measure / h).round() as usize;
     let (mut sss, mut scc, mut ssc, mut sys, mut syc) = (0.0, 0.0, 0.0, 0.0, 0.0);
-    for k in 0..ns + nm {
-        if k >= ns {
+    for _ in 0..nm {
+        {
             let (c, s) = (x[0], x[1]);
             let out: f64 = ss.c.iter().zip(&x[2..]).map(|(a, b)| a * b).sum::<f64>() + ss.d * s;
             sss += s * s;
