@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{5235a3a1-e348-5bef-a333-8955794df715}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{15577f67-1683-5ee3-8c77-fbe72f00f4b6}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -58,7 +58,7 @@
       <BaseUnit s="-2" rad="1"/>
     </Unit>
     <Unit name="rpm">
-      <BaseUnit s="-1"/>
+      <BaseUnit factor="0.016666666666666666" s="-1"/>
     </Unit>
     <Unit name="s">
       <BaseUnit s="1"/>
@@ -289,14 +289,14 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
+      <Unknown index="49" dependencies="36"/>
       <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
+      <Unknown index="54" dependencies="36"/>
       <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
+      <Unknown index="56" dependencies="36"/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>

@@ -23,6 +23,7 @@ macro_rules! real_parameter {
             initial: Some(Initial::Exact),
             kind: Kind::Real { unit: $unit, display_unit: $display, min: $min, max: $max, get: $get, set: Some($set) },
             initial_dependencies: None,
+            dependencies: &[],
         }
     };
 }
@@ -48,6 +49,9 @@ macro_rules! road_parameter {
 /// A continuous Real output computed from the run's state.
 macro_rules! output {
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, get: $get:expr) => {
+        output!($name, $vr, $unit, $desc, get: $get, depends_on: &[])
+    };
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, get: $get:expr, depends_on: $deps:expr) => {
         Variable {
             name: $name,
             value_reference: $vr,
@@ -57,10 +61,14 @@ macro_rules! output {
             initial: Some(Initial::Calculated),
             kind: Kind::Real { unit: $unit, display_unit: None, min: None, max: None, get: $get, set: None },
             initial_dependencies: None,
+            dependencies: $deps,
         }
     };
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, $signal:ident) => {
         output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.signal(Signal::$signal))
+    };
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $signal:ident, depends_on: $deps:expr) => {
+        output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.signal(Signal::$signal), depends_on: $deps)
     };
 }
 
@@ -76,6 +84,7 @@ macro_rules! calculated {
             initial: Some(Initial::Calculated),
             kind: Kind::Real { unit: $unit, display_unit: None, min: None, max: None, get: $get, set: None },
             initial_dependencies: Some($deps),
+            dependencies: &[],
         }
     };
 }
@@ -85,6 +94,9 @@ const KG: Option<&str> = Some("kg");
 const N_PER_M: Option<&str> = Some("N/m");
 const NS_PER_M: Option<&str> = Some("N.s/m");
 const ZERO: Option<f64> = Some(0.0);
+/// With the External road, the front-wheel height set at a communication point acts at once: on the road
+/// height, the tyre force and so the front axle's acceleration.
+const EXTERNAL_ROAD: &[&str] = &["road.heightInput"];
 
 pub static VARIABLES: &[Variable<RideModel>] = &[
     // Vehicle parameters (spec §2).
@@ -133,6 +145,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: i32| m.set_engine_order(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "road.class",
@@ -147,6 +160,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: i32| m.set_road_class(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "road.generator",
@@ -161,6 +175,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: i32| m.set_generator(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "road.seed",
@@ -176,6 +191,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: i32| m.set_seed(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     // Calculated parameters.
     calculated!("tire.stiffness", 50, N_PER_M, "Vertical stiffness of one tyre from the pressure law", &["tire.pressure", "tire.width", "tire.rimDiameter"],
@@ -202,6 +218,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: f64| m.set_speed(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "road.heightInput",
@@ -219,6 +236,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             set: Some(|m: &mut RideModel, v: f64| m.set_height_input(v)),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     // Outputs.
     output!("body.heave", 100, M, "Body heave at the CG, up positive", BodyHeave),
@@ -233,14 +251,14 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     output!("engine.force", 109, Some("N"), "Engine shaking force P(t) = U w^2 cos(w t)", EngineForce),
     output!("engine.mountTravel", 110, M, "Engine mount travel, compression positive", MountTravel),
     output!("axle.front.heave", 111, M, "Front axle heave, up positive", FrontAxleHeave),
-    output!("axle.front.acceleration", 112, Some("m/s2"), "Front axle vertical acceleration", FrontAxleAcceleration),
+    output!("axle.front.acceleration", 112, Some("m/s2"), "Front axle vertical acceleration", FrontAxleAcceleration, depends_on: EXTERNAL_ROAD),
     output!("axle.rear.heave", 113, M, "Rear axle heave, up positive", RearAxleHeave),
     output!("axle.rear.acceleration", 114, Some("m/s2"), "Rear axle vertical acceleration", RearAxleAcceleration),
     output!("suspension.front.travel", 115, M, "Front suspension travel, compression positive", FrontTravel),
     output!("suspension.rear.travel", 116, M, "Rear suspension travel, compression positive", RearTravel),
-    output!("tire.front.load", 117, Some("N"), "Dynamic front tyre load (whole axle), compression positive", FrontTireLoad),
+    output!("tire.front.load", 117, Some("N"), "Dynamic front tyre load (whole axle), compression positive", FrontTireLoad, depends_on: EXTERNAL_ROAD),
     output!("tire.rear.load", 118, Some("N"), "Dynamic rear tyre load (whole axle), compression positive", RearTireLoad),
-    output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0)),
+    output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0), depends_on: EXTERNAL_ROAD),
     output!("road.rear.height", 120, M, "Road height under the rear wheel", get: |m: &RideModel| m.road_height(1)),
     output!("vehicle.distance", 121, M, "Distance travelled by the front wheel", get: |m: &RideModel| m.distance()),
     Variable {
@@ -252,6 +270,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
         initial: Some(Initial::Calculated),
         kind: Kind::Boolean { get: |m: &RideModel| m.lift_off(), set: None },
         initial_dependencies: None,
+        dependencies: &[],
     },
 ];
 
@@ -262,32 +281,32 @@ const fn base(kg: i8, m: i8, s: i8, rad: i8) -> [i8; 8] {
 const NO_DISPLAY: &[DisplayUnit] = &[];
 
 static UNITS: &[Unit] = &[
-    Unit { name: "1", base: base(0, 0, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "1/m", base: base(0, -1, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "N", base: base(1, 1, -2, 0), display_units: &[DisplayUnit { name: "kN", factor: 1e-3, offset: 0.0 }] },
-    Unit { name: "N.s/m", base: base(1, 0, -1, 0), display_units: NO_DISPLAY },
-    Unit { name: "N/m", base: base(1, 0, -2, 0), display_units: &[DisplayUnit { name: "kN/m", factor: 1e-3, offset: 0.0 }] },
+    Unit { name: "1", base: base(0, 0, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "1/m", base: base(0, -1, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "N", base: base(1, 1, -2, 0), factor: 1.0, display_units: &[DisplayUnit { name: "kN", factor: 1e-3, offset: 0.0 }] },
+    Unit { name: "N.s/m", base: base(1, 0, -1, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "N/m", base: base(1, 0, -2, 0), factor: 1.0, display_units: &[DisplayUnit { name: "kN/m", factor: 1e-3, offset: 0.0 }] },
     Unit {
         name: "Pa",
-        base: base(1, -1, -2, 0),
+        base: base(1, -1, -2, 0), factor: 1.0,
         display_units: &[
             DisplayUnit { name: "MPa", factor: 1e-6, offset: 0.0 },
             DisplayUnit { name: "bar", factor: 1e-5, offset: 0.0 },
         ],
     },
-    Unit { name: "kg", base: base(1, 0, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "kg.m", base: base(1, 1, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "kg.m2", base: base(1, 2, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "m", base: base(0, 1, 0, 0), display_units: &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }] },
-    Unit { name: "m/s", base: base(0, 1, -1, 0), display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }] },
-    Unit { name: "m/s2", base: base(0, 1, -2, 0), display_units: NO_DISPLAY },
-    Unit { name: "m3", base: base(0, 3, 0, 0), display_units: NO_DISPLAY },
-    Unit { name: "rad", base: base(0, 0, 0, 1), display_units: &[DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }] },
-    Unit { name: "rad/s", base: base(0, 0, -1, 1), display_units: NO_DISPLAY },
-    Unit { name: "rad/s2", base: base(0, 0, -2, 1), display_units: NO_DISPLAY },
-    // Revolutions per minute: 1 rpm = 2π/60 rad/s. The description declares it with its display unit only.
-    Unit { name: "rpm", base: base(0, 0, -1, 0), display_units: NO_DISPLAY },
-    Unit { name: "s", base: base(0, 0, 1, 0), display_units: NO_DISPLAY },
+    Unit { name: "kg", base: base(1, 0, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "kg.m", base: base(1, 1, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "kg.m2", base: base(1, 2, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "m", base: base(0, 1, 0, 0), factor: 1.0, display_units: &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }] },
+    Unit { name: "m/s", base: base(0, 1, -1, 0), factor: 1.0, display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }] },
+    Unit { name: "m/s2", base: base(0, 1, -2, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "m3", base: base(0, 3, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "rad", base: base(0, 0, 0, 1), factor: 1.0, display_units: &[DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }] },
+    Unit { name: "rad/s", base: base(0, 0, -1, 1), factor: 1.0, display_units: NO_DISPLAY },
+    Unit { name: "rad/s2", base: base(0, 0, -2, 1), factor: 1.0, display_units: NO_DISPLAY },
+    // Revolutions per minute: 1 rpm = 1/60 s⁻¹ (revolutions are dimensionless).
+    Unit { name: "rpm", base: base(0, 0, -1, 0), factor: 1.0 / 60.0, display_units: NO_DISPLAY },
+    Unit { name: "s", base: base(0, 0, 1, 0), factor: 1.0, display_units: NO_DISPLAY },
 ];
 
 static ENUM_TYPES: &[EnumType] = &[

@@ -18,14 +18,14 @@ const NOMINAL: [f64; 37] = [
     12.5, 16.0, 20.0, 25.0, 31.5, 40.0, 50.0, 63.0, 80.0, 100.0, 125.0, 160.0, 200.0, 250.0, 315.0, 400.0,
 ];
 const WK_TABLE: [f64; 37] = [
-    31.2, 48.6, 79.0, 121.0, 182.0, 263.0, 352.0, 418.0, 459.0, 477.0, 482.0, 484.0, 494.0, 531.0, 631.0, 804.0,
-    967.0, 1039.0, 1054.0, 1036.0, 988.0, 902.0, 768.0, 636.0, 513.0, 405.0, 314.0, 246.0, 186.0, 132.0, 88.7, 54.0,
-    28.5, 15.2, 7.90, 3.98, 1.95,
+    31.2, 48.6, 79.0, 121.0, 182.0, 263.0, 352.0, 418.0, 459.0, 477.0, 482.0, 484.0, 494.0, 531.0, 631.0, 804.0, 967.0,
+    1039.0, 1054.0, 1036.0, 988.0, 902.0, 768.0, 636.0, 513.0, 405.0, 314.0, 246.0, 186.0, 132.0, 88.7, 54.0, 28.5,
+    15.2, 7.90, 3.98, 1.95,
 ];
 const WD_TABLE: [f64; 37] = [
     62.4, 97.3, 158.0, 243.0, 365.0, 530.0, 713.0, 853.0, 944.0, 992.0, 1011.0, 1008.0, 968.0, 890.0, 776.0, 642.0,
-    512.0, 409.0, 323.0, 253.0, 202.0, 161.0, 125.0, 100.0, 80.0, 63.2, 49.4, 38.8, 29.5, 21.1, 14.1, 8.63, 4.55,
-    2.43, 1.26, 0.64, 0.31,
+    512.0, 409.0, 323.0, 253.0, 202.0, 161.0, 125.0, 100.0, 80.0, 63.2, 49.4, 38.8, 29.5, 21.1, 14.1, 8.63, 4.55, 2.43,
+    1.26, 0.64, 0.31,
 ];
 
 fn db(x: f64) -> f64 {
@@ -93,7 +93,11 @@ fn state_space_response_equals_product_of_sections() {
         let wmax = w.sections().iter().map(|s| (s.a[0] / s.a[2]).sqrt()).fold(0.0, f64::max);
         let amax = ss.a.iter().chain(ss.b.iter()).fold(0.0f64, |m, v| m.max(v.abs()));
         let cmax = ss.c.iter().fold(ss.d.abs(), |m, v| m.max(v.abs()));
-        println!("{}: order {}, max |A|,|B| = {amax:.1} (max ω {wmax:.1}), max |c|,|d| = {cmax:.3}", w.name(), ss.order());
+        println!(
+            "{}: order {}, max |A|,|B| = {amax:.1} (max ω {wmax:.1}), max |c|,|d| = {cmax:.3}",
+            w.name(),
+            ss.order()
+        );
         assert!(amax <= 1.5 * wmax, "{}: coefficients not scaled", w.name());
         assert!(cmax < 10.0);
         let mut worst = 0.0f64;
@@ -171,7 +175,7 @@ fn discrete_amplitude(ss: &FilterStateSpace, f: f64, h: f64, x0: &[f64], settle:
     let det = sss * scc - ssc * ssc;
     let alpha = (sys * scc - syc * ssc) / det; // coefficient of sin
     let beta = (syc * sss - sys * ssc) / det; // coefficient of cos
-    // y = α sin + β cos = |H| sin(ωt + φ): α = |H| cos φ, β = |H| sin φ.
+                                              // y = α sin + β cos = |H| sin(ωt + φ): α = |H| cos φ, β = |H| sin φ.
     (alpha.hypot(beta), beta.atan2(alpha))
 }
 
@@ -181,28 +185,17 @@ fn exact_discretisation_has_the_analog_gain() {
     for w in ALL {
         let ss = w.state_space();
         let n = ss.order();
-        // Wf (0.08–0.63 Hz) is tested on its own band from the exact periodic state; the others from rest after
-        // 25 s (slowest pole: the 0.4 Hz high-pass, decay e^(−1.78 t)).
-        let (grid, periodic) = match w {
-            Weighting::Wf => (log_grid(0.02, 2.0, 60), true),
-            _ => (log_grid(0.5, 80.0, 120), false),
+        // From rest, settled long enough that the transient is below rounding: the 0.4 Hz high-pass decays as
+        // e^(−1.78 t) (25 s); Wf (0.08–0.63 Hz, tested on its own band) as e^(−0.36 t) (150 s).
+        let (grid, settle) = match w {
+            Weighting::Wf => (log_grid(0.05, 2.0, 60), 150.0),
+            _ => (log_grid(0.5, 80.0, 120), 25.0),
         };
         let (mut worst, mut worst_jump, mut worst_phase) = (0.0f64, 0.0f64, 0.0f64);
         let mut prev: Option<f64> = None;
         for &f in &grid {
-            let x0: Vec<f64> = if periodic {
-                // sin ωt = Im e^{jωt}: x(t) = Im(X e^{jωt}), X = (jωI − A)⁻¹ B; at t = 0, Im X.
-                let jw = Complex::new(0.0, TAU * f);
-                let mc = DMatrix::from_fn(n, n, |i, j| {
-                    let v = Complex::new(-ss.a[(i, j)], 0.0);
-                    if i == j { v + jw } else { v }
-                });
-                let xs = mc.lu().solve(&ss.b.map(|v| Complex::new(v, 0.0))).unwrap();
-                xs.iter().map(|z| z.im).collect()
-            } else {
-                vec![0.0; n]
-            };
-            let (settle, measure) = if periodic { (5.0, 20.0) } else { (25.0, 2.0) };
+            let x0 = vec![0.0; n];
+            let measure = if w == Weighting::Wf { 20.0 } else { 2.0 };
             let (amp, phase) = discrete_amplitude(&ss, f, h, &x0, settle, measure);
             let an = w.response(f);
             let d = db(amp / an.norm());
@@ -277,9 +270,9 @@ fn running_statistics_of_a_sine() {
         }
         assert!(worst_rr < 1e-10, "running RMS off by {worst_rr}");
         assert!((st.mtvv() - rms).abs() < 1e-10, "mtvv {}", st.mtvv());
-        assert_eq!(st.advisories().crest_factor_above_9, false);
-        assert_eq!(st.advisories().mtvv_ratio_above_1_5, false);
-        assert_eq!(st.advisories().vdv_ratio_above_1_75, false);
+        assert!(!st.advisories().crest_factor_above_9);
+        assert!(!st.advisories().mtvv_ratio_above_1_5);
+        assert!(!st.advisories().vdv_ratio_above_1_75);
     }
     // Filling phase: the partial integral is divided by τ, so half a second of the sine gives √(½)·A/√2.
     let st = sine_stats(amp, f, h, 500);
@@ -530,11 +523,15 @@ fn psd_route_white_noise_through_wk() {
     let (freqs, psd) = welch(&ys, 1.0 / h, 8192);
     let aw_psd = aw_from_psd(&freqs, &psd, |_| 1.0);
     let r2 = aw_psd / st.aw() - 1.0;
-    println!("white noise through Wk: a_w from Welch PSD {aw_psd:.5} vs time domain {:.5} ({:+.3} %)", st.aw(), 100.0 * r2);
+    println!(
+        "white noise through Wk: a_w from Welch PSD {aw_psd:.5} vs time domain {:.5} ({:+.3} %)",
+        st.aw(),
+        100.0 * r2
+    );
     assert!(r2.abs() < 0.02);
     // And the Welch PSD of the weighted record against G0 |Wk|² in the 4–8 Hz band (band mean, loose).
-    let band: Vec<(f64, f64)> = freqs.iter().zip(&psd).filter(|(f, _)| **f >= 4.0 && **f < 8.0).map(|(f, p)| (*f, *p)).collect();
+    let band: Vec<(f64, f64)> =
+        freqs.iter().zip(&psd).filter(|(f, _)| **f >= 4.0 && **f < 8.0).map(|(f, p)| (*f, *p)).collect();
     let ratio = band.iter().map(|(f, p)| p / (g0 * wk.gain(*f).powi(2))).sum::<f64>() / band.len() as f64;
     assert!((ratio - 1.0).abs() < 0.1, "{ratio}");
-    let _ = DVector::<f64>::zeros(1);
 }

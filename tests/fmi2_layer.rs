@@ -101,6 +101,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "gain",
@@ -121,6 +122,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "u",
@@ -141,6 +143,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "y",
@@ -158,6 +161,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             set: None,
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "tau",
@@ -175,6 +179,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             set: Some(|_, _| Ok(())),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "x0",
@@ -195,6 +200,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "x",
@@ -215,6 +221,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "mode",
@@ -232,6 +239,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "count",
@@ -250,6 +258,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "steps",
@@ -260,6 +269,7 @@ static VARIABLES: &[Variable<Toy>] = &[
         initial: None,
         kind: Kind::Integer { min: None, max: None, get: |m| m.steps as i32, set: None },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "flag",
@@ -276,6 +286,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
     Variable {
         name: "crash",
@@ -292,6 +303,7 @@ static VARIABLES: &[Variable<Toy>] = &[
             }),
         },
         initial_dependencies: None,
+        dependencies: &[],
     },
 ];
 

@@ -52,16 +52,16 @@ impl Default for ToyState {
 }
 
 const UNITS: &[Unit] = &[
-    Unit { name: "1", base: [0; 8], display_units: &[] },
-    Unit { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], display_units: &[] },
-    Unit { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], display_units: &[DisplayUnit { name: "mm", factor: 1000.0, offset: 0.0 }] },
-    Unit { name: "N/m", base: [1, 0, -2, 0, 0, 0, 0, 0], display_units: &[] },
+    Unit { name: "1", base: [0; 8], factor: 1.0, display_units: &[] },
+    Unit { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[] },
+    Unit { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[DisplayUnit { name: "mm", factor: 1000.0, offset: 0.0 }] },
+    Unit { name: "N/m", base: [1, 0, -2, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[] },
     Unit {
         name: "m/s",
-        base: [0, 1, -1, 0, 0, 0, 0, 0],
+        base: [0, 1, -1, 0, 0, 0, 0, 0], factor: 1.0,
         display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }],
     },
-    Unit { name: "K", base: [0, 0, 0, 0, 1, 0, 0, 0], display_units: &[DisplayUnit { name: "degC", factor: 1.0, offset: -273.15 }] },
+    Unit { name: "K", base: [0, 0, 0, 0, 1, 0, 0, 0], factor: 1.0, display_units: &[DisplayUnit { name: "degC", factor: 1.0, offset: -273.15 }] },
 ];
 
 const ENUMS: &[EnumType] = &[EnumType {
@@ -123,6 +123,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "suspension.stiffness",
@@ -143,6 +144,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "odd.tiny",
@@ -153,6 +155,7 @@ macro_rules! toy_model {
                     initial: None,
                     kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.0.tiny, set: Some(|m, v| { m.0.tiny = v; Ok(()) }) },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "odd.third",
@@ -163,6 +166,7 @@ macro_rules! toy_model {
                     initial: None,
                     kind: Kind::Real { unit: Some("1"), display_unit: None, min: Some(-1e-5), max: Some(1e20), get: |m| m.0.third, set: Some(|m, v| { m.0.third = v; Ok(()) }) },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "odd.huge",
@@ -173,6 +177,7 @@ macro_rules! toy_model {
                     initial: None,
                     kind: Kind::Real { unit: Some("K"), display_unit: Some("degC"), min: None, max: None, get: |m| m.0.huge, set: Some(|m, v| { m.0.huge = v; Ok(()) }) },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "vehicle.speed",
@@ -193,6 +198,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "road.class",
@@ -210,6 +216,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "road.seed",
@@ -228,6 +235,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "engine.on",
@@ -244,6 +252,7 @@ macro_rules! toy_model {
                         }),
                     },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "body.heave",
@@ -261,6 +270,7 @@ macro_rules! toy_model {
                         set: None,
                     },
                     initial_dependencies: Some(&["vehicle.speed", "body.mass"]),
+                    dependencies: &[],
                 },
                 Variable {
                     name: "tire.liftOff",
@@ -271,6 +281,7 @@ macro_rules! toy_model {
                     initial: Some(Initial::Exact),
                     kind: Kind::Boolean { get: |m| m.0.lift_off, set: None },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
                 Variable {
                     name: "vehicle.frontAxleLoadShare",
@@ -281,6 +292,7 @@ macro_rules! toy_model {
                     initial: None,
                     kind: Kind::Real { unit: Some("1"), display_unit: None, min: Some(0.0), max: Some(1.0), get: |m| m.0.load_share, set: None },
                     initial_dependencies: Some(&["body.mass"]),
+                    dependencies: &[],
                 },
                 Variable {
                     name: "road.count",
@@ -291,6 +303,7 @@ macro_rules! toy_model {
                     initial: Some(Initial::Approx),
                     kind: Kind::Integer { min: None, max: None, get: |m| m.0.count, set: None },
                     initial_dependencies: Some(&[]),
+                    dependencies: &[],
                 },
                 Variable {
                     name: "comfort.reaction",
@@ -301,6 +314,7 @@ macro_rules! toy_model {
                     initial: None,
                     kind: Kind::Enumeration { type_name: "RoadClass", get: |m| m.0.road_class, set: None },
                     initial_dependencies: None,
+                    dependencies: &[],
                 },
             ];
         }
@@ -788,6 +802,7 @@ impl Broken {
             initial: Some(Initial::Exact),
             kind: Kind::Real { unit: Some("furlong"), display_unit: None, min: Some(20.0), max: None, get: |m| m.0.speed, set: None },
             initial_dependencies: None,
+            dependencies: &[],
         },
         Variable {
             name: "a",
@@ -798,6 +813,7 @@ impl Broken {
             initial: None,
             kind: Kind::Real { unit: Some("m"), display_unit: Some("km/h"), min: None, max: None, get: |m| m.0.mass, set: None },
             initial_dependencies: None,
+            dependencies: &[],
         },
         Variable {
             name: "b.2x",
@@ -808,6 +824,7 @@ impl Broken {
             initial: None,
             kind: Kind::Enumeration { type_name: "Nope", get: |_| 0, set: None },
             initial_dependencies: Some(&["missing", "b.2x"]),
+            dependencies: &[],
         },
     ];
 }

@@ -68,6 +68,11 @@ pub(crate) fn index_by_name<M>(vars: &[Variable<M>]) -> BTreeMap<&'static str, u
     vars.iter().enumerate().map(|(i, v)| (v.name, i + 1)).collect()
 }
 
+/// 1-based indices of `names`, ascending and without duplicates; unknown names are left out (reported by [`check`]).
+pub(crate) fn indices(names: &[&str], index: &BTreeMap<&'static str, usize>) -> Vec<usize> {
+    names.iter().filter_map(|d| index.get(d).copied()).collect::<BTreeSet<_>>().into_iter().collect()
+}
+
 /// 1-based indices of a row's `initial_dependencies`, ascending and without duplicates.
 /// Unknown names are left out here (reported by [`check`]).
 pub(crate) fn dependency_indices<M>(
@@ -279,6 +284,17 @@ fn check_parts<M>(info: &ModelInfo, vars: &[Variable<M>], model: &M) -> Vec<Stri
                 }
             },
             Kind::Boolean { .. } => {}
+        }
+
+        // direct dependencies of outputs on inputs
+        if !v.dependencies.is_empty() && v.causality != C::Output {
+            p(format!("Variable \"{n}\" declares direct dependencies but is not an output."));
+        }
+        for d in v.dependencies {
+            match index.get(d) {
+                Some(&i) if vars[i - 1].causality == C::Input => {}
+                _ => p(format!("Output \"{n}\" depends directly on \"{d}\", which is not an input in the table.")),
+            }
         }
 
         // initial dependencies

@@ -2,7 +2,7 @@
 //! (`fmi2ModelDescription.xsd`), in the schema's element order; `@name` fields are attributes,
 //! `None` attributes and empty optional elements are left out.
 
-use super::table::{
+use super::table::{indices, 
     causality_str, dependency_indices, has_start, index_by_name, initial_str, is_initial_unknown,
     variability_str,
 };
@@ -111,6 +111,8 @@ struct Unit<'a> {
 /// Exponents of the SI base units; zero exponents are left out (an empty `<BaseUnit/>` is dimensionless).
 #[derive(Serialize)]
 struct BaseUnit {
+    #[serde(rename = "@factor", skip_serializing_if = "Option::is_none")]
+    factor: Option<String>,
     #[serde(rename = "@kg", skip_serializing_if = "Option::is_none")]
     kg: Option<i8>,
     #[serde(rename = "@m", skip_serializing_if = "Option::is_none")]
@@ -331,8 +333,8 @@ fn model_structure<M>(vars: &[Variable<M>]) -> ModelStructure {
         .iter()
         .enumerate()
         .filter(|(_, v)| v.causality == Causality::Output)
-        // No direct feedthrough: an input set at t acts over the next step only.
-        .map(|(i, _)| Unknown { index: i + 1, dependencies: Some(String::new()) })
+        // Only the declared direct dependencies on inputs: everything else acts through the state.
+        .map(|(i, v)| Unknown { index: i + 1, dependencies: Some(join(&indices(v.dependencies, &index))) })
         .collect();
     let initial_unknowns: Vec<Unknown> = vars
         .iter()
@@ -391,6 +393,7 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M, guid
                 .map(|u| Unit {
                     name: u.name,
                     base_unit: BaseUnit {
+                        factor: (u.factor != 1.0).then(|| fmt_f64(u.factor)),
                         kg: base_exponent(u.base[0]),
                         m: base_exponent(u.base[1]),
                         s: base_exponent(u.base[2]),

@@ -124,6 +124,9 @@ pub struct Variable<M: 'static> {
     /// For outputs and calculated parameters: the names of the parameters and inputs the value depends on at
     /// initialisation (`InitialUnknowns`). `None`: depends on all of them (attribute omitted).
     pub initial_dependencies: Option<&'static [&'static str]>,
+    /// For outputs: the inputs it depends on directly (an input set at a communication point changes it at
+    /// that point, before any step: `ModelStructure/Outputs` `dependencies`). Empty for everything else.
+    pub dependencies: &'static [&'static str],
 }
 
 /// FMI base type used for value-reference look-up.
@@ -150,6 +153,8 @@ pub struct Unit {
     pub name: &'static str,
     /// Exponents of kg, m, s, A, K, mol, cd, rad.
     pub base: [i8; 8],
+    /// `value_in_base_units = factor * value_in_unit` (1 for coherent SI units; 1/60 for rpm).
+    pub factor: f64,
     pub display_units: &'static [DisplayUnit],
 }
 

@@ -10,10 +10,14 @@ pub fn aw_from_psd(freqs: &[f64], psd: &[f64], weight: impl Fn(f64) -> f64) -> f
         return 0.0;
     }
     let df = (freqs[n - 1] - freqs[0]) / (n - 1) as f64;
-    let s: f64 = freqs[..n].iter().zip(&psd[..n]).map(|(&f, &g)| {
-        let w = weight(f);
-        w * w * g
-    }).sum();
+    let s: f64 = freqs[..n]
+        .iter()
+        .zip(&psd[..n])
+        .map(|(&f, &g)| {
+            let w = weight(f);
+            w * w * g
+        })
+        .sum();
     (s * df).max(0.0).sqrt()
 }
 

@@ -110,9 +110,7 @@ impl Weighting {
     pub fn params(&self) -> WeightingParams {
         let band = |transition, step| WeightingParams { f1: 0.4, f2: 100.0, transition, step };
         match *self {
-            Weighting::Wk => {
-                band(tr(12.5, 12.5, 0.63), Some(Step { f5: 2.37, q5: 0.91, f6: 3.35, q6: 0.91 }))
-            }
+            Weighting::Wk => band(tr(12.5, 12.5, 0.63), Some(Step { f5: 2.37, q5: 0.91, f6: 3.35, q6: 0.91 })),
             Weighting::Wd => band(tr(2.0, 2.0, 0.63), None),
             Weighting::We => band(tr(1.0, 1.0, 0.63), None),
             Weighting::Wc => band(tr(8.0, 8.0, 0.63), None),
@@ -239,7 +237,11 @@ pub fn frequency_response(ss: &FilterStateSpace, f: f64) -> Complex<f64> {
     let jw = Complex::new(0.0, TAU * f);
     let m = DMatrix::from_fn(n, n, |i, j| {
         let v = Complex::new(-ss.a[(i, j)], 0.0);
-        if i == j { v + jw } else { v }
+        if i == j {
+            v + jw
+        } else {
+            v
+        }
     });
     let rhs = ss.b.map(|v| Complex::new(v, 0.0));
     match m.lu().solve(&rhs) {

@@ -1,0 +1,35 @@
+//! The variable table agrees with the physics' own rules: the limits the description advertises are the
+//! limits the model enforces.
+
+use vehicle_ride::fmi2::{Kind, Model};
+use vehicle_ride::ride::VehicleParams;
+use vehicle_ride::ride_fmu::RideModel;
+
+#[test]
+fn advertised_minimum_is_the_physics_rule_for_every_vehicle_parameter() {
+    let mut checked = 0;
+    for v in RideModel::variables() {
+        if let (Some(rule), Kind::Real { min, max, .. }) = (VehicleParams::rule_of(v.name), &v.kind) {
+            assert_eq!(*min, rule.min(), "{}: description min vs rule {:?}", v.name, rule);
+            assert_eq!(*max, rule.max(), "{}: description max vs rule {:?}", v.name, rule);
+            checked += 1;
+        }
+    }
+    assert_eq!(checked, VehicleParams::default().rules().len());
+}
+
+#[test]
+fn every_rule_is_enforced_by_the_setter() {
+    // A value just past each rule's bound is refused by the table's setter with the variable's name.
+    let mut model = RideModel::default();
+    for v in RideModel::variables() {
+        let (Some(rule), Kind::Real { set: Some(set), .. }) = (VehicleParams::rule_of(v.name), &v.kind) else {
+            continue;
+        };
+        for bad in [f64::NAN, f64::INFINITY, rule.min().map_or(f64::NEG_INFINITY, |m| m - 1.0)] {
+            let err = set(&mut model, bad).expect_err(v.name);
+            assert!(err.message.starts_with(v.name), "{}: {}", v.name, err.message);
+        }
+    }
+    assert_eq!(model.vehicle, VehicleParams::default(), "refused values must not be stored");
+}
