@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{15577f67-1683-5ee3-8c77-fbe72f00f4b6}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{ce988c9a-394e-552b-977b-4d01cd921d82}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -76,6 +76,16 @@
         <Item name="G" value="7" description="Gd(n0) = 65536e-6 m3"/>
         <Item name="H" value="8" description="Gd(n0) = 262144e-6 m3"/>
         <Item name="Custom" value="9" description="Gd(n0) = road.roughness"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="ComfortReaction" description="ISO 2631-1 Annex C comfort reactions">
+      <Enumeration>
+        <Item name="NotUncomfortable" value="1" description="below 0.315 m/s2"/>
+        <Item name="ALittleUncomfortable" value="2" description="0.315 to 0.63 m/s2 (here up to 0.561)"/>
+        <Item name="FairlyUncomfortable" value="3" description="0.5 to 1 m/s2 (here 0.561 to 0.894)"/>
+        <Item name="Uncomfortable" value="4" description="0.8 to 1.6 m/s2 (here 0.894 to 1.414)"/>
+        <Item name="VeryUncomfortable" value="5" description="1.25 to 2.5 m/s2 (here 1.414 to 2.236)"/>
+        <Item name="ExtremelyUncomfortable" value="6" description="above 2 m/s2 (here from 2.236)"/>
       </Enumeration>
     </SimpleType>
     <SimpleType name="RoadGenerator" description="Road profile generator">
@@ -178,6 +188,9 @@
     <ScalarVariable name="solver.internalStep" valueReference="27" description="Internal step (upper bound); the grid is fixed in time, t = t0 + n h" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" min="0" max="0.1" start="0.001"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.startTime" valueReference="28" description="ISO 2631-1 figures ignore what comes before this time" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="s" start="0"/>
+    </ScalarVariable>
     <ScalarVariable name="engine.order" valueReference="1" description="Excitation order of the crank speed (2: an inline-4's second-order shaking force)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="16" start="2"/>
     </ScalarVariable>
@@ -271,13 +284,39 @@
     <ScalarVariable name="vehicle.distance" valueReference="121" description="Distance travelled by the front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.seat.weightedAcceleration" valueReference="130" description="Wk-weighted vertical seat acceleration (ISO 2631-1, filter integrated exactly with the vehicle)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.runningRms" valueReference="131" description="Running RMS of the weighted seat acceleration, linear integration over tau = 1 s (ISO 2631-1 eq. 2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.aw" valueReference="132" description="Frequency-weighted RMS seat acceleration a_w since comfort.startTime (ISO 2631-1 6.4.2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.mtvv" valueReference="133" description="Maximum transient vibration value: largest running RMS so far (ISO 2631-1 6.3.1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.vdv" valueReference="134" description="Vibration dose value (integral of a_w^4)^(1/4), in m/s^1.75 (ISO 2631-1 6.3.2)" causality="output" variability="continuous" initial="calculated">
+      <Real/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.seat.crestFactor" valueReference="135" description="Peak / a_w of the weighted seat acceleration (basic method valid up to 9, ISO 2631-1 6.2.1)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.pitch.aw" valueReference="136" description="We-weighted RMS pitch acceleration since comfort.startTime" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.overall" valueReference="137" description="Vibration total value a_v = sqrt(a_wz^2 + (0.4 m/rad a_w,pitch)^2) for comfort, seat (ISO 2631-1 8.2)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="comfort.reaction" valueReference="5" description="Likely comfort reaction to comfort.overall (ISO 2631-1 Annex C; overlapping bands split at their geometric means)" causality="output" variability="discrete" initial="calculated">
+      <Enumeration declaredType="ComfortReaction"/>
+    </ScalarVariable>
     <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre's dynamic load has reached minus its static load during the run (the linear model no longer holds)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="37" dependencies=""/>
       <Unknown index="38" dependencies=""/>
       <Unknown index="39" dependencies=""/>
       <Unknown index="40" dependencies=""/>
@@ -289,23 +328,32 @@
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies="36"/>
-      <Unknown index="50" dependencies=""/>
+      <Unknown index="49" dependencies=""/>
+      <Unknown index="50" dependencies="37"/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies="36"/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies="36"/>
-      <Unknown index="57" dependencies=""/>
+      <Unknown index="54" dependencies=""/>
+      <Unknown index="55" dependencies="37"/>
+      <Unknown index="56" dependencies=""/>
+      <Unknown index="57" dependencies="37"/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
+      <Unknown index="60" dependencies=""/>
+      <Unknown index="61" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies=""/>
+      <Unknown index="66" dependencies=""/>
+      <Unknown index="67" dependencies=""/>
+      <Unknown index="68" dependencies=""/>
+      <Unknown index="69" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="32" dependencies="18 19 20"/>
-      <Unknown index="33" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="34" dependencies="22 29"/>
-      <Unknown index="37"/>
+      <Unknown index="33" dependencies="18 19 20"/>
+      <Unknown index="34" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="35" dependencies="22 30"/>
       <Unknown index="38"/>
       <Unknown index="39"/>
       <Unknown index="40"/>
@@ -328,6 +376,16 @@
       <Unknown index="57"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
+      <Unknown index="60"/>
+      <Unknown index="61"/>
+      <Unknown index="62"/>
+      <Unknown index="63"/>
+      <Unknown index="64"/>
+      <Unknown index="65"/>
+      <Unknown index="66"/>
+      <Unknown index="67"/>
+      <Unknown index="68"/>
+      <Unknown index="69"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -7,8 +7,9 @@ use serde::{Deserialize, Serialize};
 use crate::fmi2::{Experiment, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
 use crate::ride::{
     check_height, check_internal_step, check_speed, Generator, InvalidParameter, RoadClass, RoadParams,
-    Signal, Simulation, VehicleParams,
+    ComfortFigures, Signal, Simulation, VehicleParams,
 };
+use crate::ride::comfort::ComfortReaction;
 
 /// Default internal step, s.
 pub const DEFAULT_INTERNAL_STEP: f64 = 0.001;
@@ -23,6 +24,8 @@ pub struct RideModel {
     pub internal_step: f64,
     pub speed: f64,
     pub height_input: f64,
+    /// ISO 2631-1 figures count from this time on, s.
+    pub comfort_start: f64,
     start_time: f64,
     sim: Option<Simulation>,
 }
@@ -35,6 +38,7 @@ impl Default for RideModel {
             internal_step: DEFAULT_INTERNAL_STEP,
             speed: DEFAULT_SPEED,
             height_input: 0.0,
+            comfort_start: 0.0,
             start_time: 0.0,
             sim: None,
         }
@@ -90,7 +94,21 @@ impl RideModel {
     }
 
     fn start(&self, t0: f64) -> Result<Simulation, InvalidParameter> {
-        Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)
+        let mut sim = Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)?;
+        sim.set_comfort_start(self.comfort_start)?;
+        Ok(sim)
+    }
+
+    pub fn set_comfort_start(&mut self, t: f64) -> ModelResult {
+        if !t.is_finite() {
+            return Err(ModelError::invalid("comfort.startTime", t, "must be a finite number"));
+        }
+        self.comfort_start = t;
+        Ok(())
+    }
+
+    pub fn comfort(&self) -> Option<ComfortFigures> {
+        self.sim.as_ref().map(Simulation::comfort)
     }
 
     /// The run, or, before it starts (initialisation mode), what it would be at the start time.
@@ -122,6 +140,15 @@ impl RideModel {
 
     pub fn simulation(&self) -> Option<&Simulation> {
         self.sim.as_ref()
+    }
+
+    /// A comfort figure, or 0 before the run has samples.
+    pub fn comfort_figure(&self, f: impl Fn(&ComfortFigures) -> f64) -> f64 {
+        self.comfort().as_ref().map_or(0.0, f)
+    }
+
+    pub fn comfort_reaction(&self) -> i32 {
+        self.comfort().map_or(ComfortReaction::NotUncomfortable, |c| c.reaction) as i32
     }
 
     pub fn road_class(&self) -> i32 {
@@ -179,6 +206,23 @@ impl Model for RideModel {
     fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
         let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
         let report = sim.advance_to(current_time + step);
+        let a = report.new_advisories;
+        for (flag, what) in [
+            (a.crest_factor_above_9, "the seat's crest factor exceeds 9"),
+            (a.mtvv_ratio_above_1_5, "MTVV/a_w exceeds 1.5"),
+            (a.vdv_ratio_above_1_75, "VDV/(a_w T^(1/4)) exceeds 1.75"),
+        ] {
+            if flag {
+                log.warning(
+                    "logStatusWarning",
+                    &format!(
+                        "ISO 2631-1 advisory at t = {} s: {what}, so the basic evaluation method (a_w) may underestimate \
+                         the effects of vibration; see comfort.seat.mtvv and comfort.seat.vdv.",
+                        sim.time()
+                    ),
+                );
+            }
+        }
         if let Some((t, axle, load, static_load)) = report.lift_off {
             let which = ["front", "rear"][axle];
             log.warning(

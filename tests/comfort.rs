@@ -307,7 +307,7 @@ fn running_sums_do_not_drift() {
     // Levels changing by up to 6 decades in blocks not aligned with the ring; the last 5000 samples at 1e-3.
     let n: usize = if cfg!(debug_assertions) { 1_000_000 } else { 10_000_000 };
     let h = 1e-3;
-    let levels = [1e3, 1.0, 1e-3, 1e2, 1e-2];
+    let levels = [1e3, 1e-3, 1.0, 1e-2, 1e2];
     let sample = |k: usize| -> f64 {
         let l = if k + 5000 >= n { 1e-3 } else { levels[(k / 1234) % levels.len()] };
         l * (TAU * 7.0 * k as f64 * h + 0.3).sin()

@@ -3,16 +3,24 @@
 //! Coordinates `q = [zb, θ, ze, zf, zr]` (m, rad; up and nose-up positive), road input `u = [qf, qr]` (m).
 //! `M q̈ + C q̇ + K q = Kq u + Cq u̇ + e₃ P(t)`. State `x = [q, q̇, c, s]` where `(c, s) = (cos ωt, sin ωt)`
 //! is the engine oscillator, so the engine force `P = U ω² c` is part of the linear system and is
-//! integrated exactly with it.
+//! integrated exactly with it, followed by the ISO 2631-1 weighting filters (Wk on the seat acceleration,
+//! We on the pitch acceleration), so the weighted signals are as exact as the rest.
 
 use nalgebra::{SMatrix, SVector};
 
+use super::comfort::{FilterStateSpace, Weighting};
 use super::params::VehicleParams;
 
 /// Degrees of freedom.
 pub const NQ: usize = 5;
-/// States: positions, velocities, engine oscillator.
-pub const NX: usize = 2 * NQ + 2;
+/// Order of the Wk (seat, vertical) and We (pitch) weighting filters.
+pub const N_WK: usize = 8;
+pub const N_WE: usize = 6;
+/// States: positions, velocities, engine oscillator, Wk filter, We filter.
+pub const NX: usize = 2 * NQ + 2 + N_WK + N_WE;
+/// First state of the Wk and We filters.
+pub const WK0: usize = 2 * NQ + 2;
+pub const WE0: usize = WK0 + N_WK;
 /// Road inputs (front, rear).
 pub const NU: usize = 2;
 
@@ -114,8 +122,40 @@ impl StateSpace {
         b.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.kq));
         let mut bw = InputMatrix::zeros();
         bw.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.cq));
+        // Body accelerations depend on the state only (the road acts on the axles), so the filters' inputs
+        // are rows of A.
+        let seat = seat_row(&a, p.seat);
+        let pitch = a.fixed_view::<1, NX>(NQ + dof::PITCH, 0).into_owned();
+        add_filter(&mut a, &Weighting::Wk.state_space(), WK0, &seat);
+        add_filter(&mut a, &Weighting::We.state_space(), WE0, &pitch);
         Self { a, b, bw }
     }
+}
+
+fn seat_row(a: &StateMatrix, seat: f64) -> OutputRow {
+    a.fixed_view::<1, NX>(NQ + dof::BODY, 0) + a.fixed_view::<1, NX>(NQ + dof::PITCH, 0) * seat
+}
+
+/// Filter states at `first..first + order` driven by the signal `input · x`.
+fn add_filter(a: &mut StateMatrix, f: &FilterStateSpace, first: usize, input: &OutputRow) {
+    let n = f.order();
+    for i in 0..n {
+        for j in 0..n {
+            a[(first + i, first + j)] = f.a[(i, j)];
+        }
+        for j in 0..NX {
+            a[(first + i, j)] += f.b[i] * input[j];
+        }
+    }
+}
+
+/// Output row of a filter: `y = cᵀ x_f + d · input`.
+fn filter_output(f: &FilterStateSpace, first: usize, input: &OutputRow) -> OutputRow {
+    let mut row = input * f.d;
+    for i in 0..f.order() {
+        row[first + i] += f.c[i];
+    }
+    row
 }
 
 /// Linear output maps `y = Cx·x + Du·u + Dw·u̇`, one row per output.
@@ -127,6 +167,10 @@ pub struct OutputMap {
 }
 
 impl OutputMap {
+    fn from_row(cx: OutputRow) -> Self {
+        Self { cx, du: SMatrix::zeros(), dw: SMatrix::zeros() }
+    }
+
     fn state(i: usize) -> Self {
         let mut cx = OutputRow::zeros();
         cx[i] = 1.0;
@@ -163,6 +207,10 @@ pub enum Quantity {
     /// Dynamic tyre load, compression positive.
     FrontTireLoad,
     RearTireLoad,
+    /// ISO 2631-1 Wk-weighted seat acceleration, m/s².
+    WeightedSeat,
+    /// ISO 2631-1 We-weighted pitch acceleration, rad/s².
+    WeightedPitch,
 }
 
 /// The linear output maps of a vehicle.
@@ -176,6 +224,8 @@ pub struct Outputs {
     force: f64,
     tire_k: f64,
     tire_c: f64,
+    weighted_seat: OutputRow,
+    weighted_pitch: OutputRow,
 }
 
 impl Outputs {
@@ -195,6 +245,12 @@ impl Outputs {
             force: p.engine.amplitude(),
             tire_k: 2.0 * p.tire.stiffness(),
             tire_c: p.tire.damping,
+            weighted_seat: filter_output(&Weighting::Wk.state_space(), WK0, &seat_row(&ss.a, p.seat)),
+            weighted_pitch: filter_output(
+                &Weighting::We.state_space(),
+                WE0,
+                &ss.a.fixed_view::<1, NX>(NQ + dof::PITCH, 0).into_owned(),
+            ),
         }
     }
 
@@ -222,6 +278,8 @@ impl Outputs {
             }
             Quantity::FrontTireLoad => self.tire_load(FRONT, 0),
             Quantity::RearTireLoad => self.tire_load(REAR, 1),
+            Quantity::WeightedSeat => OutputMap::from_row(self.weighted_seat),
+            Quantity::WeightedPitch => OutputMap::from_row(self.weighted_pitch),
         }
     }
 

@@ -11,12 +11,12 @@ mod params;
 pub use discretize::{augmented, Discrete, DiscreteCache, Augmented, NA};
 pub use half_car::{
     dof, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace, NQ, NU, NX,
-    OSC_COS, OSC_SIN,
+    N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
 };
 pub use params::{EngineParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ};
 mod simulation;
 
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use simulation::{
-    check_height, check_internal_step, check_speed, engine_steady_state, Signal, Simulation, StepReport,
+    check_height, check_internal_step, check_speed, engine_steady_state, ComfortFigures, Signal, Simulation, StepReport,
 };

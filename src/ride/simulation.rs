@@ -6,9 +6,10 @@
 //! so a communication point between two grid points splits one exact step into two exact steps over the
 //! same input line: results at shared times do not depend on how an importer chooses its steps.
 
-use nalgebra::{DMatrix, DVector, SVector};
+use nalgebra::{DMatrix, DVector};
 use serde::{Deserialize, Serialize};
 
+use super::comfort::{overall, Advisories, ComfortReaction, RunningStatistics};
 use super::discretize::DiscreteCache;
 use super::half_car::{
     dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NX, OSC_COS, OSC_SIN,
@@ -39,10 +40,12 @@ pub enum Signal {
     RearTravel,
     FrontTireLoad,
     RearTireLoad,
+    WeightedSeat,
+    WeightedPitch,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 19] = [
+    pub const ALL: [Signal; 21] = [
         Signal::BodyHeave,
         Signal::BodyHeaveVelocity,
         Signal::BodyHeaveAcceleration,
@@ -62,6 +65,8 @@ impl Signal {
         Signal::RearTravel,
         Signal::FrontTireLoad,
         Signal::RearTireLoad,
+        Signal::WeightedSeat,
+        Signal::WeightedPitch,
     ];
 
     pub fn quantity(self) -> Quantity {
@@ -87,6 +92,8 @@ impl Signal {
             Signal::RearTravel => Q::RearTravel,
             Signal::FrontTireLoad => Q::FrontTireLoad,
             Signal::RearTireLoad => Q::RearTireLoad,
+            Signal::WeightedSeat => Q::WeightedSeat,
+            Signal::WeightedPitch => Q::WeightedPitch,
         }
     }
 }
@@ -127,6 +134,28 @@ pub struct StepReport {
     /// A tyre's dynamic load reached minus its static load for the first time in this run:
     /// `(time, axle 0 front / 1 rear, load N, static load N)`.
     pub lift_off: Option<(f64, usize, f64, f64)>,
+    /// ISO 2631-1 criteria for the additional methods that became true for the first time in this run
+    /// (checked once the record is at least one running-RMS window long).
+    pub new_advisories: Advisories,
+}
+
+/// The ISO 2631-1 figures of the seat so far (since the comfort start time).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct ComfortFigures {
+    /// Frequency-weighted RMS (Wk), m/s².
+    pub aw: f64,
+    /// Running RMS, linear integration over τ = 1 s, m/s².
+    pub running_rms: f64,
+    /// Maximum transient vibration value (largest running RMS), m/s².
+    pub mtvv: f64,
+    /// Vibration dose value, m/s^1.75.
+    pub vdv: f64,
+    pub crest_factor: f64,
+    /// We-weighted RMS pitch acceleration, rad/s².
+    pub pitch_aw: f64,
+    /// a_v = √(aw² + (0.4 m/rad · pitch aw)²), m/s².
+    pub overall: f64,
+    pub reaction: ComfortReaction,
 }
 
 /// A run in progress.
@@ -157,6 +186,11 @@ pub struct Simulation {
     /// Front road height for the External generator, m (input).
     height_input: f64,
     lift_off: bool,
+    /// Comfort figures count grid samples from this time on, s.
+    comfort_start: f64,
+    seat_comfort: RunningStatistics,
+    pitch_comfort: RunningStatistics,
+    advisories_reported: Advisories,
     #[serde(skip)]
     derived: Option<Derived>,
 }
@@ -199,6 +233,10 @@ impl Simulation {
             speed,
             height_input,
             lift_off: false,
+            comfort_start: t0,
+            seat_comfort: RunningStatistics::new(internal_step),
+            pitch_comfort: RunningStatistics::new(internal_step),
+            advisories_reported: Advisories::default(),
             derived: Some(derived),
         })
     }
@@ -266,6 +304,32 @@ impl Simulation {
         self.t
     }
 
+    /// Comfort figures count from `t` on (before the run is advanced; default: the start time).
+    pub fn set_comfort_start(&mut self, t: f64) -> Result<(), InvalidParameter> {
+        if !t.is_finite() {
+            return Err(InvalidParameter::new("comfort.startTime", t, "must be a finite number"));
+        }
+        self.comfort_start = t;
+        Ok(())
+    }
+
+    pub fn comfort(&self) -> ComfortFigures {
+        let seat = &self.seat_comfort;
+        let aw = seat.aw();
+        let pitch_aw = self.pitch_comfort.aw();
+        let overall = overall(aw, pitch_aw);
+        ComfortFigures {
+            aw,
+            running_rms: seat.running_rms(),
+            mtvv: seat.mtvv(),
+            vdv: seat.vdv(),
+            crest_factor: seat.crest_factor(),
+            pitch_aw,
+            overall,
+            reaction: ComfortReaction::from_aw(overall),
+        }
+    }
+
     pub fn distance(&self) -> f64 {
         self.distance
     }
@@ -292,7 +356,8 @@ impl Simulation {
 
     /// The value of `signal` now.
     pub fn output(&self, signal: Signal) -> f64 {
-        let i = Signal::ALL.iter().position(|s| *s == signal).expect("every signal is in ALL");
+        // `Signal::ALL` lists the signals in declaration order (checked by a test).
+        let i = signal as usize;
         match &self.derived {
             Some(d) => d.outputs[i].eval(&self.x, &self.u_t, &self.w),
             None => Derived::new(&self.params, self.h).outputs[i].eval(&self.x, &self.u_t, &self.w),
@@ -355,16 +420,42 @@ impl Simulation {
                 if report.lift_off.is_none() {
                     report.lift_off = self.check_lift_off();
                 }
+                if t_grid >= self.comfort_start - snap {
+                    let seat = self.output(Signal::WeightedSeat);
+                    let pitch = self.output(Signal::WeightedPitch);
+                    self.seat_comfort.push(seat);
+                    self.pitch_comfort.push(pitch);
+                }
                 if (target - t_grid).abs() <= snap {
                     self.t = target;
+                    report.new_advisories = self.new_advisories();
                     return report;
                 }
             } else {
                 self.t = target;
                 self.on_grid = false;
+                report.new_advisories = self.new_advisories();
                 return report;
             }
         }
+    }
+
+    fn new_advisories(&mut self) -> Advisories {
+        let seat = &self.seat_comfort;
+        if seat.duration() < seat.tau() {
+            return Advisories::default();
+        }
+        let now = seat.advisories();
+        let done = &mut self.advisories_reported;
+        let new = Advisories {
+            crest_factor_above_9: now.crest_factor_above_9 && !done.crest_factor_above_9,
+            mtvv_ratio_above_1_5: now.mtvv_ratio_above_1_5 && !done.mtvv_ratio_above_1_5,
+            vdv_ratio_above_1_75: now.vdv_ratio_above_1_75 && !done.vdv_ratio_above_1_75,
+        };
+        done.crest_factor_above_9 |= now.crest_factor_above_9;
+        done.mtvv_ratio_above_1_5 |= now.mtvv_ratio_above_1_5;
+        done.vdv_ratio_above_1_75 |= now.vdv_ratio_above_1_75;
+        new
     }
 
     fn check_lift_off(&mut self) -> Option<(f64, usize, f64, f64)> {
@@ -424,45 +515,43 @@ fn initial_state(p: &VehicleParams, ss: &StateSpace, u0: &Input, t0: f64) -> Sta
     x[OSC_COS] = c;
     x[OSC_SIN] = s;
     if let Some(t) = engine_steady_state(ss) {
-        let xm = t * SVector::<f64, 2>::new(c, s);
-        for i in 0..2 * NQ {
-            x[i] += xm[i];
+        for (i, [tc, ts]) in t {
+            x[i] += tc * c + ts * s;
         }
     }
     x
 }
 
-/// `T` with `x_mech = T·[c, s]` the periodic response to the engine: `A_m T − T Ω = −E`, solved in
-/// vectorised form `(I ⊗ A_m − Ωᵀ ⊗ I) vec T = −vec E`. `None` if the system is singular (undamped resonance).
-pub fn engine_steady_state(ss: &StateSpace) -> Option<nalgebra::SMatrix<f64, { 2 * NQ }, 2>> {
-    const N: usize = 2 * NQ;
-    let am = ss.a.fixed_view::<N, N>(0, 0).into_owned();
-    let e = ss.a.fixed_view::<N, 2>(0, OSC_COS).into_owned();
+/// `T` with `x_rest = T·[c, s]` the periodic response of every state but the oscillator's (vehicle and
+/// weighting filters) to the engine: `A_r T − T Ω = −E`, solved in vectorised form
+/// `(I ⊗ A_r − Ωᵀ ⊗ I) vec T = −vec E`. `None` if the system is singular (undamped resonance).
+pub fn engine_steady_state(ss: &StateSpace) -> Option<Vec<(usize, [f64; 2])>> {
+    let rest: Vec<usize> = (0..NX).filter(|i| *i != OSC_COS && *i != OSC_SIN).collect();
+    let n = rest.len();
     let omega = ss.a[(OSC_SIN, OSC_COS)];
-    if e.iter().all(|v| *v == 0.0) {
-        return Some(nalgebra::SMatrix::zeros());
+    let e = |r: usize, k: usize| ss.a[(rest[r], [OSC_COS, OSC_SIN][k])];
+    if (0..n).all(|r| e(r, 0) == 0.0 && e(r, 1) == 0.0) {
+        return Some(rest.iter().map(|i| (*i, [0.0, 0.0])).collect());
     }
     // Ω = [[0, −ω], [ω, 0]]; Ωᵀ ⊗ I has blocks Ωᵀ[i][j]·I.
     let omega_t = [[0.0, omega], [-omega, 0.0]];
-    let mut big = DMatrix::<f64>::zeros(2 * N, 2 * N);
+    let mut big = DMatrix::<f64>::zeros(2 * n, 2 * n);
     for bi in 0..2 {
         for bj in 0..2 {
-            for r in 0..N {
-                for c in 0..N {
-                    let kron_a = if bi == bj { am[(r, c)] } else { 0.0 };
+            for r in 0..n {
+                for c in 0..n {
+                    let kron_a = if bi == bj { ss.a[(rest[r], rest[c])] } else { 0.0 };
                     let kron_o = if r == c { omega_t[bi][bj] } else { 0.0 };
-                    big[(bi * N + r, bj * N + c)] = kron_a - kron_o;
+                    big[(bi * n + r, bj * n + c)] = kron_a - kron_o;
                 }
             }
         }
     }
-    let rhs = DVector::from_iterator(2 * N, e.iter().map(|v| -v));
+    let rhs = DVector::from_iterator(2 * n, (0..2).flat_map(|k| (0..n).map(move |r| (r, k))).map(|(r, k)| -e(r, k)));
     let sol = big.lu().solve(&rhs)?;
     if sol.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    Some(nalgebra::SMatrix::<f64, N, 2>::from_column_slice(sol.as_slice()))
+    Some(rest.iter().enumerate().map(|(r, i)| (*i, [sol[r], sol[n + r]])).collect())
 }
 
-#[allow(dead_code)]
-const _: () = assert!(NX == 2 * NQ + 2);

@@ -69,7 +69,8 @@ pub struct RunningStatistics {
     sum2: Compensated,
     sum4: Compensated,
     peak: f64,
-    mtvv: f64,
+    /// Largest window sum so far (MTVV = its running RMS).
+    max_window: f64,
 }
 
 impl RunningStatistics {
@@ -97,7 +98,7 @@ impl RunningStatistics {
             sum2: Compensated::default(),
             sum4: Compensated::default(),
             peak: 0.0,
-            mtvv: 0.0,
+            max_window: 0.0,
         }
     }
 
@@ -123,7 +124,7 @@ impl RunningStatistics {
         self.sum2.add(a2);
         self.sum4.add(a2 * a2);
         self.peak = self.peak.max(a.abs());
-        self.mtvv = self.mtvv.max(self.running_rms());
+        self.max_window = self.max_window.max(self.window.value());
     }
 
     /// Sample step h (s).
@@ -167,7 +168,7 @@ impl RunningStatistics {
 
     /// MTVV: maximum running RMS so far.
     pub fn mtvv(&self) -> f64 {
-        self.mtvv
+        (self.max_window.max(0.0) / self.ring.len() as f64).sqrt()
     }
 
     /// VDV = (Σ a⁴ h)^¼ (m/s^1.75).
@@ -198,7 +199,7 @@ impl RunningStatistics {
         }
         Advisories {
             crest_factor_above_9: self.crest_factor() > 9.0,
-            mtvv_ratio_above_1_5: self.mtvv / aw > 1.5,
+            mtvv_ratio_above_1_5: self.mtvv() / aw > 1.5,
             vdv_ratio_above_1_75: self.vdv() / (aw * self.duration().powf(0.25)) > 1.75,
         }
     }

@@ -1,0 +1,73 @@
+//! ISO 2631-1 figures of the vehicle: the Wk filter integrated with the vehicle reproduces the analog
+//! weighting of the seat's response to a pure engine sine, and the figures their closed forms.
+
+use nalgebra::{Complex, DMatrix, DVector};
+use vehicle_ride::ride::comfort::Weighting;
+use vehicle_ride::ride::{dof, Generator, Matrices, RoadParams, Signal, Simulation, VehicleParams};
+
+#[test]
+fn signal_table_is_in_declaration_order() {
+    for (i, s) in Signal::ALL.iter().enumerate() {
+        assert_eq!(*s as usize, i, "{s:?}");
+    }
+}
+
+/// Seat acceleration amplitude for a unit-less engine force `U ω²` at ω, from the dynamic stiffness.
+fn seat_amplitude(p: &VehicleParams) -> f64 {
+    let omega = p.engine.omega();
+    let m = Matrices::new(p);
+    let z = DMatrix::from_fn(5, 5, |i, j| Complex::new(m.k[(i, j)] - omega * omega * m.m[(i, j)], omega * m.c[(i, j)]));
+    let mut f = DVector::from_element(5, Complex::new(0.0, 0.0));
+    f[dof::ENGINE] = Complex::new(p.engine.amplitude(), 0.0);
+    let q = z.lu().solve(&f).unwrap();
+    ((q[dof::BODY] + q[dof::PITCH] * p.seat) * omega * omega).norm()
+}
+
+#[test]
+fn engine_sine_gives_the_closed_form_comfort_figures() {
+    for f in [2.0, 4.0, 8.0, 12.5, 25.0, 40.0, 60.0] {
+        let mut p = VehicleParams::default();
+        p.engine.order = 1;
+        p.engine.speed = 60.0 * f;
+        let road = RoadParams { generator: Generator::External, ..RoadParams::default() };
+        let mut sim = Simulation::new(&p, &road, 0.001, 0.0, 10.0, 0.0).unwrap();
+        let periods = (20.0 * f).round();
+        let t_end = periods / f;
+        sim.advance_to(t_end);
+        let c = sim.comfort();
+        let amplitude = seat_amplitude(&p) * Weighting::Wk.gain(f);
+        let aw = amplitude / 2f64.sqrt();
+        assert!((c.aw / aw - 1.0).abs() < 1e-3, "{f} Hz: a_w {} vs {aw}", c.aw);
+        // VDV of a sine: (∫ A⁴ sin⁴ dt)^¼ = A (3T/8)^¼; the record has whole periods.
+        let vdv = amplitude * (3.0 * t_end / 8.0).powf(0.25);
+        assert!((c.vdv / vdv - 1.0).abs() < 1e-3, "{f} Hz: VDV {} vs {vdv}", c.vdv);
+        // Sampled peak of a sine: at 1 kHz within 1 − cos(π f/1000) of the amplitude.
+        let slack = 1.0 - (std::f64::consts::PI * f / 1000.0).cos();
+        assert!(c.crest_factor <= 2f64.sqrt() * (1.0 + 1e-3) && c.crest_factor >= 2f64.sqrt() * (1.0 - slack) - 1e-3, "{f} Hz: crest {}", c.crest_factor);
+        assert!((c.running_rms / aw - 1.0).abs() < 1e-3 && (c.mtvv / aw - 1.0).abs() < 2e-3, "{f} Hz: {c:?}");
+    }
+}
+
+#[test]
+fn comfort_start_time_excludes_the_samples_before_it() {
+    // Engine on only for the first second is not expressible; instead compare a run counted from 2 s with
+    // the statistics of the same signal recomputed from the weighted samples after 2 s.
+    let p = VehicleParams::default();
+    let road = RoadParams::default();
+    let mut counted = Simulation::new(&p, &road, 0.001, 0.0, 16.0, 0.0).unwrap();
+    counted.set_comfort_start(2.0).unwrap();
+    let mut sum2 = 0.0;
+    let mut n = 0;
+    for k in 1..=5000 {
+        let t = k as f64 * 0.001;
+        counted.advance_to(t);
+        if k >= 2000 {
+            let a = counted.output(Signal::WeightedSeat);
+            sum2 += a * a;
+            n += 1;
+        }
+    }
+    let aw = (sum2 / n as f64).sqrt();
+    let c = counted.comfort();
+    assert!((c.aw - aw).abs() <= 1e-12 * aw, "{} vs {aw}", c.aw);
+}
