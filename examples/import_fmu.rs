@@ -4,15 +4,16 @@
 //!
 //! ```text
 //! cargo run --release --example import_fmu -- build/VehicleRide.fmu out.csv \
-//!     [--seed 7] [--engine-speed 1500] [--stop 20] [--step 0.01] [--signals a,b,c]
+//!     [--seed 7] [--engine-speed 1500] [--stop 20] [--step 0.01] [--signals a,b,c] [--time product|accumulate]
 //! ```
 //!
 //! Call order: fmi2Instantiate → fmi2SetupExperiment(0, stop) → fmi2SetInteger(road.seed) →
 //! fmi2SetReal(engine.speed) → fmi2EnterInitializationMode → fmi2ExitInitializationMode → fmi2GetReal at
 //! t = 0, then `fmi2DoStep(t, step)` and fmi2GetReal after each step → fmi2FreeInstance (fmu-runner 0.4.4 has
-//! no fmi2Terminate). Time is *accumulated* (`t += step`), as many simple masters do: a third time
-//! representation next to fmpy's `k * step` and libcosim's integer nanoseconds (tests/python/test_importers.py
-//! compares all three).
+//! no fmi2Terminate). Every step passes the constant `step` as communicationStepSize, and as
+//! currentCommunicationPoint either `t_k = k * step` (`--time product`, the default; fmpy instead passes the
+//! step `t_{k+1} - t_k`) or the running sum `t += step` (`--time accumulate`, as many simple masters do; it
+//! drifts ~3e-13 s from k/100 by 20 s). tests/python/test_importers.py compares both with fmpy and libcosim.
 
 use std::collections::HashMap;
 use std::io::Write;
@@ -43,6 +44,7 @@ struct Args {
     stop: f64,
     step: f64,
     signals: Vec<String>,
+    accumulate: bool,
 }
 
 fn parse_args() -> Result<Args, String> {
@@ -54,9 +56,16 @@ fn parse_args() -> Result<Args, String> {
         engine_speed: 1500.0,
         stop: 20.0,
         step: 0.01,
-        signals: ["seat.acceleration", "body.heave", "axle.front.acceleration", "tire.rear.load", "vehicle.distance"]
-            .map(String::from)
-            .to_vec(),
+        signals: [
+            "seat.acceleration",
+            "body.heave",
+            "axle.front.acceleration",
+            "tire.rear.load",
+            "vehicle.distance",
+        ]
+        .map(String::from)
+        .to_vec(),
+        accumulate: false,
     };
     let mut it = std::env::args().skip(1);
     while let Some(arg) = it.next() {
@@ -64,11 +73,20 @@ fn parse_args() -> Result<Args, String> {
         match arg.as_str() {
             "--seed" => a.seed = value("--seed")?.parse().map_err(|e| format!("--seed: {e}"))?,
             "--engine-speed" => {
-                a.engine_speed = value("--engine-speed")?.parse().map_err(|e| format!("--engine-speed: {e}"))?
+                a.engine_speed = value("--engine-speed")?
+                    .parse()
+                    .map_err(|e| format!("--engine-speed: {e}"))?
             }
             "--stop" => a.stop = value("--stop")?.parse().map_err(|e| format!("--stop: {e}"))?,
             "--step" => a.step = value("--step")?.parse().map_err(|e| format!("--step: {e}"))?,
             "--signals" => a.signals = value("--signals")?.split(',').map(String::from).collect(),
+            "--time" => {
+                a.accumulate = match value("--time")?.as_str() {
+                    "product" => false,
+                    "accumulate" => true,
+                    other => return Err(format!("--time: {other} is neither product nor accumulate")),
+                }
+            }
             _ if arg.starts_with("--") => return Err(format!("unknown option {arg}")),
             _ => pos.push(arg),
         }
@@ -78,7 +96,13 @@ fn parse_args() -> Result<Args, String> {
             a.fmu = fmu;
             a.out = out;
         }
-        Err(_) => return Err("usage: import_fmu <fmu> <out.csv> [--seed N] [--engine-speed X] [--stop T] [--step H] [--signals a,b]".into()),
+        Err(_) => {
+            return Err(
+                "usage: import_fmu <fmu> <out.csv> [--seed N] [--engine-speed X] [--stop T] [--step H] \
+                        [--signals a,b] [--time product|accumulate]"
+                    .into(),
+            )
+        }
     }
     if !(a.step > 0.0 && a.stop > 0.0) {
         return Err("--step and --stop must be > 0".into());
@@ -92,15 +116,24 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
         .load(fmi2Type::fmi2CoSimulation)
         .map_err(|e| format!("loading the FMU's library: {e} ({e:?})"))?;
     let vars = lib.variables();
-    let var = |name: &str| vars.get(name).ok_or_else(|| format!("no variable {name} in the model description"));
+    let var = |name: &str| {
+        vars.get(name)
+            .ok_or_else(|| format!("no variable {name} in the model description"))
+    };
     let outputs = a.signals.iter().map(|n| var(n)).collect::<Result<Vec<_>, _>>()?;
     let (seed, speed) = (var("road.seed")?, var("engine.speed")?);
 
     let cs = FmuInstance::instantiate(&lib, true).map_err(|e| format!("fmi2Instantiate: {e}"))?;
     let call = |what: &str, r: Result<(), FmuError>| r.map_err(|e| format!("{what}: {e}"));
     call("fmi2SetupExperiment", cs.setup_experiment(0.0, Some(a.stop), None))?;
-    call("fmi2SetInteger(road.seed)", cs.set_integers(&HashMap::from([(seed, a.seed)])))?;
-    call("fmi2SetReal(engine.speed)", cs.set_reals(&HashMap::from([(speed, a.engine_speed)])))?;
+    call(
+        "fmi2SetInteger(road.seed)",
+        cs.set_integers(&HashMap::from([(seed, a.seed)])),
+    )?;
+    call(
+        "fmi2SetReal(engine.speed)",
+        cs.set_reals(&HashMap::from([(speed, a.engine_speed)])),
+    )?;
     call("fmi2EnterInitializationMode", cs.enter_initialization_mode())?;
     call("fmi2ExitInitializationMode", cs.exit_initialization_mode())?;
 
@@ -109,7 +142,9 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
     let io = |e: std::io::Error| format!("{}: {e}", a.out);
     writeln!(w, "time,{}", a.signals.join(",")).map_err(io)?;
     let mut record = |t: f64| -> Result<(), String> {
-        let v = cs.get_reals(&outputs).map_err(|e| format!("fmi2GetReal at t = {t}: {e}"))?;
+        let v = cs
+            .get_reals(&outputs)
+            .map_err(|e| format!("fmi2GetReal at t = {t}: {e}"))?;
         let row: Vec<String> = outputs.iter().map(|s| format!("{:e}", v[s])).collect();
         writeln!(w, "{t:e},{}", row.join(",")).map_err(io)
     };
@@ -125,11 +160,14 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
             Err(FmuError::BadFunctionCall(fmi2Status::fmi2Warning)) => warnings += 1,
             Err(e) => return Err(format!("fmi2DoStep({t}, {}): {e}", a.step)),
         }
-        t += a.step;
         steps += 1;
+        t = if a.accumulate {
+            t + a.step
+        } else {
+            steps as f64 * a.step
+        };
         record(t)?;
     }
-    drop(record);
     w.flush().map_err(io)?;
     Ok((steps, warnings))
 }

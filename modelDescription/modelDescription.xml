@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{ce988c9a-394e-552b-977b-4d01cd921d82}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
-  <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{2c211e7f-f46b-516a-9804-2d3e2d66f73d}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+  <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
       <BaseUnit/>

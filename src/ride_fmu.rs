@@ -26,6 +26,9 @@ pub struct RideModel {
     pub height_input: f64,
     /// ISO 2631-1 figures count from this time on, s.
     pub comfort_start: f64,
+    /// Input rates given before the run starts (`fmi2SetRealInputDerivatives` in initialisation), m/s², m/s.
+    speed_rate: f64,
+    height_rate: f64,
     start_time: f64,
     sim: Option<Simulation>,
 }
@@ -39,6 +42,8 @@ impl Default for RideModel {
             speed: DEFAULT_SPEED,
             height_input: 0.0,
             comfort_start: 0.0,
+            speed_rate: 0.0,
+            height_rate: 0.0,
             start_time: 0.0,
             sim: None,
         }
@@ -75,6 +80,7 @@ impl RideModel {
             sim.set_speed(v).map_err(model_error)?;
         }
         self.speed = v;
+        self.speed_rate = 0.0;
         Ok(())
     }
 
@@ -84,6 +90,7 @@ impl RideModel {
             sim.set_height_input(h).map_err(model_error)?;
         }
         self.height_input = h;
+        self.height_rate = 0.0;
         Ok(())
     }
 
@@ -96,6 +103,12 @@ impl RideModel {
     fn start(&self, t0: f64) -> Result<Simulation, InvalidParameter> {
         let mut sim = Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)?;
         sim.set_comfort_start(self.comfort_start)?;
+        if self.speed_rate != 0.0 {
+            sim.set_speed_rate(self.speed_rate)?;
+        }
+        if self.height_rate != 0.0 {
+            sim.set_height_rate(self.height_rate)?;
+        }
         Ok(sim)
     }
 
@@ -238,6 +251,33 @@ impl Model for RideModel {
 
     fn time(&self) -> f64 {
         self.sim.as_ref().map_or(self.start_time, Simulation::time)
+    }
+
+    fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {
+        match (name, &mut self.sim) {
+            ("vehicle.speed", Some(sim)) => sim.set_speed_rate(rate).map_err(model_error),
+            ("vehicle.speed", None) => Ok(self.speed_rate = rate),
+            ("road.heightInput", Some(sim)) => sim.set_height_rate(rate).map_err(model_error),
+            ("road.heightInput", None) => Ok(self.height_rate = rate),
+            _ => Err(ModelError::new(format!("{name} cannot be interpolated"))),
+        }
+    }
+
+    fn rate_view(&self) -> Option<Self> {
+        let sim = self.sim.as_ref()?;
+        // Everything but the run is small; the run's view leaves out the road and the comfort buffers.
+        Some(Self {
+            vehicle: self.vehicle.clone(),
+            road: self.road.clone(),
+            internal_step: self.internal_step,
+            speed: self.speed,
+            height_input: self.height_input,
+            comfort_start: self.comfort_start,
+            speed_rate: self.speed_rate,
+            height_rate: self.height_rate,
+            start_time: self.start_time,
+            sim: Some(sim.rate_view()),
+        })
     }
 
     fn after_deserialize(&mut self) -> ModelResult {

@@ -380,11 +380,14 @@ macro_rules! export_fmi2 {
             dvKnown: *const $crate::fmi2::types::fmi2Real,
             dvUnknown: *mut $crate::fmi2::types::fmi2Real,
         ) -> $crate::fmi2::types::fmi2Status {
-            let _ = (vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown);
-            unsafe { $crate::fmi2::exports::get_directional_derivative::<$model>(c) }
+            unsafe {
+                $crate::fmi2::exports::get_directional_derivative::<$model>(
+                    c, vUnknown_ref, nUnknown, vKnown_ref, nKnown, dvKnown, dvUnknown,
+                )
+            }
         }
 
-        /// `fmi2SetRealInputDerivatives` (not supported: `fmi2Error`).
+        /// `fmi2SetRealInputDerivatives`.
         ///
         /// # Safety
         /// `c` from `fmi2Instantiate`.
@@ -397,11 +400,10 @@ macro_rules! export_fmi2 {
             order: *const $crate::fmi2::types::fmi2Integer,
             value: *const $crate::fmi2::types::fmi2Real,
         ) -> $crate::fmi2::types::fmi2Status {
-            let _ = (vr, nvr, order, value);
-            unsafe { $crate::fmi2::exports::set_real_input_derivatives::<$model>(c) }
+            unsafe { $crate::fmi2::exports::set_real_input_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
-        /// `fmi2GetRealOutputDerivatives` (not supported: `fmi2Error`).
+        /// `fmi2GetRealOutputDerivatives`.
         ///
         /// # Safety
         /// `c` from `fmi2Instantiate`.
@@ -414,8 +416,7 @@ macro_rules! export_fmi2 {
             order: *const $crate::fmi2::types::fmi2Integer,
             value: *mut $crate::fmi2::types::fmi2Real,
         ) -> $crate::fmi2::types::fmi2Status {
-            let _ = (vr, nvr, order, value);
-            unsafe { $crate::fmi2::exports::get_real_output_derivatives::<$model>(c) }
+            unsafe { $crate::fmi2::exports::get_real_output_derivatives::<$model>(c, vr, nvr, order, value) }
         }
 
         /// `fmi2DoStep`.
@@ -829,20 +830,65 @@ pub unsafe fn deserialize_fmu_state<M: Model>(
 
 /// # Safety
 /// See the section comment above.
-pub unsafe fn get_directional_derivative<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { with_instance::<M>(c, Func::GetDirectionalDerivative, |i| i.get_directional_derivative()) }
+pub unsafe fn get_directional_derivative<M: Model>(
+    c: fmi2Component,
+    unknowns: *const fmi2ValueReference,
+    n_unknown: size_t,
+    knowns: *const fmi2ValueReference,
+    n_known: size_t,
+    dv_known: *const fmi2Real,
+    dv_unknown: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, Func::GetDirectionalDerivative, |i| {
+            i.get_directional_derivative(
+                boundary::slice(unknowns, n_unknown, "vUnknown_ref"),
+                boundary::slice(knowns, n_known, "vKnown_ref"),
+                boundary::slice(dv_known, n_known, "dvKnown"),
+                boundary::slice_mut(dv_unknown, n_unknown, "dvUnknown"),
+            )
+        })
+    }
 }
 
 /// # Safety
 /// See the section comment above.
-pub unsafe fn set_real_input_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { with_instance::<M>(c, Func::SetRealInputDerivatives, |i| i.set_real_input_derivatives()) }
+pub unsafe fn set_real_input_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: size_t,
+    order: *const fmi2Integer,
+    value: *const fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, Func::SetRealInputDerivatives, |i| {
+            i.set_real_input_derivatives(
+                boundary::slice(vr, nvr, "vr"),
+                boundary::slice(order, nvr, "order"),
+                boundary::slice(value, nvr, "value"),
+            )
+        })
+    }
 }
 
 /// # Safety
 /// See the section comment above.
-pub unsafe fn get_real_output_derivatives<M: Model>(c: fmi2Component) -> fmi2Status {
-    unsafe { with_instance::<M>(c, Func::GetRealOutputDerivatives, |i| i.get_real_output_derivatives()) }
+pub unsafe fn get_real_output_derivatives<M: Model>(
+    c: fmi2Component,
+    vr: *const fmi2ValueReference,
+    nvr: size_t,
+    order: *const fmi2Integer,
+    value: *mut fmi2Real,
+) -> fmi2Status {
+    unsafe {
+        with_instance::<M>(c, Func::GetRealOutputDerivatives, |i| {
+            i.get_real_output_derivatives(
+                boundary::slice(vr, nvr, "vr"),
+                boundary::slice(order, nvr, "order"),
+                boundary::slice_mut(value, nvr, "value"),
+            )
+        })
+    }
 }
 
 /// # Safety

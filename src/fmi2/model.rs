@@ -247,4 +247,17 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     fn after_deserialize(&mut self) -> ModelResult {
         Ok(())
     }
+
+    /// `fmi2SetRealInputDerivatives` (first order): the Real input `name` changes at `rate` per second from
+    /// the current communication point on, until it (or its rate) is set again. Default: not interpolated.
+    fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {
+        let _ = rate;
+        Err(ModelError::new(format!("{name} cannot be interpolated by this model")))
+    }
+
+    /// `fmi2GetRealOutputDerivatives` (first order): a model whose Real outputs read, through the table's
+    /// getters, as the time derivatives of this model's outputs now. `None`: not provided.
+    fn rate_view(&self) -> Option<Self> {
+        None
+    }
 }

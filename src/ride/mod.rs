@@ -14,6 +14,7 @@ pub use half_car::{
     N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
 };
 pub use params::{EngineParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ};
+mod ramp;
 mod simulation;
 
 pub use road::{Generator, Road, RoadClass, RoadParams};

@@ -15,6 +15,7 @@ use super::half_car::{
     dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NX, OSC_COS, OSC_SIN,
 };
 use super::params::{VehicleParams, GRAVITY};
+use super::ramp::Ramp;
 use super::road::{Generator, Road, RoadParams};
 use super::InvalidParameter;
 
@@ -181,10 +182,10 @@ pub struct Simulation {
     w: Input,
     /// Distance travelled by the front wheel, m.
     distance: f64,
-    /// Speed, m/s (input).
-    speed: f64,
-    /// Front road height for the External generator, m (input).
-    height_input: f64,
+    /// Speed, m/s (input, held or ramped).
+    speed: Ramp,
+    /// Front road height for the External generator, m (input, held or ramped).
+    height_input: Ramp,
     lift_off: bool,
     /// Comfort figures count grid samples from this time on, s.
     comfort_start: f64,
@@ -230,8 +231,8 @@ impl Simulation {
             u_t: u0,
             w: Input::zeros(),
             distance: 0.0,
-            speed,
-            height_input,
+            speed: Ramp::new(speed, t0, 0.0),
+            height_input: Ramp::new(height_input, t0, f64::NEG_INFINITY),
             lift_off: false,
             comfort_start: t0,
             seat_comfort: RunningStatistics::new(internal_step),
@@ -275,29 +276,94 @@ impl Simulation {
     /// old speed predicted) is taken again.
     pub fn set_speed(&mut self, v: f64) -> Result<(), InvalidParameter> {
         check_speed(v)?;
-        if v != self.speed {
-            self.speed = v;
+        if v != self.speed.at(self.t) || self.speed.rate() != 0.0 {
+            self.speed.set(v, self.t);
             self.u_next = None;
         }
         Ok(())
+    }
+
+    /// The speed changes at `a` m/s² from now on (until it is set again); it stops at 0, it does not reverse.
+    pub fn set_speed_rate(&mut self, a: f64) -> Result<(), InvalidParameter> {
+        if !a.is_finite() {
+            return Err(InvalidParameter::new("der(vehicle.speed)", a, "must be a finite number"));
+        }
+        self.speed.set_rate(a, self.t);
+        self.u_next = None;
+        Ok(())
+    }
+
+    /// The External road height changes at `r` m/s from now on (until it is set again).
+    pub fn set_height_rate(&mut self, r: f64) -> Result<(), InvalidParameter> {
+        if !r.is_finite() {
+            return Err(InvalidParameter::new("der(road.heightInput)", r, "must be a finite number"));
+        }
+        self.height_input.set_rate(r, self.t);
+        self.refresh_external_front();
+        Ok(())
+    }
+
+    /// Speed now, m/s.
+    pub fn speed(&self) -> f64 {
+        self.speed.at(self.t)
+    }
+
+    /// A run whose signals read as the time derivatives of this run's signals now: every signal is linear in
+    /// `(x, u, u̇)`, so its rate is the same map applied to `(ẋ, u̇, 0)`; the distance reads as the speed; the
+    /// comfort statistics, which change only at grid samples, read 0. The rate of the road input is that of
+    /// the cell just integrated (a left derivative at grid points).
+    pub fn rate_view(&self) -> Simulation {
+        let derived = self.derived.clone().unwrap_or_else(|| Derived::new(&self.params, self.h));
+        let x_rate = derived.ss.a * self.x + derived.ss.b * self.u_t + derived.ss.bw * self.w;
+        // The view reads no road: an empty External record stands in for the generator and its caches.
+        let detached = RoadParams { generator: Generator::External, ..self.road.params().clone() };
+        Simulation {
+            params: self.params.clone(),
+            road: Road::new(&detached, self.road.wheelbase()).expect("the road's own parameters are valid"),
+            h: self.h,
+            t0: self.t0,
+            n: self.n,
+            t: self.t,
+            on_grid: self.on_grid,
+            x: x_rate,
+            u_next: None,
+            u_t: self.w,
+            w: Input::zeros(),
+            distance: self.speed.at(self.t),
+            speed: self.speed,
+            height_input: self.height_input,
+            lift_off: self.lift_off,
+            comfort_start: self.comfort_start,
+            seat_comfort: RunningStatistics::new(self.h),
+            pitch_comfort: RunningStatistics::new(self.h),
+            advisories_reported: self.advisories_reported,
+            derived: Some(derived),
+        }
     }
 
     /// External road: the front wheel is on the new height from now on (FMI: an input holds from the
     /// communication point at which it is set), and the rear wheel will see that height one wheelbase later.
     pub fn set_height_input(&mut self, h: f64) -> Result<(), InvalidParameter> {
         check_height(h)?;
-        self.height_input = h;
-        if self.road.params().generator == Generator::External {
-            // The newest record is the wheel's current grid point or the next one already sampled.
-            if self.on_grid || self.u_next.is_some() {
-                self.road.amend_external_front(h);
-            }
-            self.u_t[0] = h;
-            if let Some(u) = &mut self.u_next {
-                u[0] = h;
-            }
-        }
+        self.height_input.set(h, self.t);
+        self.refresh_external_front();
         Ok(())
+    }
+
+    /// After the External input changed at `t`: the front wheel is on it now, and the newest road record (the
+    /// wheel's current grid point, or the next one if already sampled) takes the new input's value there.
+    fn refresh_external_front(&mut self) {
+        if self.road.params().generator != Generator::External {
+            return;
+        }
+        self.u_t[0] = self.height_input.at(self.t);
+        let t_next = self.grid_time(self.n + 1);
+        if let Some(u) = &mut self.u_next {
+            u[0] = self.height_input.at(t_next);
+            self.road.amend_external_front(u[0]);
+        } else if self.on_grid {
+            self.road.amend_external_front(self.u_t[0]);
+        }
     }
 
     pub fn time(&self) -> f64 {
@@ -396,8 +462,8 @@ impl Simulation {
                 let u_next = match self.u_next {
                     Some(u) => u,
                     None => {
-                        let x_next = self.distance + self.speed * (t_grid - self.t);
-                        let u = Input::from(self.road.heights(x_next, self.height_input));
+                        let x_next = self.distance + self.speed.integral(self.t, t_grid);
+                        let u = Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
                         self.u_next = Some(u);
                         u
                     }
@@ -409,7 +475,7 @@ impl Simulation {
                 let x_new = if full { discrete.full.step(&x, &u_t, &w) } else { discrete.partial(ss, dt).step(&x, &u_t, &w) };
                 self.x = x_new;
                 self.w = w;
-                self.distance += self.speed * dt;
+                self.distance += self.speed.integral(self.t, self.t + dt);
                 self.u_t = if reaches_grid { u_next } else { self.u_t + w * dt };
             }
             if reaches_grid {

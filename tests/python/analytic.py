@@ -327,7 +327,7 @@ def _simpson_log(fun, f_lo, f_hi, n):
 
 def variance_freq(veh: Vehicle, road: Road, names=None, points_per_decade: int = 4000,
                   f_floor: float = 1e-5, f_ceil: float = 1e5, check: bool = True, rtol: float = 1e-7,
-                  return_error: bool = False):
+                  return_error: bool = False, psd=None):
     """Variance of each output by integrating its one-sided PSD.
 
     Grid: logarithmic, Simpson in ln f, `points_per_decade` (the lightest modal damping ζ ≈ 0.09 gives a
@@ -336,8 +336,12 @@ def variance_freq(veh: Vehicle, road: Road, names=None, points_per_decade: int =
     f_ceil] plus end corrections — below f_floor the integrand is at most constant (∫ ≈ G(f_floor) f_floor) and above
     f_ceil it decays at least as f⁻² (∫ ≈ G(f_ceil) f_ceil). With `check`, the integral is repeated with half the
     points; the relative difference must be below `rtol`, else the grid is refined (up to 4 times).
+    `psd(veh, road, f, names)` replaces `output_psd` (e.g. `comfort_psd` for the weighted signals).
     """
-    names = list(OUTPUT_NAMES if names is None else names)
+    psd = output_psd if psd is None else psd
+    if names is None:
+        names = OUTPUT_NAMES if psd is output_psd else None
+    names = None if names is None else list(names)
     lo, hi = road.band_hz()
     if lo is None:
         lo, hi, ends = f_floor, f_ceil, True
@@ -346,7 +350,7 @@ def variance_freq(veh: Vehicle, road: Road, names=None, points_per_decade: int =
     decades = math.log10(hi / lo)
 
     def integrate(ppd):
-        res, f, vals = _simpson_log(lambda ff: output_psd(veh, road, ff, names), lo, hi,
+        res, f, vals = _simpson_log(lambda ff: psd(veh, road, ff, names), lo, hi,
                                     max(64, int(ppd * decades)))
         if ends:
             for k in res:
@@ -551,3 +555,212 @@ if __name__ == "__main__":
     for kind in ("cutoff", "band"):
         r = rms_freq(veh, Road(kind=kind))
         print(kind, {k: f"{v:.5g}" for k, v in r.items()})
+
+
+# --------------------------------------------------------------------------------------------------------------------
+# ISO 2631-1:1997 frequency weightings (spec §6), written from the formulas of the spec, not from the Rust code
+# --------------------------------------------------------------------------------------------------------------------
+
+
+@dataclass(frozen=True)
+class WeightingParams:
+    """Band-limiting (f1, f2), a-v transition (f3, f4, Q4) and upward step (f5, Q5, f6, Q6; None = no step)."""
+
+    f1: float
+    f2: float
+    f3: float
+    f4: float
+    Q4: float
+    f5: float | None = None
+    Q5: float | None = None
+    f6: float | None = None
+    Q6: float | None = None
+
+
+WK = WeightingParams(0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 3.35, 0.91)  # vertical (z), seat
+WD = WeightingParams(0.4, 100.0, 2.0, 2.0, 0.63)  # horizontal (x, y)
+WE = WeightingParams(0.4, 100.0, 1.0, 1.0, 0.63)  # rotational (rx, ry, rz)
+WEIGHTINGS = {"Wk": WK, "Wd": WD, "We": WE}
+
+# The standard's table, factor × 1000 at the nominal 1/3-octave frequencies 0.1 … 400 Hz (spec §6).
+ISO2631_NOMINAL_HZ = (0.1, 0.125, 0.16, 0.2, 0.25, 0.315, 0.4, 0.5, 0.63, 0.8, 1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3,
+                      8, 10, 12.5, 16, 20, 25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315, 400)
+ISO2631_TABLE = {
+    "Wk": (31.2, 48.6, 79.0, 121, 182, 263, 352, 418, 459, 477, 482, 484, 494, 531, 631, 804, 967, 1039, 1054, 1036,
+           988, 902, 768, 636, 513, 405, 314, 246, 186, 132, 88.7, 54.0, 28.5, 15.2, 7.90, 3.98, 1.95),
+    "Wd": (62.4, 97.3, 158, 243, 365, 530, 713, 853, 944, 992, 1011, 1008, 968, 890, 776, 642, 512, 409, 323, 253,
+           202, 161, 125, 100, 80.0, 63.2, 49.4, 38.8, 29.5, 21.1, 14.1, 8.63, 4.55, 2.43, 1.26, 0.64, 0.31),
+}
+
+
+def weighting_response(w: WeightingParams, f) -> np.ndarray:
+    """Complex H(j2πf) = Hh·Hl·Ht·Hs, term by term as printed in spec §6 (p = j2πf, ωi = 2π fi)."""
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    p = 2j * np.pi * f
+    w1, w2, w3, w4 = (2 * np.pi * x for x in (w.f1, w.f2, w.f3, w.f4))
+    with np.errstate(divide="ignore", invalid="ignore"):
+        r = w1 / p
+        Hh = np.where(f > 0, 1.0 / (1.0 + math.sqrt(2) * r + r**2), 0.0)
+    Hl = 1.0 / (1.0 + math.sqrt(2) * p / w2 + (p / w2) ** 2)
+    Ht = (1.0 + p / w3) / (1.0 + p / (w.Q4 * w4) + (p / w4) ** 2)
+    if w.f5 is None:
+        Hs = 1.0
+    else:
+        w5, w6 = 2 * np.pi * w.f5, 2 * np.pi * w.f6
+        Hs = (w5 / w6) ** 2 * (1.0 + p / (w.Q5 * w5) + (p / w5) ** 2) / (1.0 + p / (w.Q6 * w6) + (p / w6) ** 2)
+    return Hh * Hl * Ht * Hs
+
+
+def weighting_gain(w: WeightingParams, f) -> np.ndarray:
+    return np.abs(weighting_response(w, f))
+
+
+def weighting_sections(w: WeightingParams) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The same filter as second-order sections (num, den) in s, highest power first, each den monic."""
+    w1, w2, w3, w4 = (2 * np.pi * x for x in (w.f1, w.f2, w.f3, w.f4))
+    sec = [
+        (np.array([1.0, 0.0, 0.0]), np.array([1.0, math.sqrt(2) * w1, w1**2])),  # Hh = s²/(s² + √2 ω1 s + ω1²)
+        (np.array([0.0, 0.0, w2**2]), np.array([1.0, math.sqrt(2) * w2, w2**2])),  # Hl
+        (np.array([0.0, w4**2 / w3, w4**2]), np.array([1.0, w4 / w.Q4, w4**2])),  # Ht = ω4²/ω3 (s + ω3)/(…)
+    ]
+    if w.f5 is not None:
+        w5, w6 = 2 * np.pi * w.f5, 2 * np.pi * w.f6
+        # (ω5/ω6)² (1 + s/(Q5ω5) + s²/ω5²)/(1 + s/(Q6ω6) + s²/ω6²)
+        #   = (s² + ω5/Q5 s + ω5²)/(s² + ω6/Q6 s + ω6²)
+        sec.append((np.array([1.0, w5 / w.Q5, w5**2]), np.array([1.0, w6 / w.Q6, w6**2])))
+    return sec
+
+
+def weighting_state_space(w: WeightingParams):
+    """(A, B, C, D) of the cascade of `weighting_sections` (controllable canonical form per section)."""
+    A = np.zeros((0, 0))
+    B = np.zeros((0, 1))
+    C = np.zeros((1, 0))
+    D = np.ones((1, 1))
+    for num, den in weighting_sections(w):
+        # section: x' = As x + Bs u, y = Cs x + Ds u; den = s² + a1 s + a0, num = b2 s² + b1 s + b0
+        a1, a0 = den[1], den[2]
+        b2, b1, b0 = num
+        As = np.array([[0.0, 1.0], [-a0, -a1]])
+        Bs = np.array([[0.0], [1.0]])
+        Cs = np.array([[b0 - b2 * a0, b1 - b2 * a1]])
+        Ds = np.array([[b2]])
+        # series: previous (A, B, C, D) feeds this section
+        n = A.shape[0]
+        A = np.block([[A, np.zeros((n, 2))], [Bs @ C, As]])
+        B = np.vstack([B, Bs @ D])
+        C = np.hstack([Ds @ C, Cs])
+        D = Ds @ D
+    return A, B, C, D
+
+
+# The weighted comfort outputs: (FMU output name, weighting, underlying unweighted output of `outputs`)
+COMFORT_SIGNALS = {
+    "comfort.seat.aw": (WK, "seat.acceleration"),
+    "comfort.pitch.aw": (WE, "body.pitchAcceleration"),
+}
+PITCH_K = 0.4  # m/rad, ISO 2631-1 comfort factor for ry on the seat (spec §6)
+
+
+def comfort_psd(veh: Vehicle, road: Road, f, names=None) -> dict[str, np.ndarray]:
+    """One-sided PSD of the weighted signals: |W(f)|² G_y(f), G_y the coherent front/rear PSD of `output_psd`."""
+    names = list(COMFORT_SIGNALS if names is None else names)
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    base = output_psd(veh, road, f, [COMFORT_SIGNALS[n][1] for n in names])
+    return {n: weighting_gain(COMFORT_SIGNALS[n][0], f) ** 2 * base[COMFORT_SIGNALS[n][1]] for n in names}
+
+
+def comfort_aw_freq(veh: Vehicle, road: Road, names=None, **kw) -> dict[str, float]:
+    """a_w of the weighted signals by the variance integral of |W|² G_y (same grid and convergence check as
+    `variance_freq`)."""
+    names = list(COMFORT_SIGNALS if names is None else names)
+    var = variance_freq(veh, road, names, psd=comfort_psd, **kw)
+    return {k: math.sqrt(v) for k, v in var.items()}
+
+
+def comfort_aw_lyapunov(veh: Vehicle, road: Road, names=None) -> dict[str, float]:
+    """a_w for the cut-off road in the time domain: each wheel's augmented state [x; q] extended by the weighting
+    filter driven by the unweighted output (seat and pitch accelerations have no road feedthrough), then the
+    Lyapunov/Sylvester route of `variance_lyapunov`."""
+    if road.kind != "cutoff":
+        raise ValueError("the Lyapunov route needs a rational road PSD (cut-off road)")
+    names = list(COMFORT_SIGNALS if names is None else names)
+    A, B = veh.state_space()
+    M, C, K = veh.M(), veh.C(), veh.K()
+    Mi = np.linalg.inv(M)
+    alpha = 2 * np.pi * road.n_c * road.v
+    g = np.pi * N0 * math.sqrt(2 * road.Gd * road.v)
+    n = A.shape[0]
+    rows = outputs(veh)
+    res = {}
+    for name in names:
+        wpar, base = COMFORT_SIGNALS[name]
+        r = rows[base]
+        if np.any(r.u) or np.any(r.du) or np.any(r.acc @ Mi @ veh.Kq()):
+            raise ValueError(f"{base} has road feedthrough; not supported here")
+        cy = np.concatenate([r.q + r.acc @ (-Mi @ K), r.v + r.acc @ (-Mi @ C)])  # y = cy x
+        Aw, Bw, Cw, Dw = weighting_state_space(wpar)
+        if abs(Dw[0, 0]) > 0:
+            raise ValueError("weighting with feedthrough")
+        m = Aw.shape[0]
+        F = []
+        for i in range(2):
+            Fi = np.zeros((n + 1 + m, n + 1 + m))
+            Fi[:n, :n] = A
+            Fi[:n, n] = B[:, i]
+            Fi[n, n] = -alpha
+            Fi[n + 1:, :n] = Bw @ cy[None, :]
+            Fi[n + 1:, n + 1:] = Aw
+            F.append(Fi)
+        G = np.zeros((n + 1 + m, 1))
+        G[n, 0] = g
+        GG = G @ G.T
+        Sf = sla.solve_continuous_lyapunov(F[0], -GG)
+        Sr = sla.solve_continuous_lyapunov(F[1], -GG)
+        Y = sla.solve_sylvester(F[0], F[1].T, -GG)
+        X = sla.expm(F[0] * veh.L / road.v) @ Y
+        c = np.concatenate([np.zeros(n + 1), Cw[0]])
+        res[name] = math.sqrt(float(c @ Sf @ c + c @ Sr @ c + 2 * c @ X @ c))
+    return res
+
+
+def expected_comfort_aw_and_sigma(veh: Vehicle, road: Road, T: float, dt: float | None = None, names=None):
+    """{name: (a_w exact, relative std of the a_w estimate from a record of length T sampled at dt)}: the scatter
+    helper `rms_relative_std` applied to the weighted PSD."""
+    names = list(COMFORT_SIGNALS if names is None else names)
+    aw = comfort_aw_freq(veh, road, names)
+    f = psd_grid(road)
+    psd = comfort_psd(veh, road, f, names)
+    return {n: (aw[n], rms_relative_std(f, psd[n], T, dt)) for n in names}
+
+
+def engine_frequency_response(veh: Vehicle, f, names=None) -> dict[str, np.ndarray]:
+    """Complex response of each output (of `outputs`, road held at zero) to a unit engine force P = e^{jωt} on the
+    engine mass (spec §1: e₃ P)."""
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    w = 2 * np.pi * f
+    M, C, K = veh.M(), veh.C(), veh.K()
+    Z = K[None] + 1j * w[:, None, None] * C[None] - (w**2)[:, None, None] * M[None]
+    e3 = np.zeros((5, 1))
+    e3[2, 0] = 1.0
+    Q = np.linalg.solve(Z, np.broadcast_to(e3, (len(f), 5, 1)))[:, :, 0]
+    rows = outputs(veh)
+    names = rows.keys() if names is None else names
+    H = {}
+    for n in names:
+        r = rows[n]
+        P = r.q[None, :] + 1j * w[:, None] * r.v[None, :] - (w**2)[:, None] * r.acc[None, :]
+        H[n] = np.einsum("fi,fi->f", P, Q)
+    return H
+
+
+def engine_sine_amplitudes(veh: Vehicle, f, unbalance: float) -> dict[str, np.ndarray]:
+    """Steady-state amplitudes for the engine force U ω² cos ωt (order and speed folded into f, Hz), road at zero:
+    seat acceleration, Wk-weighted seat acceleration, pitch acceleration, We-weighted pitch acceleration."""
+    f = np.atleast_1d(np.asarray(f, dtype=float))
+    force = unbalance * (2 * np.pi * f) ** 2
+    H = engine_frequency_response(veh, f, ["seat.acceleration", "body.pitchAcceleration"])
+    seat = np.abs(H["seat.acceleration"]) * force
+    pitch = np.abs(H["body.pitchAcceleration"]) * force
+    return {"seat": seat, "seat_weighted": seat * weighting_gain(WK, f),
+            "pitch": pitch, "pitch_weighted": pitch * weighting_gain(WE, f)}

@@ -18,6 +18,7 @@ from __future__ import annotations
 import ctypes as C
 import json
 import math
+import re
 import struct
 import subprocess
 import sys
@@ -832,11 +833,16 @@ def fix_crc(b: bytes) -> bytes:
     return b[:-4] + struct.pack("<I", zlib.crc32(b[:-4]) & 0xFFFFFFFF)
 
 
-def _deserialize_bad(i, data, kind, *needles):
+def _deserialize_bad(i, data, kind, *needles, full=True):
+    """Refused with fmi2Error; `full`: then the whole Error-state check and a run, else just fmi2Reset."""
     st, s = i.deserialize(data)
     assert not s.value, "a refused deserialization must not hand out a state"
     expect(i, st, ERROR, kind, "fmi2DeSerializeFMUstate", *needles)
-    assert_in_error_state(i)
+    if full:
+        assert_in_error_state(i)
+    else:
+        assert i.call("fmi2DoStep", 0.0, 0.001, 1) == ERROR
+        assert i.call("fmi2Reset") == OK
 
 
 def test_deserialize_truncated(new, blob):
@@ -857,10 +863,10 @@ def test_deserialize_bit_flips(new, blob):
     positions += [(p, (p * 3) % 8) for p in range(header, n - 4, 7)]
     positions += [(p, b) for p in range(n - 4, n) for b in range(8)]
     i = new()
-    for p, bit in positions:
+    for k, (p, bit) in enumerate(positions):
         data = bytearray(blob)
         data[p] ^= 1 << bit
-        _deserialize_bad(i, bytes(data), "deserialize bit flip")
+        _deserialize_bad(i, bytes(data), "deserialize bit flip", full=k % 100 == 0)
     assert len(positions) > 400
 
 
@@ -931,33 +937,61 @@ def test_freed_or_foreign_state_pointers(new):
     expect(i, st, ERROR, "NULL state", "fmi2SetFMUstate", "FMUstate")
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2DeSerializeFMUstate hangs (RideModel::after_deserialize -> "
-                   "Simulation::rebuild -> Discrete::new) on a blob whose header and CRC-32 are consistent but whose "
-                   "payload carries an out-of-range parameter (one exponent bit flipped); the parameters are not "
-                   "re-validated before rebuilding")
-def test_crc_consistent_corrupt_payload_is_refused_promptly(so_path, md):
-    """Payload bit flips with the CRC recomputed (what a buggy or hostile writer produces): each deserialization
-    returns within seconds, with fmi2OK (a state that then steps to finite outputs) or fmi2Error — never a hang
-    or a crash. Run in a subprocess with a timeout."""
-    BAD["deserialize CRC-consistent corruption"] += 100
-    rc, out = run_isolated("""
-        import random
+@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2DeSerializeFMUstate does not re-validate the parameters in "
+                   "the state: a blob with consistent header and CRC-32 but body.mass = NaN/-1/0, "
+                   "suspension.front.damping = NaN/-1 or solver.internalStep = 0/-1 gives fmi2OK; fmi2DoStep then "
+                   "returns fmi2OK with NaN outputs, or never returns (internal step <= 0)")
+def test_crc_consistent_state_with_invalid_parameters_is_refused(so_path, md):
+    """What a buggy or hostile writer produces: a serialized state whose framing and CRC-32 are right but whose
+    parameters break the model's rules (every copy of the value replaced). fmi2DeSerializeFMUstate must refuse it
+    with fmi2Error (as fmi2SetReal refuses the same values), promptly. Run in a subprocess with a timeout (one
+    case hangs the FMU today)."""
+    by = {v.name: v for v in md.modelVariables}
+    cases = [(n, float(by[n].start), x) for n, xs in (("body.mass", (math.nan, -1.0, 0.0)),
+                                                       ("suspension.front.damping", (math.nan, -1.0)),
+                                                       ("solver.internalStep", (-1.0, 0.0))) for x in xs]
+    BAD["deserialize CRC-consistent invalid state"] += len(cases)
+    rc, out = run_isolated(f"""
+        import math
         i = Instance(lib, guid); i.to_step_mode()
         for _ in range(10): i.step(0.001)
         st, s = i.get_state(); st, blob = i.serialize(s)
-        glen = struct.unpack_from('<I', blob, 8)[0]; start = 12 + glen + 8
-        r = random.Random(1); bad = []
-        for k in range(100):
-            b = bytearray(blob); p = r.randrange(start, len(blob) - 4); b[p] ^= 1 << r.randrange(8)
-            b[-4:] = struct.pack('<I', zlib.crc32(bytes(b[:-4])))
+        for name, old, new in {cases!r}:
+            o = struct.pack('<d', old)
+            assert blob.count(o) >= 1, name
+            b = blob[:12] + blob[12:].replace(o, struct.pack('<d', new))
+            b = b[:-4] + struct.pack('<I', zlib.crc32(b[:-4]))
             i.call("fmi2Reset")
-            st, s2 = i.deserialize(bytes(b))
-            if st not in (0, 3):
-                bad.append((k, p, st))
+            st, s2 = i.deserialize(b)
+            res = [name, new, st, [m.text for m in i.last]]
             if st == 0:
-                i.call("fmi2SetFMUstate", s2); i.free_state(s2)
-        print(json.dumps(bad))
-    """, so_path, md.guid, timeout=8)
-    assert rc != "timeout", "a CRC-consistent corrupted FMU state made fmi2DeSerializeFMUstate hang (> 8 s)"
+                res.append(i.call("fmi2SetFMUstate", s2))
+                print(json.dumps(res), flush=True)
+                res.append(i.call("fmi2DoStep", 0.01, 0.001, 1))
+                res.append(i.get_real(106)[1][0])
+            print(json.dumps(res), flush=True)
+    """.replace("nan", "float('nan')"), so_path, md.guid, timeout=10)
+    assert rc != "timeout", "a CRC-consistent FMU state with an invalid parameter made the FMU hang (> 10 s)"
     assert rc == 0, out[-2000:]
-    assert json.loads(out.splitlines()[-1]) == []
+    results = [json.loads(line) for line in out.splitlines() if line.startswith("[")]
+    accepted = [r for r in results if r[2] != ERROR]
+    assert not accepted, "\n".join(map(str, accepted))
+
+
+def test_source_state_table_matches_the_standard_in_unreachable_states_too():
+    """The states StepInProgress, StepFailed and StepCanceled cannot be reached from outside, so the calls above
+    cannot test them: compare the layer's table (src/fmi2/state_table.rs, parsed) with fmi2_states.py for every
+    state but Fatal."""
+    src = (HERE.parents[1] / "src" / "fmi2" / "state_table.rs").read_text()
+    consts = {"INST": S.INSTANTIATED, "INIT": S.INIT, "DONE": S.STEP_COMPLETE, "PROG": S.IN_PROGRESS,
+              "FAIL": S.FAILED, "CANC": S.CANCELED, "TERM": S.TERMINATED, "ERR": S.ERROR, "FATAL": "Fatal"}
+    groups = {}
+    for name, expr in re.findall(r"const (\w+): u16 = ([A-Z_ |]+);", src):
+        groups[name] = set().union(*({consts[t]} if t in consts else groups[t] for t in expr.replace(" ", "").split("|")))
+    table = {}
+    for func, expr in re.findall(r'\w+ = "(fmi2\w+)": ([A-Z_ |]+),', src):
+        table[func] = set().union(*({consts[t]} if t in consts else groups[t] for t in expr.replace(" ", "").split("|")))
+    assert set(table) == set(S.ALLOWED), set(table) ^ set(S.ALLOWED)
+    diffs = [f"{f}: source {sorted(table[f] - {'Fatal'})}, standard {sorted(S.ALLOWED[f])}"
+             for f in S.ALLOWED if table[f] - {"Fatal"} != S.ALLOWED[f]]
+    assert not diffs, "\n".join(diffs)

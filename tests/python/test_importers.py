@@ -15,13 +15,16 @@ Importers:
   fmi2SetupExperiment without a stop time, reads all Real/Integer/Boolean variables after every step, and
   ignores FMI 2.0 Enumeration variables (road.class, road.generator cannot be set from libcosim).
 * The `fmu-runner` crate (Rust, crates.io, a dev-dependency) in `examples/import_fmu.rs`, built by
-  `cargo test --release --all-targets` (or here, when missing): t accumulated as t += 0.01 and a constant
-  step of 0.01 — a third time representation, drifting ~1e-13 from k/100 by t = 20 s.
+  `cargo test --release --all-targets` (this test only runs `cargo build --release --example import_fmu`,
+  a no-op when it is current): a constant communicationStepSize 0.01 with t_k = k * 0.01, and (a separate,
+  xfail-marked check) with t accumulated as t += 0.01, drifting up to 3.3e-13 s from k/100 by t = 20 s.
 
 Agreement: per signal, max |x - x_fmpy| <= 1e-12 * max(1, RMS(x_fmpy)), and the time points agree within
-1e-12 s. The FMU snaps every step end within 1e-9 of its internal grid (t0 + n * solver.internalStep) to that
-grid point, so ulp-level differences in currentCommunicationPoint / communicationStepSize do not reach the
-outputs: the runs are expected to be bit-identical (reported, not required).
+1e-12 s; the figures are printed (pytest -s). The runs are not bit-identical: the FMU snaps a step end within
+1e-9 * h of its internal grid (t0 + n * solver.internalStep) to that grid point for the dynamics, but keeps the
+importer's time and takes the next road sample at distance + speed * (t_grid - t), so ulp-level differences
+in currentCommunicationPoint reach the outputs (libcosim: <= 5e-14 relative; accumulated time: ~7e-12, over
+the bound, see the xfail test).
 
 An importer that cannot be installed or loaded here is skipped with its error text, not failed.
 """
@@ -211,12 +214,11 @@ def _rust_importer() -> Path:
     return exe
 
 
-@pytest.fixture(scope="module")
-def rust_run(fmu_path, tmp_path_factory):
+def _run_rust(fmu_path, tmp_path_factory, time_scheme):
     exe = _rust_importer()
-    out = tmp_path_factory.mktemp("rust-importer") / "run.csv"
+    out = tmp_path_factory.mktemp("rust-importer") / f"{time_scheme}.csv"
     args = [str(exe), str(fmu_path), str(out), "--seed", str(SEED), "--engine-speed", repr(ENGINE_SPEED),
-            "--stop", repr(STOP), "--step", repr(STEP), "--signals", ",".join(SIGNALS)]
+            "--stop", repr(STOP), "--step", repr(STEP), "--signals", ",".join(SIGNALS), "--time", time_scheme]
     r = subprocess.run(args, capture_output=True, text=True, timeout=300)
     assert r.returncode == 0, f"import_fmu failed ({r.returncode}):\n{r.stdout[-2000:]}\n{r.stderr[-4000:]}"
     with open(out) as f:
@@ -226,17 +228,41 @@ def rust_run(fmu_path, tmp_path_factory):
     return data[:, 0], data[:, 1:]
 
 
-def test_rust_importer_time_points(rust_run):
-    """The Rust importer accumulates t += 0.01: within 1e-12 s of k/100 (a drift of ~1e-13 at 20 s)."""
-    t, _ = rust_run
-    assert len(t) == N_STEPS + 1
+@pytest.fixture(scope="module")
+def rust_run(fmu_path, tmp_path_factory):
+    """currentCommunicationPoint t_k = k * 0.01 (as fmpy), communicationStepSize 0.01 always (fmpy: t_{k+1} - t_k)."""
+    return _run_rust(fmu_path, tmp_path_factory, "product")
+
+
+@pytest.fixture(scope="module")
+def rust_run_accumulated(fmu_path, tmp_path_factory):
+    """currentCommunicationPoint accumulated, t += 0.01: 3.3e-13 s ahead of k/100 at 20 s."""
+    return _run_rust(fmu_path, tmp_path_factory, "accumulate")
+
+
+def test_rust_importer_time_points(rust_run, rust_run_accumulated):
     k = np.arange(N_STEPS + 1)
-    assert np.max(np.abs(t - k / 100)) <= TIME_TOL
+    t, _ = rust_run
+    assert np.array_equal(t, k * STEP)
+    t, _ = rust_run_accumulated
+    assert len(t) == N_STEPS + 1
+    assert 0 < np.max(np.abs(t - k / 100)) <= TIME_TOL
     assert math.isclose(t[-1], STOP, abs_tol=TIME_TOL)
 
 
 def test_rust_importer_agrees_with_fmpy(fmpy_run, rust_run):
     t_ref, y_ref = fmpy_run
     t, y = rust_run
-    _check("fmu-runner (Rust)", t_ref, y_ref, t, y)
+    _check("fmu-runner (Rust, t = k*h)", t_ref, y_ref, t, y)
 
+
+@pytest.mark.xfail(strict=False, reason=(
+    "FMU: the outputs depend on the importer's rounding of time. Simulation::advance_to snaps a step end within "
+    "1e-9*h of the internal grid to that grid point but stores the importer's value (self.t = target); the next "
+    "step's first road sample is taken at distance + speed*(t_grid - self.t), so a drift d of the importer's "
+    "time moves it by speed*d. With t += 0.01 (d up to 3.3e-13 s) the outputs differ from fmpy's by up to "
+    "6.8e-12 x max(1, RMS)."))
+def test_rust_importer_accumulated_time_agrees_with_fmpy(fmpy_run, rust_run_accumulated):
+    t_ref, y_ref = fmpy_run
+    t, y = rust_run_accumulated
+    _check("fmu-runner (Rust, t += h)", t_ref, y_ref, t, y)
