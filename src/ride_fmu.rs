@@ -68,7 +68,15 @@ impl RideModel {
         Ok(())
     }
 
-    /// Road parameters are fixed: checked together when the run starts.
+    /// Road parameters are fixed: each must be a finite number when set; their rules, some of which relate
+    /// two of them, are checked together when the run starts.
+    pub fn set_road_real(&mut self, name: &str, value: f64, apply: impl FnOnce(&mut RoadParams)) -> ModelResult {
+        if !value.is_finite() {
+            return Err(ModelError::invalid(name, value, "must be a finite number"));
+        }
+        self.set_road(apply)
+    }
+
     pub fn set_road(&mut self, apply: impl FnOnce(&mut RoadParams)) -> ModelResult {
         apply(&mut self.road);
         Ok(())
@@ -218,7 +226,9 @@ impl Model for RideModel {
 
     fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
         let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
-        let report = sim.advance_to(current_time + step);
+        let target = current_time + step;
+        sim.check_target(target).map_err(model_error)?;
+        let report = sim.advance_to(target);
         let a = report.new_advisories;
         for (flag, what) in [
             (a.crest_factor_above_9, "the seat's crest factor exceeds 9"),
@@ -281,7 +291,17 @@ impl Model for RideModel {
     }
 
     fn after_deserialize(&mut self) -> ModelResult {
+        // Bytes with the right framing and checksum can still hold values no setter would have accepted.
+        self.vehicle.validate().map_err(model_error)?;
+        self.road.validate().map_err(model_error)?;
+        check_internal_step(self.internal_step).map_err(model_error)?;
+        check_speed(self.speed).map_err(model_error)?;
+        check_height(self.height_input).map_err(model_error)?;
+        if !(self.comfort_start.is_finite() && self.start_time.is_finite() && self.speed_rate.is_finite() && self.height_rate.is_finite()) {
+            return Err(ModelError::new("the FMU state is corrupt: a time or input rate is not a finite number."));
+        }
         if let Some(sim) = &mut self.sim {
+            sim.validate().map_err(model_error)?;
             sim.rebuild();
         }
         Ok(())

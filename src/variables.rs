@@ -42,7 +42,7 @@ macro_rules! road_parameter {
     ($name:literal, $vr:literal, $unit:expr, $min:expr, $desc:literal, $field:ident) => {
         real_parameter!($name, $vr, Fixed, $unit, None, $min, None, $desc,
             get: |m: &RideModel| m.road.$field,
-            set: |m: &mut RideModel, v: f64| m.set_road(|r| r.$field = v))
+            set: |m: &mut RideModel, v: f64| m.set_road_real($name, v, |r| r.$field = v))
     };
 }
 

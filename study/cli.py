@@ -120,10 +120,12 @@ def main(argv=None):
             done.append(sweep_study(ex, out / "sweep", st, params, monte_carlo=mc, seed_base=args.seed_base,
                                     fixed=fixed))
         where = ex.where
+        timing = "; ".join(f"{d}: {n} runs in {w:.2f} s" for d, n, w in ex.timings)
+        startup = ex.startup
     wall = time.perf_counter() - t0
     if args.study == "all":
         rep = Report("VehicleRide studies", out)
-        rep.p(f"Ran on {where} in {wall:.1f} s wall time.")
+        rep.p(f"Ran on {where} in {wall:.1f} s wall time (cluster start {startup:.1f} s; {timing}).")
         for d in done:
             rep.link(f"{d['name']}/report.html", f"{d['name']}: {d['report'].parent.name}/report.html")
         rep.write("index.html")
@@ -135,5 +137,5 @@ def main(argv=None):
     for d in done:
         nf = len(d.get("failed") or [])
         print(f"{d['name']}: {d['report']}" + (f"  ({nf} failed runs, see the report)" if nf else ""))
-    print(f"wall time {wall:.1f} s on {where}", file=sys.stderr)
+    print(f"wall time {wall:.1f} s on {where} (cluster start {startup:.1f} s; {timing})", file=sys.stderr)
     return 0

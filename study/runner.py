@@ -117,6 +117,7 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
         dec = lambda b: b.decode(errors="replace") if isinstance(b, bytes) else str(b or "")
         log.append((STATUS[int(status)] if 0 <= int(status) < len(STATUS) else str(status), dec(category), dec(message)))
 
+    # debug_logging=True: this FMU sends warnings (tyre lift-off, ISO 2631 advisories) only with logging on
     out = {"key": spec.key, "ok": False, "error": None, "log": log, "series": None, "summary": {},
            "worker": f"{os.uname().nodename}:{os.getpid()}", "wall": 0.0}
     try:
@@ -127,7 +128,7 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
         sv.update(spec.values)
         res = fmpy.simulate_fmu(unzip, model_description=md, fmi_type="CoSimulation", start_time=0.0,
                                 stop_time=spec.duration, output_interval=spec.interval, start_values=sv,
-                                output=want, logger=logger, debug_logging=False, validate=False)
+                                output=want, logger=logger, debug_logging=True, validate=False)
     except Exception as e:  # noqa: BLE001 - reported, not raised
         errors = [m for s, _, m in log if s in ("Error", "Fatal", "Discard")]
         out["error"] = f"{type(e).__name__}: {e}" + (f" | FMU: {' / '.join(errors)}" if errors else "")
@@ -172,6 +173,8 @@ class Executor:
         self.send_fmu, self.progress = send_fmu, progress
         self.client = self.cluster = None
         self._fmu_arg = None
+        self.timings: list[tuple[str, int, float]] = []  # (desc, runs, wall s of the runs) per map call
+        self.startup = 0.0  # s to start (or connect to) the cluster
 
     @property
     def where(self) -> str:
@@ -189,6 +192,7 @@ class Executor:
             return self
         from distributed import Client, LocalCluster
 
+        t0 = time.perf_counter()
         if self.scheduler:
             self.client = Client(self.scheduler)
         else:
@@ -201,6 +205,7 @@ class Executor:
             self._fmu_arg = self.client.scatter(FmuBytes.read(self.fmu_path), broadcast=True)
         else:
             self._fmu_arg = str(self.fmu_path.resolve())
+        self.startup = time.perf_counter() - t0
         return self
 
     def __exit__(self, *exc):
@@ -219,6 +224,7 @@ class Executor:
             raise ValueError("run keys must be unique")
         bar = tqdm(total=len(specs), desc=desc, unit="run", delay=1.0, file=sys.stderr,
                    disable=not self.progress, leave=False)
+        t0 = time.perf_counter()
         try:
             if self.client is None:
                 out = []
@@ -239,3 +245,4 @@ class Executor:
             return out
         finally:
             bar.close()
+            self.timings.append((desc, len(specs), time.perf_counter() - t0))

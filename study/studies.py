@@ -83,7 +83,12 @@ def _place_signal(r, how, values, settle):
 
 
 def _nearest_mode(f, values, tol=0.15):
-    cands = [(fd, f"{name} ({fd:.2f} Hz)") for (fd, _), name in zip(modes.damped_modes(values), modes.MODE_NAMES)]
+    dm = modes.damped_modes(values)
+    cands = [(dm[0][0], f"body bounce / pitch ({dm[0][0]:.2f} / {dm[1][0]:.2f} Hz)"),
+             (dm[1][0], f"body bounce / pitch ({dm[0][0]:.2f} / {dm[1][0]:.2f} Hz)"),
+             (dm[2][0], f"engine on mounts ({dm[2][0]:.2f} Hz)"),
+             (dm[3][0], f"wheel hop ({dm[3][0]:.2f} / {dm[4][0]:.2f} Hz)"),
+             (dm[4][0], f"wheel hop ({dm[3][0]:.2f} / {dm[4][0]:.2f} Hz)")]
     if values.get("engine.unbalance", 1.0) != 0:
         fe = modes.engine_frequency(values)
         cands.append((fe, f"engine excitation ({fe:g} Hz)"))
@@ -194,7 +199,8 @@ def psd_study(ex, out: Path, st: Settings, speed_kmh=40.0, road_class=3, generat
 
     sp0, r0 = next((sp, r) for sp, r in ok if sp.tags["engine"] == "on")
     t = r0["series"]["time"]
-    w = (t >= st.settle + 10) & (t < st.settle + 13)
+    t0w = st.settle + min(10.0, max(0.0, t[-1] - st.settle - 3.0))
+    w = (t >= t0w) & (t < t0w + 3)
     fig, axes = plt.subplots(len(PLACES) - 1, 1, figsize=(11, 11), sharex=True)
     for ax, (pid, label, how, *_r) in zip(axes, PLACES[:-1]):
         x = _place_signal(r0, how, sp0.values, 0.0)
@@ -246,14 +252,15 @@ def _psd_explanation(pid, paper, fpk, fpk_off, mode, mode_p, near, fmodes, f, g,
     agree = (f"Agrees with the paper's {paper:g} Hz." if abs(fpk - paper) <= 0.15 * paper
              else f"Differs from the paper's {paper:g} Hz.")
     why = {
-        "seat": (f"The road velocity of a Wiener road is white, so the body acceleration PSD rises like f² up to the "
-                 f"body modes ({fb:.2f} / {fp_:.2f} Hz) and is largest there; the seat is 0.15 m behind the CG and "
-                 f"moves mainly in heave. The second hump is wheel hop ({ffh:.2f} / {frh:.2f} Hz) passed through the "
-                 f"suspension. Near the paper's 10 Hz the model has, on the contrary, a dip: front and rear wheels see "
-                 f"the same road L/v = {L_DEFAULT / v:.3f} s apart, and the heave input |1 + e^(-j2πfL/v)| has notches "
-                 f"at (2k+1)·v/(2L), one at {notch:.2f} Hz. A 10 Hz main peak at a real seat base needs a floor-panel "
-                 f"or seat-frame resonance, which a rigid body has not. The 25 Hz engine line is "
-                 f"{line:.1e} of the main peak here."),
+        "seat": (f"The seat is 0.15 m behind the CG and moves mainly in heave. On a Wiener road the road velocity "
+                 f"is white, so its acceleration PSD has two humps of similar height: the body modes "
+                 f"({fb:.2f} / {fp_:.2f} Hz) and wheel hop ({ffh:.2f} / {frh:.2f} Hz) passed through the suspension; "
+                 f"which one is the maximum depends on the record (here {fpk:.2f} Hz). Close to the paper's 10 Hz the "
+                 f"model has a dip: front and rear wheels see the same road L/v = {L_DEFAULT / v:.3f} s apart and "
+                 f"the heave input |1 + e^(-j2πfL/v)| has notches at (2k+1)·v/(2L), one at {notch:.2f} Hz. A 10 Hz "
+                 f"main peak at a real seat base comes from a floor-panel or seat-frame resonance (or the hop of a "
+                 f"car with softer tyres), which a rigid body has not. The 25 Hz engine line is {line:.1e} of the "
+                 f"main peak here."),
         "front_mount": (f"The paper's 25 Hz is the engine's second order at 750 rpm idle, and the model has the 25 Hz "
                         f"line at this point (the mounts act 0.10 m ahead of it), but at {line:.1e} of its main peak: "
                         f"the point sits next to the mounts, so the lightly damped engine-on-mounts mode "
@@ -268,14 +275,17 @@ def _psd_explanation(pid, paper, fpk, fpk_off, mode, mode_p, near, fmodes, f, g,
                    f"coupled), and the model's road-excited engine PSD does peak there (main peak {fpk_off:.2f} Hz "
                    f"with the engine off). With the engine running, the shaking force acts on the engine mass itself "
                    f"(≈159 N on 160 kg, ≈1 m/s² amplitude at 25 Hz), so the 25 Hz line is the main peak."),
-        "rear_axle": (f"The rear axle's own wheel hop ({frh:.2f} Hz damped; the acceleration PSD of a white-velocity "
-                      f"road input peaks a little above it). A 7 Hz hop would need about (12.7/7)² ≈ 3.3× the "
+        "rear_axle": (f"The rear axle's main peak is the wheel-hop hump ({ffh:.2f}–{frh:.2f} Hz damped; the rear "
+                      f"hop is coupled to the front one through the body, and the hump is broad, ζ ≈ 0.2–0.3). A 7 Hz hop would need about (12.7/7)² ≈ 3.3× the "
                       f"unsprung mass or a much softer tyre; the paper's 7 Hz is more likely a beam-axle wind-up or "
                       f"driveline mode, which a 5-DOF model has not."),
         "front_axle": (f"The front axle carries the broad front-hop hump ({ffh:.2f} Hz damped, ζ {fmodes[3][1]:.2f}) "
-                       f"with the sharp engine-on-mounts mode ({fe:.2f} Hz) on top of it: the engine hangs on the body "
-                       f"right above the front axle, so that mode is strongly coupled to it (same peak with the "
-                       f"engine off: {fpk_off:.2f} Hz). The paper's 10 Hz is reproduced within the resolution."),
+                       f"with the lightly damped engine-on-mounts mode ({fe:.2f} Hz) next to it: the engine hangs on "
+                       f"the body right above the front axle, so the two are coupled (same peaks with the engine off: "
+                       f"main {fpk_off:.2f} Hz). The paper's 10 Hz is " + ("reproduced within 15 %." if abs(fpk - paper)
+                       <= 0.15 * paper else f"{100 * (1 - paper / fpk):.0f} % below the model's peak: a real tyre's "
+                       "lower dynamic stiffness and a heavier real front corner (brakes, knuckle, half shafts) put the "
+                       "hop lower.")),
     }[pid]
     return f"{agree} {at}{nearp}. {why}"
 
@@ -436,7 +446,8 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
             if r is None:
                 continue
             t = r["series"]["time"]
-            w = (t >= st.settle + 10) & (t < st.settle + 15)
+            t0w = st.settle + min(10.0, max(0.0, t[-1] - st.settle - 5.0))
+            w = (t >= t0w) & (t < t0w + 5)
             a1.plot(t[w], r["series"]["body.heaveAcceleration"][w], lw=0.8, label=lab)
             psds = [m["_psd"] for m in per[cell]]
             f = psds[0][0]

@@ -182,6 +182,9 @@ impl<M: Model> Instance<M> {
         if let Err(f) = &args.instance_name {
             return refuse(f.message.clone());
         }
+        if name.trim().is_empty() {
+            return refuse("the instance name is empty; FMI 2.0 requires at least one non-white-space character.".into());
+        }
         let guid = match args.guid {
             Ok(g) => g,
             Err(f) => return refuse(f.message),

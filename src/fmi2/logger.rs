@@ -91,10 +91,13 @@ impl Logger {
                 }
             }
         }
-        self.logging_on = logging_on;
         if categories.is_empty() {
+            // All categories on or off.
+            self.logging_on = logging_on;
             self.enabled.iter_mut().for_each(|e| *e = logging_on);
         } else {
+            // Only the named ones change; switching one on also switches logging on.
+            self.logging_on |= logging_on;
             indices.into_iter().for_each(|i| self.enabled[i] = logging_on);
         }
         Ok(())

@@ -242,6 +242,25 @@ impl Simulation {
         })
     }
 
+    /// Check a run that did not come from [`Simulation::new`] (a deserialized FMU state): every parameter by
+    /// its rule and every number finite, so a corrupt but well-formed state is refused, not run.
+    pub fn validate(&self) -> Result<(), InvalidParameter> {
+        self.params.validate()?;
+        self.road.params().validate()?;
+        check_internal_step(self.h)?;
+        check_speed(self.speed.at(self.t))?;
+        let finite = [self.t0, self.t, self.distance, self.comfort_start]
+            .into_iter()
+            .chain(self.x.iter().copied())
+            .chain(self.u_t.iter().copied())
+            .chain(self.w.iter().copied())
+            .all(f64::is_finite);
+        if !finite || self.road.wheelbase() != self.params.wheelbase() {
+            return Err(InvalidParameter::new("FMU state", "corrupt", "its run has non-finite values or a road that does not fit the vehicle"));
+        }
+        self.check_target(self.t)
+    }
+
     /// Rebuild what is not stored (after deserialization); idempotent.
     pub fn rebuild(&mut self) {
         if self.derived.is_none() {
@@ -447,11 +466,30 @@ impl Simulation {
         self.t0 + n as f64 * self.h
     }
 
-    /// Advance to `target` (≥ the current time).
+    /// Whether `advance_to(target)` can be done: a finite target on a grid whose index stays exact.
+    pub fn check_target(&self, target: f64) -> Result<(), InvalidParameter> {
+        let steps = (target - self.t0) / self.h;
+        if target.is_finite() && steps < MAX_GRID_STEPS {
+            Ok(())
+        } else {
+            Err(InvalidParameter::new(
+                "communication point",
+                target,
+                format!(
+                    "the run can reach at most t0 + {MAX_GRID_STEPS:e} internal steps ({} s at solver.internalStep = {} s)",
+                    self.t0 + MAX_GRID_STEPS * self.h,
+                    self.h
+                ),
+            ))
+        }
+    }
+
+    /// Advance to `target` (≥ the current time, checked by [`Self::check_target`]).
     pub fn advance_to(&mut self, target: f64) -> StepReport {
         let mut report = StepReport::default();
-        // A target this close to a grid point is that grid point.
-        let snap = 1e-9 * self.h;
+        // A target this close to a grid point is that grid point, whatever the importer's rounding of time
+        // (fmpy passes k·H, libcosim whole nanoseconds, others accumulate t += H).
+        let snap = 1e-6 * self.h + 4.0 * f64::EPSILON * target.abs();
         loop {
             let t_grid = self.grid_time(self.n + 1);
             let reaches_grid = target >= t_grid - snap;
@@ -475,7 +513,7 @@ impl Simulation {
                 let x_new = if full { discrete.full.step(&x, &u_t, &w) } else { discrete.partial(ss, dt).step(&x, &u_t, &w) };
                 self.x = x_new;
                 self.w = w;
-                self.distance += self.speed.integral(self.t, self.t + dt);
+                self.distance += self.speed.integral(self.t, end);
                 self.u_t = if reaches_grid { u_next } else { self.u_t + w * dt };
             }
             if reaches_grid {
@@ -492,8 +530,8 @@ impl Simulation {
                     self.seat_comfort.push(seat);
                     self.pitch_comfort.push(pitch);
                 }
+                // Reached: the run stays on the grid time, not the importer's rounding of it.
                 if (target - t_grid).abs() <= snap {
-                    self.t = target;
                     report.new_advisories = self.new_advisories();
                     return report;
                 }
@@ -541,6 +579,9 @@ impl Simulation {
         None
     }
 }
+
+/// Grid indices stay exact (and t0 + n·h advances) far below 2^53.
+pub const MAX_GRID_STEPS: f64 = (1u64 << 50) as f64;
 
 /// Internal step: (0, 0.1] s. The upper bound keeps the engine oscillator (≤ 500 Hz) meaningful... only
 /// in the exact sense: any step is exact for the linear system, but outputs are reported on this grid.
