@@ -274,7 +274,11 @@ impl Model for RideModel {
     }
 
     fn rate_view(&self) -> Option<Self> {
-        let sim = self.sim.as_ref()?;
+        // Before the run (an error during initialisation): the rates at the start, like the getters' values.
+        let view = match &self.sim {
+            Some(sim) => sim.rate_view(),
+            None => self.start(self.start_time).ok()?.rate_view(),
+        };
         // Everything but the run is small; the run's view leaves out the road and the comfort buffers.
         Some(Self {
             vehicle: self.vehicle.clone(),
@@ -286,7 +290,7 @@ impl Model for RideModel {
             speed_rate: self.speed_rate,
             height_rate: self.height_rate,
             start_time: self.start_time,
-            sim: Some(sim.rate_view()),
+            sim: Some(view),
         })
     }
 

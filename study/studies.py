@@ -467,18 +467,20 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
     for factor, flabel, levels in FACTORS:
         rows = [r for r in table if r["factor"] == flabel]
         pos = np.arange(3) + k
-        ax.bar(pos, [r["aw"] for r in rows], yerr=[r["aw_sd"] for r in rows], capsize=3,
-               color=["tab:blue", "tab:gray", "tab:red"], width=0.8)
+        ax.errorbar(pos, [r["aw"] for r in rows], yerr=[r["aw_sd"] for r in rows], fmt="o-", capsize=4,
+                    color="tab:blue", label="simulated (mean ± SD over seeds)" if k == 0 else None)
         if road_class == 3:
-            ax.plot(pos, [r["spec §7 a_w (class C, cut-off road)"] for r in rows], "k_", ms=18, mew=2)
+            ax.plot(pos, [r["spec §7 a_w (class C, cut-off road)"] for r in rows], "k_", ms=16, mew=2,
+                    label="spec §7 exact (cut-off road)" if k == 0 else None)
+        ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
         xs += list(pos)
-        labels += [f"{flabel}\n{r['level']}" for r in rows]
+        labels += [r["level"] for r in rows]
         k += 4
-    ax.set_xticks(xs, labels, fontsize=7)
+    ax.set_xticks(xs, labels, fontsize=8)
     ax.set_ylabel("seat a_w, m/s²")
-    ax.set_title(f"Seat a_w per factor level (bars: mean ± SD over {seeds} seeds; black: spec §7 exact, cut-off road)",
-                 fontsize=10)
+    ax.set_title(f"Seat a_w (ISO 2631-1 Wk) per factor level, {seeds} seeds × {duration:g} s", fontsize=10, pad=18)
     ax.grid(axis="y", alpha=0.3)
+    ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
     p_sum = save_figure(fig, out / "parametric_aw.png")
 

@@ -441,12 +441,9 @@ def valid_args(i: Instance, func: str):
     return a, cleanup
 
 
-# Allowed calls whose status is not fmi2OK by design: capability flags false (fmi2Error, see
-# test_conformance.py), and status kinds this FMU cannot report because fmi2DoStep never returns fmi2Pending
-# (fmi2Discard, section 4.2.3 of the standard).
-UNSUPPORTED = {"fmi2GetDirectionalDerivative": ERROR, "fmi2SetRealInputDerivatives": ERROR,
-               "fmi2GetRealOutputDerivatives": ERROR, "fmi2GetStatus": DISCARD, "fmi2GetIntegerStatus": DISCARD,
-               "fmi2GetStringStatus": DISCARD}
+# Allowed calls whose status is not fmi2OK by design: status kinds this FMU cannot report because fmi2DoStep
+# never returns fmi2Pending (fmi2Discard, section 4.2.3 of the standard).
+UNSUPPORTED = {"fmi2GetStatus": DISCARD, "fmi2GetIntegerStatus": DISCARD, "fmi2GetStringStatus": DISCARD}
 
 
 def test_every_call_in_every_reachable_state(new):
@@ -563,9 +560,6 @@ def test_bad_tunable_parameters_and_inputs_during_the_run(new, md):
             _check_bad_real(new, v, label, x, S.STEP_COMPLETE)
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2SetReal accepts +inf for road.roughness, road.waviness, "
-                   "road.minFrequency, road.maxFrequency, road.cutoffFrequency (no max declared, so the max is the "
-                   "largest double and +inf is above it) and only fmi2ExitInitializationMode rejects it")
 def test_plus_inf_without_declared_max_is_refused_at_set(new, md):
     """+inf for every Real parameter/input without a declared max: above the implicit max (the largest double),
     so fmi2SetReal itself must return fmi2Error naming the variable, not a later call."""
@@ -663,8 +657,6 @@ def test_huge_step_past_the_stop_time(new):
     assert i.step(0.001) == OK and i.step(0.001) == OK  # exactly up to the stop time is fine
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2DoStep(c, 0, 1e300, fmi2True) without a stop time never "
-                   "returns (the internal fixed-step loop cannot advance t on its grid once t + h_internal == t)")
 def test_huge_step_without_stop_time_returns(so_path, md):
     """A huge finite step (1e300 s) without a stop time: the FMU must return within seconds (fmi2Error or
     fmi2Discard with a message), not loop forever."""
@@ -722,9 +714,6 @@ def test_status_the_fmu_cannot_provide_is_discard(new):
     assert t.value == pytest.approx(i.time, abs=1e-12)
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2SetDebugLogging(c, fmi2False, 1, {\"logEvents\"}) switches "
-                   "debug logging off for ALL categories (Logger::set_debug_logging sets the global logging_on), "
-                   "so the still-enabled logStatusDiscard message of a later fmi2Discard is not logged")
 def test_disabling_one_category_keeps_the_others(new):
     """FMI 2.0 fmi2SetDebugLogging: loggingOn applies to the categories listed; the others keep their setting."""
     i = new(S.STEP_COMPLETE)
@@ -777,9 +766,6 @@ def test_instantiate_refusals(lib, md):
             assert n in problems[0][2], (n, problems)
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2Instantiate accepts an empty or all-white-space instanceName "
-                   "(FMI 2.0, fmi2Instantiate: the name \"must be non-empty (in other words, must have at least one "
-                   "character that is no white space)\")")
 def test_empty_instance_name_is_refused(lib, md):
     accepted = []
     for name in (b"", b"   ", b"\t"):
@@ -937,10 +923,6 @@ def test_freed_or_foreign_state_pointers(new):
     expect(i, st, ERROR, "NULL state", "fmi2SetFMUstate", "FMUstate")
 
 
-@pytest.mark.xfail(strict=True, reason="FMU bug: fmi2DeSerializeFMUstate does not re-validate the parameters in "
-                   "the state: a blob with consistent header and CRC-32 but body.mass = NaN/-1/0, "
-                   "suspension.front.damping = NaN/-1 or solver.internalStep = 0/-1 gives fmi2OK; fmi2DoStep then "
-                   "returns fmi2OK with NaN outputs, or never returns (internal step <= 0)")
 def test_crc_consistent_state_with_invalid_parameters_is_refused(so_path, md):
     """What a buggy or hostile writer produces: a serialized state whose framing and CRC-32 are right but whose
     parameters break the model's rules (every copy of the value replaced). fmi2DeSerializeFMUstate must refuse it

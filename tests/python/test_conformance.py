@@ -323,23 +323,27 @@ def test_variable_communication_step_size(new, model_description):
     assert t.value == pytest.approx(sum((0.001, 0.0005, 0.01, 0.00025, 0.1, 0.003)), abs=1e-12)
 
 
-def test_false_capabilities_are_not_half_implemented(new, model_description):
-    """providesDirectionalDerivative="false", canInterpolateInputs="false", maxOutputDerivativeOrder="0": the
-    functions exist but refuse with fmi2Error (an importer must not rely on them); if a flag is ever switched on,
-    this test fails and must be replaced by a test of the feature."""
+def test_derivative_capabilities_work_through_the_c_api(new, model_description):
+    """providesDirectionalDerivative, canInterpolateInputs and maxOutputDerivativeOrder = 1 are declared and the
+    functions answer: the seat's jerk exists, a speed ramp is accepted, d(road.front.height)/d(road.heightInput) is
+    0 on a generated road (the input is not used); order 2 is refused. The values are checked against exact
+    answers in tests/derivatives.rs."""
     cs = model_description.coSimulation
-    assert not cs.providesDirectionalDerivative
-    assert not cs.canInterpolateInputs
-    assert int(cs.maxOutputDerivativeOrder or 0) == 0
+    assert cs.providesDirectionalDerivative and cs.canInterpolateInputs
+    assert int(cs.maxOutputDerivativeOrder) == 1
     i = new()
     i.to_step_mode()
-    assert i.call("fmi2GetDirectionalDerivative", vrs(106), 1, vrs(60), 1, reals(1.0), reals(0.0)) == ERROR
+    out = reals(1.0)
+    assert i.call("fmi2GetDirectionalDerivative", vrs(119), 1, vrs(61), 1, reals(1.0), out) == OK
+    assert out[0] == 0.0
+    assert i.call("fmi2SetRealInputDerivatives", vrs(60), 1, capi.ints(1), reals(0.5)) == OK
+    assert i.call("fmi2SetRealInputDerivatives", vrs(60), 1, capi.ints(2), reals(0.5)) == ERROR
     j = new()
     j.to_step_mode()
-    assert j.call("fmi2SetRealInputDerivatives", vrs(60), 1, capi.ints(1), reals(0.0)) == ERROR
-    k = new()
-    k.to_step_mode()
-    assert k.call("fmi2GetRealOutputDerivatives", vrs(106), 1, capi.ints(1), reals(0.0)) == ERROR
+    jerk = reals(math.nan)
+    assert j.call("fmi2GetRealOutputDerivatives", vrs(106), 1, capi.ints(1), jerk) == OK
+    assert math.isfinite(jerk[0])
+    assert j.call("fmi2GetRealOutputDerivatives", vrs(106), 1, capi.ints(2), jerk) == ERROR
 
 
 def test_several_instances_per_process(new, model_description):

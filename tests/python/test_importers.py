@@ -17,14 +17,13 @@ Importers:
 * The `fmu-runner` crate (Rust, crates.io, a dev-dependency) in `examples/import_fmu.rs`, built by
   `cargo test --release --all-targets` (this test only runs `cargo build --release --example import_fmu`,
   a no-op when it is current): a constant communicationStepSize 0.01 with t_k = k * 0.01, and (a separate,
-  xfail-marked check) with t accumulated as t += 0.01, drifting up to 3.3e-13 s from k/100 by t = 20 s.
+  check) with t accumulated as t += 0.01, drifting up to 3.3e-13 s from k/100 by t = 20 s.
 
-Agreement: per signal, max |x - x_fmpy| <= 1e-12 * max(1, RMS(x_fmpy)), and the time points agree within
-1e-12 s; the figures are printed (pytest -s). The runs are not bit-identical: the FMU snaps a step end within
-1e-9 * h of its internal grid (t0 + n * solver.internalStep) to that grid point for the dynamics, but keeps the
-importer's time and takes the next road sample at distance + speed * (t_grid - t), so ulp-level differences
-in currentCommunicationPoint reach the outputs (libcosim: <= 5e-14 relative; accumulated time: ~7e-12, over
-the bound, see the xfail test).
+Agreement: per signal, max |x - x_fmpy| <= 1e-12 * max(1, RMS(x_fmpy)) (the issue's bound), the time points agree
+within 1e-12 s, and in fact every value is bit-identical: a communication point within 1e-6 * h of the FMU's
+internal grid (t0 + n * solver.internalStep) is that grid point, and the run keeps the grid time, so the
+importers' different roundings of time (k * 0.01, whole nanoseconds, t += 0.01) reach nothing. The figures are
+printed (pytest -s).
 
 An importer that cannot be installed or loaded here is skipped with its error text, not failed.
 """
@@ -92,6 +91,8 @@ def _check(label: str, t_ref, y_ref, t, y):
     assert time_diff <= TIME_TOL, f"{label}: time points differ from fmpy's by up to {time_diff} s"
     bad = {n: s for n, s in stats.items() if not s["max_rel"] <= REL_TOL}
     assert not bad, f"{label} disagrees with fmpy beyond {REL_TOL} x max(1, RMS):\n" + _report(label, stats, time_diff)
+    differ = {n: s for n, s in stats.items() if s["bits_differ"]}
+    assert not differ, f"{label} is not bit-identical to fmpy:\n" + _report(label, stats, time_diff)
 
 
 # --- fmpy (reference) ---------------------------------------------------------------------------------------------
@@ -256,12 +257,6 @@ def test_rust_importer_agrees_with_fmpy(fmpy_run, rust_run):
     _check("fmu-runner (Rust, t = k*h)", t_ref, y_ref, t, y)
 
 
-@pytest.mark.xfail(strict=False, reason=(
-    "FMU: the outputs depend on the importer's rounding of time. Simulation::advance_to snaps a step end within "
-    "1e-9*h of the internal grid to that grid point but stores the importer's value (self.t = target); the next "
-    "step's first road sample is taken at distance + speed*(t_grid - self.t), so a drift d of the importer's "
-    "time moves it by speed*d. With t += 0.01 (d up to 3.3e-13 s) the outputs differ from fmpy's by up to "
-    "6.8e-12 x max(1, RMS)."))
 def test_rust_importer_accumulated_time_agrees_with_fmpy(fmpy_run, rust_run_accumulated):
     t_ref, y_ref = fmpy_run
     t, y = rust_run_accumulated
