@@ -33,3 +33,12 @@ fn every_rule_is_enforced_by_the_setter() {
     }
     assert_eq!(model.vehicle, VehicleParams::default(), "refused values must not be stored");
 }
+
+#[test]
+fn readme_variable_table_is_current() {
+    use vehicle_ride::description::{markdown, variables_markdown};
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
+    let text = std::fs::read_to_string(path).expect("README.md");
+    let spliced = markdown::splice(&text, &variables_markdown::<RideModel>()).expect("README.md has the table marks");
+    assert!(spliced == text, "README.md's variable table is stale: run `cargo run --bin model-description -- --readme`");
+}

@@ -101,14 +101,17 @@ fn fail(program: &str, message: impl std::fmt::Display) -> ExitCode {
 /// [`DEFAULT_DESCRIPTION_PATH`]), or with `--check` exits 1 when PATH differs from it.
 pub fn model_description_main<M: Model>() -> ExitCode {
     const P: &str = "model-description";
-    const USAGE: &str = "usage: model-description [--check] [PATH]\n\
+    const USAGE: &str = "usage: model-description [--check | --readme] [PATH]\n\
         Writes the FMI 2.0 modelDescription.xml generated from the variable table to PATH\n\
-        (default modelDescription/modelDescription.xml); with --check, exits 1 if PATH differs.";
+        (default modelDescription/modelDescription.xml); with --check, exits 1 if PATH differs;\n\
+        with --readme, writes the variable table into PATH (default README.md) between its marks.";
     let mut check = false;
+    let mut readme = false;
     let mut path: Option<PathBuf> = None;
     for arg in std::env::args_os().skip(1) {
         match arg.to_str() {
             Some("--check") => check = true,
+            Some("--readme") => readme = true,
             Some("-h" | "--help") => {
                 println!("{USAGE}");
                 return ExitCode::SUCCESS;
@@ -117,6 +120,22 @@ pub fn model_description_main<M: Model>() -> ExitCode {
             _ if path.is_some() => return fail(P, format!("more than one PATH\n{USAGE}")),
             _ => path = Some(arg.into()),
         }
+    }
+    if readme {
+        // The README's variable table, between its marks.
+        let path = path.unwrap_or_else(|| "README.md".into());
+        let text = match std::fs::read_to_string(&path) {
+            Ok(t) => t,
+            Err(e) => return fail(P, format!("{}: {e}", path.display())),
+        };
+        let Some(new) = super::markdown::splice(&text, &super::variables_markdown::<M>()) else {
+            return fail(P, format!("{} has no variable-table marks ({})", path.display(), super::markdown::BEGIN));
+        };
+        if let Err(e) = std::fs::write(&path, new) {
+            return fail(P, format!("{}: {e}", path.display()));
+        }
+        println!("wrote the variable table into {}", path.display());
+        return ExitCode::SUCCESS;
     }
     let path = path.unwrap_or_else(|| DEFAULT_DESCRIPTION_PATH.into());
     if check {

@@ -9,6 +9,7 @@
 
 pub mod cli;
 mod html;
+pub mod markdown;
 mod table;
 mod xml;
 
@@ -49,6 +50,11 @@ pub fn guid<M: Model>() -> String {
     let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:vehicle-ride:modelDescription");
     let xml = model_description_xml::<M>("");
     uuid::Uuid::new_v5(&namespace, xml.as_bytes()).braced().to_string()
+}
+
+/// The variable table as Markdown (name, causality and variability, type, unit, start, description).
+pub fn variables_markdown<M: Model>() -> String {
+    markdown::write(M::info(), M::variables(), &M::default())
 }
 
 /// Self-contained `documentation/index.html` (inline CSS, no scripts, no external links) from the same table.
