@@ -6,7 +6,7 @@ use std::ptr::{null, null_mut};
 
 use vehicle_ride::exports::*;
 use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
-use vehicle_ride::fmi2::{BaseType, Model};
+use vehicle_ride::fmi2::Model;
 use vehicle_ride::ride::{Generator, VehicleParams};
 use vehicle_ride::ride_fmu::RideModel;
 
