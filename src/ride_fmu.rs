@@ -224,9 +224,12 @@ impl Model for RideModel {
         Ok(())
     }
 
-    fn do_step(&mut self, current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
+    fn do_step(&mut self, _current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
         let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
-        let target = current_time + step;
+        // From the run's own time: the layer accepted current_time within its tolerance of it, and a host that
+        // accumulates t += h drifts from the grid by more than the grid's snap, which would cost a partial step
+        // (a matrix exponential) per call.
+        let target = sim.time() + step;
         sim.check_target(target).map_err(model_error)?;
         let report = sim.advance_to(target);
         let a = report.new_advisories;

@@ -40,8 +40,9 @@ impl Discrete {
 
     /// `u` is the input at the start of the step, `w` its (constant) rate over the step.
     #[inline]
+    #[allow(clippy::op_ref)] // by reference: `self.phi * x` copies the 26×26 matrix on every step
     pub fn step(&self, x: &State, u: &Input, w: &Input) -> State {
-        self.phi * x + self.gamma_u * u + self.gamma_w * w
+        &self.phi * x + &self.gamma_u * u + &self.gamma_w * w
     }
 }
 

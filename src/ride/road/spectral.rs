@@ -167,10 +167,18 @@ impl Band {
         let fl = f.floor();
         let t = f - fl;
         let i = fl as i64;
-        let p0 = self.grid(i - 1);
-        let p1 = self.grid(i);
-        let p2 = self.grid(i + 1);
-        let p3 = self.grid(i + 2);
+        let h = (self.n / 2) as i64;
+        let j = (i - 1).div_euclid(h);
+        let [p0, p1, p2, p3] = if (i + 2).div_euclid(h) == j {
+            // The whole stencil lies in one half-segment (all but 3 in 32768 calls): two cache look-ups.
+            let t0 = (i - 1 - j * h) as usize;
+            let a = self.slot(j);
+            let b = self.slot(j - 1);
+            let (sa, sb) = (&self.cache.segs[a].2[t0..t0 + 4], &self.cache.segs[b].2[t0 + h as usize..t0 + h as usize + 4]);
+            [sa[0] + sb[0], sa[1] + sb[1], sa[2] + sb[2], sa[3] + sb[3]]
+        } else {
+            [self.grid(i - 1), self.grid(i), self.grid(i + 1), self.grid(i + 2)]
+        };
         0.5 * (2.0 * p1
             + t * ((p2 - p0) + t * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + t * (3.0 * (p1 - p2) + p3 - p0))))
     }

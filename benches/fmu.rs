@@ -1,0 +1,395 @@
+//! Criterion benchmarks of the FMU through its C API, beside the floor they are held against (issue #6).
+//!
+//! * `step/capi_10ms`: `fmi2DoStep` with 10 ms communication steps (10 internal steps of 1 ms), default road,
+//!   engine and comfort filters on; reported per internal step (throughput 10 elements).
+//! * `step/simulation_10ms`: the same through `Simulation::advance_to` directly (no FMI layer).
+//! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
+//! * `floor/nalgebra`: the bare update `x = Φx + Γu u + Γw w` (SMatrix 26×26, 26×2, 26×2), the real Φ.
+//! * `floor/hand_loop`: the same as one hand-written 26×30 column-axpy loop on arrays (auto-vectorised).
+//! * `floor/discrete_step`, `floor/nalgebra_by_ref`: the real `Discrete::step` behind an opaque reference, and the
+//!   proposed form (products through references, no copy of Φ).
+//! * `init/exit_60m`, `init/exit_60km`: `fmi2ExitInitializationMode` with the stop time of a 60 m and a 60 km drive
+//!   (road generation included: it is lazy, so both cost the same); `init/whole_60km`: instantiate to free.
+//! * `param/set_stiffness`: `fmi2SetReal(suspension.front.stiffness)` after initialisation (rebuilds the
+//!   discretisation), alone and followed by one 1 ms `fmi2DoStep`; `param/step_1ms` beside it.
+//! * `io/get_all_outputs`: one `fmi2GetReal` of every Real output; `io/set_inputs`: `fmi2SetReal` of both Real inputs.
+//!
+//! After the run it prints the issue's targets against the medians it measured (never asserted). Run:
+//!   cargo bench --bench fmu                 # full (≈ 1.5 min after the build)
+//!   cargo bench --bench fmu -- --quick      # short profile for CI (figures rougher)
+//!   cargo bench --bench fmu -- step/        # a subset by name
+//! `cargo test --all-targets` runs every benchmark once in criterion's test mode (no timing).
+use std::collections::BTreeMap;
+use std::hint::black_box;
+use std::sync::Mutex;
+use std::time::{Duration, Instant};
+
+use criterion::{Criterion, Throughput};
+
+use vehicle_ride::ride::{Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX};
+use vehicle_ride::ride_fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
+
+#[path = "support/capi.rs"]
+mod capi;
+use capi::{real_output_vrs, stop_time_for, vr, Fmu};
+
+/// Internal steps per communication step in `step/*`.
+const STEPS_PER_COMM: u64 = 10;
+const H: f64 = DEFAULT_INTERNAL_STEP;
+const COMM: f64 = STEPS_PER_COMM as f64 * H;
+
+/// ns per element of every sample criterion took, by benchmark id (for the target summary).
+static SAMPLES: Mutex<BTreeMap<&'static str, Vec<f64>>> = Mutex::new(BTreeMap::new());
+
+fn record(id: &'static str, iters: u64, elements: u64, d: Duration) -> Duration {
+    let per = d.as_nanos() as f64 / (iters * elements).max(1) as f64;
+    SAMPLES.lock().unwrap().entry(id).or_default().push(per);
+    d
+}
+
+fn median(id: &str) -> Option<f64> {
+    let map = SAMPLES.lock().unwrap();
+    let mut v = map.get(id)?.clone();
+    v.sort_by(f64::total_cmp);
+    v.get(v.len() / 2).copied()
+}
+
+fn bench_step(c: &mut Criterion) {
+    let mut g = c.benchmark_group("step");
+    g.throughput(Throughput::Elements(STEPS_PER_COMM));
+    {
+        let fmu = Fmu::running(None);
+        // Communication points k·COMM, as fmpy passes them: a host that accumulates t += COMM drifts off the
+        // internal grid on long runs and pays a matrix exponential per step (examples/hour_drive.rs --accumulate).
+        let mut k = 0u64;
+        // Past the start (statistics window filled, road cache warm).
+        for _ in 0..200 {
+            fmu.step(k as f64 * COMM, COMM);
+            k += 1;
+        }
+        g.bench_function("capi_10ms", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    fmu.step(k as f64 * COMM, COMM);
+                    k += 1;
+                }
+                record("step/capi_10ms", iters, STEPS_PER_COMM, start.elapsed())
+            })
+        });
+    }
+    {
+        let mut sim = Simulation::new(&VehicleParams::default(), &RoadParams::default(), H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut k = 0u64;
+        for _ in 0..200 {
+            k += 1;
+            sim.advance_to(k as f64 * COMM);
+        }
+        g.bench_function("simulation_10ms", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    k += 1;
+                    black_box(sim.advance_to(k as f64 * COMM));
+                }
+                record("step/simulation_10ms", iters, STEPS_PER_COMM, start.elapsed())
+            })
+        });
+    }
+    g.throughput(Throughput::Elements(1));
+    {
+        let p = VehicleParams::default();
+        let mut road = Road::new(&RoadParams::default(), p.wheelbase()).unwrap();
+        let dx = DEFAULT_SPEED * H;
+        let mut x = 0.0;
+        g.bench_function("road_heights", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x += dx;
+                    black_box(road.heights(black_box(x), 0.0));
+                }
+                record("step/road_heights", iters, 1, start.elapsed())
+            })
+        });
+    }
+    g.finish();
+}
+
+/// Φ, Γu, Γw of the default vehicle at 1 ms.
+fn default_discrete() -> Discrete {
+    let p = VehicleParams::default();
+    Discrete::new(&StateSpace::new(&Matrices::new(&p), &p), H)
+}
+
+// `&d.phi * x` is the point of `floor/nalgebra_by_ref`: clippy's op_ref would have Φ copied again.
+#[allow(clippy::op_ref, clippy::needless_range_loop)]
+fn bench_floor(c: &mut Criterion) {
+    let d = default_discrete();
+    let mut g = c.benchmark_group("floor");
+    g.throughput(Throughput::Elements(1));
+    {
+        let mut x = State::from_element(1e-3);
+        let u = Input::new(1e-3, -2e-3);
+        let w = Input::new(0.1, -0.05);
+        g.bench_function("nalgebra", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x = d.phi * x + d.gamma_u * black_box(u) + d.gamma_w * black_box(w);
+                }
+                black_box(&x);
+                record("floor/nalgebra", iters, 1, start.elapsed())
+            })
+        });
+    }
+    {
+        // `Discrete::step` itself, behind an opaque reference. Its `self.phi * x` moves a copy of the 5.4 kB Φ (SMatrix
+        // is Copy) into the by-value `Mul`; inlined into `Simulation::advance_to` that copy is a real 0x1520-byte
+        // memcpy per internal step (objdump, callgrind); here LLVM removes it, so both variants time the same.
+        let mut x = State::from_element(1e-3);
+        let u = Input::new(1e-3, -2e-3);
+        let w = Input::new(0.1, -0.05);
+        g.bench_function("discrete_step", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x = black_box(&d).step(&x, &black_box(u), &black_box(w));
+                }
+                black_box(&x);
+                record("floor/discrete_step", iters, 1, start.elapsed())
+            })
+        });
+    }
+    {
+        // The proposed `Discrete::step`: the same products through references, `&self.phi * x` (no copy of Φ).
+        let mut x = State::from_element(1e-3);
+        let u = Input::new(1e-3, -2e-3);
+        let w = Input::new(0.1, -0.05);
+        g.bench_function("nalgebra_by_ref", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    let d = black_box(&d);
+                    x = &d.phi * x + &d.gamma_u * black_box(u) + &d.gamma_w * black_box(w);
+                }
+                black_box(&x);
+                record("floor/nalgebra_by_ref", iters, 1, start.elapsed())
+            })
+        });
+    }
+    {
+        // [Φ | Γu | Γw] as 30 columns of 26, times [x; u; w].
+        const NC: usize = NX + 2 * NU;
+        let mut m = [[0.0f64; NX]; NC];
+        for j in 0..NX {
+            for i in 0..NX {
+                m[j][i] = d.phi[(i, j)];
+            }
+        }
+        for j in 0..NU {
+            for i in 0..NX {
+                m[NX + j][i] = d.gamma_u[(i, j)];
+                m[NX + NU + j][i] = d.gamma_w[(i, j)];
+            }
+        }
+        let mut x = [1e-3f64; NX];
+        let uw = [1e-3, -2e-3, 0.1, -0.05];
+        g.bench_function("hand_loop", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    let uw = black_box(uw);
+                    let mut y = [0.0f64; NX];
+                    for (j, col) in m.iter().enumerate() {
+                        let s = if j < NX { x[j] } else { uw[j - NX] };
+                        for i in 0..NX {
+                            y[i] += col[i] * s;
+                        }
+                    }
+                    x = y;
+                }
+                black_box(&x);
+                record("floor/hand_loop", iters, 1, start.elapsed())
+            })
+        });
+    }
+    g.finish();
+}
+
+fn bench_init(c: &mut Criterion) {
+    let mut g = c.benchmark_group("init");
+    g.sample_size(20);
+    for (id, metres) in [("init/exit_60m", 60.0), ("init/exit_60km", 60_000.0)] {
+        let stop = stop_time_for(metres);
+        g.bench_function(&id[5..], |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    let fmu = Fmu::initializing(Some(stop));
+                    let start = Instant::now();
+                    fmu.exit_init();
+                    total += start.elapsed();
+                    drop(fmu);
+                }
+                record(id, iters, 1, total)
+            })
+        });
+    }
+    let stop = stop_time_for(60_000.0);
+    g.bench_function("whole_60km", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                let fmu = Fmu::initializing(Some(stop));
+                fmu.exit_init();
+                drop(black_box(fmu));
+            }
+            record("init/whole_60km", iters, 1, start.elapsed())
+        })
+    });
+    g.finish();
+}
+
+fn bench_param(c: &mut Criterion) {
+    let mut g = c.benchmark_group("param");
+    let k_vr = vr("suspension.front.stiffness");
+    let k0 = VehicleParams::default().front_stiffness;
+    let fmu = Fmu::running(None);
+    // Time as a count of internal steps (exact grid points).
+    let mut n = 0u64;
+    for _ in 0..1000 {
+        fmu.step(n as f64 * H, H);
+        n += 1;
+    }
+    let mut flip = false;
+    // Alternate two values, so every set really changes the parameter (an unchanged value rebuilds nothing).
+    let mut next_k = move || {
+        flip = !flip;
+        if flip { k0 * 1.01 } else { k0 }
+    };
+    g.bench_function("set_stiffness", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                fmu.set_real(k_vr, next_k());
+            }
+            record("param/set_stiffness", iters, 1, start.elapsed())
+        })
+    });
+    g.bench_function("set_stiffness_and_step_1ms", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                fmu.set_real(k_vr, next_k());
+                fmu.step(n as f64 * H, H);
+                n += 1;
+            }
+            record("param/set_stiffness_and_step_1ms", iters, 1, start.elapsed())
+        })
+    });
+    g.bench_function("step_1ms", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                fmu.step(n as f64 * H, H);
+                n += 1;
+            }
+            record("param/step_1ms", iters, 1, start.elapsed())
+        })
+    });
+    g.finish();
+}
+
+fn bench_io(c: &mut Criterion) {
+    let mut g = c.benchmark_group("io");
+    let fmu = Fmu::running(None);
+    for k in 0..200 {
+        fmu.step(k as f64 * COMM, COMM);
+    }
+    let vrs = real_output_vrs();
+    let mut out = vec![0.0; vrs.len()];
+    g.bench_function("get_all_outputs", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                fmu.get_reals(black_box(&vrs), &mut out);
+            }
+            black_box(&out);
+            record("io/get_all_outputs", iters, 1, start.elapsed())
+        })
+    });
+    let in_vrs = [vr("vehicle.speed"), vr("road.heightInput")];
+    let in_vals = [DEFAULT_SPEED, 0.0];
+    g.bench_function("set_inputs", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                let s = unsafe {
+                    vehicle_ride::exports::fmi2SetReal(fmu.0, in_vrs.as_ptr(), in_vrs.len(), black_box(in_vals.as_ptr()))
+                };
+                assert_eq!(s, capi::OK);
+            }
+            record("io/set_inputs", iters, 1, start.elapsed())
+        })
+    });
+    g.finish();
+    println!("io/get_all_outputs reads {} Real outputs per call", vrs.len());
+}
+
+
+fn verdict(ok: bool) -> &'static str {
+    if ok { "met" } else { "MISSED" }
+}
+
+fn summary(test_mode: bool) {
+    let m = |id: &str| median(id).unwrap_or(f64::NAN);
+    let step = m("step/capi_10ms");
+    let sim = m("step/simulation_10ms");
+    let road = m("step/road_heights");
+    let floor = m("floor/nalgebra");
+    let hand = m("floor/hand_loop");
+    let init60m = m("init/exit_60m") / 1e6;
+    let init = m("init/exit_60km") / 1e6;
+    let whole = m("init/whole_60km") / 1e6;
+    let set = m("param/set_stiffness") / 1e3;
+    let set_step = m("param/set_stiffness_and_step_1ms") / 1e3;
+    let step1 = m("param/step_1ms");
+    let get = m("io/get_all_outputs");
+    let n_out = real_output_vrs().len();
+    let hour = step * 3.6e6 / 1e9;
+    println!();
+    println!("== targets (issue #6), medians of the samples above; printed, never asserted ==");
+    if test_mode {
+        println!("   (criterion test mode: each benchmark ran once, nothing was measured; run `cargo bench --bench fmu`)");
+        return;
+    }
+    println!("per internal step through the C API (10 ms comm steps): {step:8.1} ns");
+    println!("   Simulation::advance_to, no FMI layer:                   {sim:8.1} ns");
+    println!("   Road::heights alone:                                    {road:8.1} ns");
+    println!("   floor, nalgebra x = Φx + Γu u + Γw w:                    {floor:8.1} ns");
+    println!("   floor, hand-written 26×30 loop:                         {hand:8.1} ns");
+    let by_ref = m("floor/nalgebra_by_ref");
+    let dstep = m("floor/discrete_step");
+    println!("   Discrete::step behind an opaque reference:              {dstep:8.1} ns  (LLVM drops the Φ copy here, not in advance_to)");
+    println!("   proposed Discrete::step through references:             {by_ref:8.1} ns");
+    let ratio = step / floor;
+    println!("   ratio C API / nalgebra floor = {ratio:.2} (target ≤ 2): {}", verdict(ratio <= 2.0));
+    println!("   ratio C API / hand-loop floor = {:.2}", step / hand);
+    println!("one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]", verdict(hour < 0.5));
+    println!("fmi2ExitInitializationMode, 60 km drive: {init:.3} ms (60 m: {init60m:.3} ms; whole lifecycle {whole:.3} ms) (target < 50 ms): {}", verdict(init < 50.0));
+    println!("parameter change (fmi2SetReal stiffness → rebuild): {set:.2} µs; with one 1 ms step {set_step:.2} µs (step alone {step1:.0} ns)");
+    println!("fmi2GetReal of all {n_out} Real outputs: {get:.0} ns ({:.1} ns per value)", get / n_out as f64);
+}
+
+fn main() {
+    let test_mode = !std::env::args().any(|a| a == "--bench");
+    let mut c = Criterion::default().configure_from_args();
+    bench_step(&mut c);
+    bench_floor(&mut c);
+    bench_init(&mut c);
+    bench_param(&mut c);
+    bench_io(&mut c);
+    c.final_summary();
+    summary(test_mode);
+}
