@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! model-description [--check] [PATH]      PATH defaults to modelDescription/modelDescription.xml
-//! fmu-package --lib PATH --out PATH [--description PATH]
+//! fmu-package [--lib PATH] [--binary PLATFORM PATH]... --out PATH [--description PATH]
 //! ```
 
 use super::{documentation_html, guid, model_description_xml};
@@ -182,14 +182,42 @@ pub fn platform() -> Option<(&'static str, &'static str)> {
     }
 }
 
+/// The shared-library extension of an FMI platform directory: the six FMI 2.0 names, and `aarch64-linux`
+/// (FMI 2.0 has no name for 64-bit ARM Linux; this is the FMI 3.0 platform tuple, which importers that know ARM
+/// look for).
+pub fn platform_extension(platform: &str) -> Option<&'static str> {
+    match platform {
+        "linux64" | "linux32" | "aarch64-linux" => Some("so"),
+        "win64" | "win32" => Some("dll"),
+        "darwin64" | "darwin32" => Some("dylib"),
+        _ => None,
+    }
+}
+
 /// The files of the FMU of `M` (archive path → bytes), sorted by path: the freshly generated
-/// description, the shared library, the documentation.
+/// description, the shared library of the platform this tool was built for, the documentation.
 pub fn fmu_entries<M: Model>(library: &[u8]) -> Result<BTreeMap<String, Vec<u8>>, String> {
-    let (platform, ext) = platform().ok_or("no FMI 2.0 platform name for this target")?;
+    let (platform, _) = platform().ok_or("no FMI 2.0 platform name for this target")?;
+    fmu_entries_for::<M>(&[(platform, library)])
+}
+
+/// The files of the FMU of `M` with one shared library per platform (`(platform directory, bytes)`), sorted
+/// by path. Refuses an unknown platform name, a platform given twice, and an empty list.
+pub fn fmu_entries_for<M: Model>(binaries: &[(&str, &[u8])]) -> Result<BTreeMap<String, Vec<u8>>, String> {
+    if binaries.is_empty() {
+        return Err("no shared library to package".to_owned());
+    }
     let id = M::info().model_identifier;
     let mut files = BTreeMap::new();
     files.insert("modelDescription.xml".to_owned(), generate::<M>()?.into_bytes());
-    files.insert(format!("binaries/{platform}/{id}.{ext}"), library.to_vec());
+    for (platform, library) in binaries {
+        let ext = platform_extension(platform).ok_or_else(|| {
+            format!("unknown platform {platform:?} (known: linux64, win64, darwin64, linux32, win32, darwin32, aarch64-linux)")
+        })?;
+        if files.insert(format!("binaries/{platform}/{id}.{ext}"), library.to_vec()).is_some() {
+            return Err(format!("platform {platform} given twice"));
+        }
+    }
     files.insert("documentation/index.html".to_owned(), documentation_html::<M>().into_bytes());
     Ok(files)
 }
@@ -212,18 +240,22 @@ pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
     Ok(zip.finish().map_err(|e| format!("zip: {e}"))?.into_inner())
 }
 
-/// `fmu-package --lib PATH --out PATH [--description PATH]`: packages `M` as an FMU, refusing when the
-/// committed description (default [`DEFAULT_DESCRIPTION_PATH`]) differs from the generated one.
+/// `fmu-package [--lib PATH] [--binary PLATFORM PATH]... --out PATH [--description PATH]`: packages `M` as an
+/// FMU (`--lib`: the library of the platform this tool runs on; `--binary`: one of any platform), refusing when
+/// the committed description (default [`DEFAULT_DESCRIPTION_PATH`]) differs from the generated one.
 /// Prints the FMU's absolute path.
 pub fn package_main<M: Model>() -> ExitCode {
     const P: &str = "fmu-package";
-    const USAGE: &str = "usage: fmu-package --lib PATH --out PATH [--description PATH]\n\
+    const USAGE: &str = "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... --out PATH [--description PATH]\n\
         Writes the FMU (modelDescription.xml generated from the variable table, the shared library\n\
         PATH as binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html) to --out.\n\
+        --lib is the library of the platform this tool runs on; --binary PLATFORM PATH adds one of another\n\
+        (linux64, win64, darwin64, linux32, win32, darwin32, aarch64-linux); give at least one.\n\
         Refuses when the committed description (default modelDescription/modelDescription.xml) is out of date.";
     let mut lib: Option<PathBuf> = None;
     let mut out: Option<PathBuf> = None;
     let mut description: PathBuf = DEFAULT_DESCRIPTION_PATH.into();
+    let mut binaries: Vec<(String, PathBuf)> = Vec::new();
     let mut args = std::env::args_os().skip(1);
     while let Some(arg) = args.next() {
         let slot = match arg.to_str() {
@@ -240,6 +272,13 @@ pub fn package_main<M: Model>() -> ExitCode {
                 }
                 None => return fail(P, format!("--description needs a PATH\n{USAGE}")),
             },
+            Some("--binary") => match (args.next().and_then(|p| p.into_string().ok()), args.next()) {
+                (Some(platform), Some(path)) => {
+                    binaries.push((platform, path.into()));
+                    continue;
+                }
+                _ => return fail(P, format!("--binary needs a PLATFORM and a PATH\n{USAGE}")),
+            },
             _ => return fail(P, format!("unexpected argument {}\n{USAGE}", arg.to_string_lossy())),
         };
         match args.next() {
@@ -247,18 +286,31 @@ pub fn package_main<M: Model>() -> ExitCode {
             None => return fail(P, format!("{} needs a PATH\n{USAGE}", arg.to_string_lossy())),
         }
     }
-    let (Some(lib), Some(out)) = (lib, out) else {
-        return fail(P, format!("--lib and --out are required\n{USAGE}"));
+    let Some(out) = out else {
+        return fail(P, format!("--out is required\n{USAGE}"));
     };
+    if let Some(lib) = lib {
+        match platform() {
+            Some((native, _)) => binaries.insert(0, (native.to_owned(), lib)),
+            None => return fail(P, "no FMI 2.0 platform name for this target: use --binary PLATFORM PATH"),
+        }
+    }
+    if binaries.is_empty() {
+        return fail(P, format!("give --lib or --binary\n{USAGE}"));
+    }
 
     if let Err(e) = check_file::<M>(&description) {
         return fail(P, format!("refusing to package: {e}"));
     }
-    let library = match std::fs::read(&lib) {
-        Ok(b) => b,
-        Err(e) => return fail(P, format!("cannot read the shared library {}: {e}", lib.display())),
-    };
-    let bytes = match fmu_entries::<M>(&library).and_then(|files| zip_bytes(&files)) {
+    let mut libraries = Vec::new();
+    for (platform, path) in &binaries {
+        match std::fs::read(path) {
+            Ok(b) => libraries.push((platform.as_str(), b)),
+            Err(e) => return fail(P, format!("cannot read the {platform} shared library {}: {e}", path.display())),
+        }
+    }
+    let libraries: Vec<(&str, &[u8])> = libraries.iter().map(|(p, b)| (*p, b.as_slice())).collect();
+    let bytes = match fmu_entries_for::<M>(&libraries).and_then(|files| zip_bytes(&files)) {
         Ok(b) => b,
         Err(e) => return fail(P, e),
     };
