@@ -1,20 +1,34 @@
-/* A minimal FMI 2.0 Co-Simulation host for memory checks (tests/python/test_memory.py, scripts/memcheck).
+/* A minimal FMI 2.0 Co-Simulation host for memory checks (tests/python/test_memory.py, scripts/memcheck) and for
+ * the cross-platform checks (scripts/test-platforms: the same source built natively, with mingw-w64 and with the
+ * aarch64 cross compiler, run under Wine and qemu-user).
  *
  *   lifecycle SO GUID lifecycle   full lifecycle, run under valgrind: instantiate, set up, initialize, 1000 steps,
  *                                 get/set values, get/set/serialize/deserialize/free FMU states, a refused call,
  *                                 reset, a second run, terminate, free. Exit 0 when every status was as expected.
  *   lifecycle SO GUID rss N       RSS (from /proc/self/statm) around N instantiate/free cycles and N get/free
  *                                 FMU-state cycles, after a warm-up of N/10 cycles each; prints one JSON line.
+ *                                 (Linux only.)
+ *   lifecycle SO GUID trace N K OUT STATE VR...
+ *                                 N steps of 1 ms from t = 0 with an input change every second; after every step
+ *                                 the Reals VR... are appended to OUT (native little-endian doubles, N rows); the
+ *                                 FMU state after step K is serialized into STATE.
+ *   lifecycle SO GUID resume N K OUT STATE VR...
+ *                                 instantiates, deserializes STATE (from any platform), sets it and runs steps
+ *                                 K+1..N as trace does, writing their N-K rows to OUT.
  *
- * dlopen()s the FMU's shared library, so a leak checker sees only the FMU, this host and libc. The logger is a
- * real variadic C function that formats the message with vsnprintf.
+ * Loads the FMU's shared library with dlopen (LoadLibrary on Windows), so a leak checker sees only the FMU, this
+ * host and libc. The logger is a real variadic C function that formats the message with vsnprintf.
  */
-#include <dlfcn.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef _WIN32
+#include <windows.h>
+#else
+#include <dlfcn.h>
 #include <unistd.h>
+#endif
 
 typedef void *fmi2Component;
 typedef void *fmi2ComponentEnvironment;
@@ -89,8 +103,22 @@ static const fmi2CallbackFunctions callbacks = {logger, calloc, free, NULL, NULL
         }                                                                                       \
     } while (0)
 
+#ifdef _WIN32
+static void *open_library(const char *path) { return (void *)LoadLibraryA(path); }
+static void *find_symbol(void *lib, const char *name) { return (void *)GetProcAddress((HMODULE)lib, name); }
+static const char *load_error(void) {
+    static char text[64];
+    snprintf(text, sizeof text, "LoadLibrary error %lu", (unsigned long)GetLastError());
+    return text;
+}
+#else
+static void *open_library(const char *path) { return dlopen(path, RTLD_NOW | RTLD_LOCAL); }
+static void *find_symbol(void *lib, const char *name) { return dlsym(lib, name); }
+static const char *load_error(void) { return dlerror(); }
+#endif
+
 static void *sym(void *lib, const char *name) {
-    void *p = dlsym(lib, name);
+    void *p = find_symbol(lib, name);
     if (!p) {
         fprintf(stderr, "missing symbol %s\n", name);
         exit(2);
@@ -99,9 +127,9 @@ static void *sym(void *lib, const char *name) {
 }
 
 static void load(const char *so) {
-    void *lib = dlopen(so, RTLD_NOW | RTLD_LOCAL);
+    void *lib = open_library(so);
     if (!lib) {
-        fprintf(stderr, "dlopen(%s): %s\n", so, dlerror());
+        fprintf(stderr, "loading %s: %s\n", so, load_error());
         exit(2);
     }
     *(void **)&Instantiate = sym(lib, "fmi2Instantiate");
@@ -227,6 +255,7 @@ static int lifecycle(const char *guid) {
     return failures ? 1 : 0;
 }
 
+#ifndef _WIN32
 static long rss_bytes(void) {
     long size = 0, resident = 0;
     FILE *f = fopen("/proc/self/statm", "r");
@@ -288,14 +317,115 @@ static int rss(const char *guid, int n) {
     return failures ? 1 : 0;
 }
 
+#endif
+
+/* Steps first..last-1 of the trace experiment: t = k h exactly as every platform computes it, an input change at
+ * every k = 500 (mod 1000) that depends on k only, all VRs read after every step and appended to out. */
+static int trace_steps(fmi2Component c, int first, int last, const fmi2ValueReference *vr, size_t n, FILE *out,
+                       int save_after, const char *state_path) {
+    const double h = 0.001;
+    double *y = malloc(n * sizeof *y);
+    for (int k = first; k < last; k++) {
+        if (k % 1000 == 500) {
+            fmi2ValueReference in[2] = {VR_SPEED, VR_DAMPING_FRONT};
+            double x[2] = {12.0 + 2.0 * (k / 1000), 2500.0 + 100.0 * (k / 1000)};
+            EXPECT(SetReal(c, in, 2, x), fmi2OK);
+        }
+        fmi2Status s = DoStep(c, k * h, h, fmi2True);
+        if (s != fmi2OK && s != fmi2Warning) {
+            fprintf(stderr, "DoStep at step %d: %d\n", k, (int)s);
+            failures++;
+            break;
+        }
+        EXPECT(GetReal(c, vr, n, y), fmi2OK);
+        if (fwrite(y, sizeof *y, n, out) != n) {
+            fprintf(stderr, "cannot write the trace\n");
+            failures++;
+            break;
+        }
+        if (k + 1 == save_after) {
+            fmi2FMUstate st = NULL;
+            size_t size = 0;
+            EXPECT(GetFMUstate(c, &st), fmi2OK);
+            EXPECT(SerializedFMUstateSize(c, st, &size), fmi2OK);
+            fmi2Byte *buf = malloc(size);
+            EXPECT(SerializeFMUstate(c, st, buf, size), fmi2OK);
+            FILE *f = fopen(state_path, "wb");
+            if (!f || fwrite(buf, 1, size, f) != size) {
+                fprintf(stderr, "cannot write %s\n", state_path);
+                failures++;
+            }
+            if (f) fclose(f);
+            free(buf);
+            EXPECT(FreeFMUstate(c, &st), fmi2OK);
+        }
+    }
+    free(y);
+    return failures;
+}
+
+/* trace / resume: argv = SO GUID MODE N K OUT STATE VR... */
+static int trace(int argc, char **argv, int resume) {
+    if (argc < 9) {
+        fprintf(stderr, "usage: %s SO GUID %s N K OUT STATE VR...\n", argv[0], argv[3]);
+        return 2;
+    }
+    int steps = atoi(argv[4]), k = atoi(argv[5]);
+    size_t n = (size_t)(argc - 8);
+    fmi2ValueReference *vr = malloc(n * sizeof *vr);
+    for (size_t i = 0; i < n; i++) vr[i] = (fmi2ValueReference)strtoul(argv[8 + i], NULL, 10);
+    quiet = 1;
+    fmi2Component c = Instantiate("trace", fmi2CoSimulation, argv[2], NULL, &callbacks, fmi2False, fmi2False);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate returned NULL\n");
+        return 1;
+    }
+    EXPECT(SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, steps * 0.001), fmi2OK);
+    EXPECT(EnterInitializationMode(c), fmi2OK);
+    EXPECT(ExitInitializationMode(c), fmi2OK);
+    int first = 0;
+    if (resume) {
+        FILE *f = fopen(argv[7], "rb");
+        static fmi2Byte buf[1 << 20];
+        size_t size = f ? fread(buf, 1, sizeof buf, f) : 0;
+        if (f) fclose(f);
+        if (size == 0 || size == sizeof buf) {
+            fprintf(stderr, "cannot read the state %s\n", argv[7]);
+            return 1;
+        }
+        fmi2FMUstate st = NULL;
+        EXPECT(DeSerializeFMUstate(c, buf, size, &st), fmi2OK);
+        EXPECT(SetFMUstate(c, st), fmi2OK);
+        EXPECT(FreeFMUstate(c, &st), fmi2OK);
+        first = k;
+    }
+    FILE *out = fopen(argv[6], "wb");
+    if (!out) {
+        fprintf(stderr, "cannot open %s\n", argv[6]);
+        return 1;
+    }
+    if (failures == 0) trace_steps(c, first, steps, vr, n, out, resume ? -1 : k, argv[7]);
+    fclose(out);
+    EXPECT(Terminate(c), fmi2OK);
+    FreeInstance(c);
+    free(vr);
+    printf("%s: %d failures\n", argv[3], failures);
+    return failures ? 1 : 0;
+}
+
 int main(int argc, char **argv) {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s SO GUID lifecycle | rss N\n", argv[0]);
+        fprintf(stderr, "usage: %s SO GUID lifecycle | rss N | trace N K OUT STATE VR... | resume N K OUT STATE VR...\n",
+                argv[0]);
         return 2;
     }
     load(argv[1]);
     if (strcmp(argv[3], "lifecycle") == 0) return lifecycle(argv[2]);
+    if (strcmp(argv[3], "trace") == 0) return trace(argc, argv, 0);
+    if (strcmp(argv[3], "resume") == 0) return trace(argc, argv, 1);
+#ifndef _WIN32
     if (strcmp(argv[3], "rss") == 0) return rss(argv[2], argc > 4 ? atoi(argv[4]) : 10000);
+#endif
     fprintf(stderr, "unknown mode %s\n", argv[3]);
     return 2;
 }
