@@ -1,0 +1,297 @@
+"""Every binary of the multi-platform FMU, run by the project's C host (tests/c/lifecycle.c): linux64 natively,
+win64 under Wine, aarch64-linux under qemu-user. Fails loudly on a missing binary or tool; skips nothing.
+
+    .venv/bin/python scripts/test-platforms.py [FMU]      (default build/VehicleRide.fmu, from ./fmu-build --all)
+
+Checks, for each platform:
+* the library's imports: the DLL only Windows system DLLs (nothing from mingw to ship), the .so files only glibc;
+* its exported fmi2* functions: the 34 of the FMI 2.0 Co-Simulation API, the same set everywhere;
+* the full lifecycle of lifecycle.c (FMU states with (de)serialization, refused calls whose message reaches the
+  host's variadic logger, reset, a second run, wrong GUID), every status as expected;
+* a 10 s run (10 000 steps of 1 ms, input changes every second) reading every Real output after every step,
+  compared with linux64 within BOUND below; the FMU state serialized at 5 s on each platform, deserialized on
+  every platform and run on to 10 s: bit-identical to the uninterrupted run on the same platform, within BOUND of
+  it across platforms.
+Prints the agreement figures (max |difference| / RMS of the linux64 signal, identical samples) per platform.
+"""
+
+from __future__ import annotations
+
+import os
+import re
+import shutil
+import subprocess
+import sys
+import tempfile
+import time
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+
+ROOT = Path(__file__).resolve().parents[1]
+HOST = ROOT / "tests" / "c" / "lifecycle.c"
+STANDIN = ROOT / "tests" / "c" / "wine-bcryptprimitives.c"
+
+# Per signal: max |y_platform - y_linux64| <= BOUND * RMS(y_linux64). The model is linear between switches with
+# an exactly discretised, damped (stable) transition matrix, so a last-bit difference in a libm result (msvcrt's
+# sin/cos/exp/log/pow/hypot against glibc's, which do not round alike) is not amplified by the stepping: it stays
+# at the level of a few ulp of the signal's size. Measured here on win64: 3e-14 of RMS at worst (issue 10, and
+# the figures this script prints); aarch64-linux: bit-identical. 1e-11 leaves a factor of ~300 to that
+# measurement while still failing on anything physical (a wrong road sample, a missed step or input, a
+# different integrator are >= 1e-6 of RMS).
+BOUND = 1e-11
+STEPS, SAVE_AT = 10_000, 5_000
+
+# FMI 2.0 standard (fmi2Functions.h): the 25 common and 9 Co-Simulation functions.
+FMI2_CS_FUNCTIONS = {
+    "fmi2" + n
+    for n in (
+        "GetTypesPlatform GetVersion SetDebugLogging Instantiate FreeInstance SetupExperiment "
+        "EnterInitializationMode ExitInitializationMode Terminate Reset GetReal GetInteger GetBoolean GetString "
+        "SetReal SetInteger SetBoolean SetString GetFMUstate SetFMUstate FreeFMUstate SerializedFMUstateSize "
+        "SerializeFMUstate DeSerializeFMUstate GetDirectionalDerivative "
+        "SetRealInputDerivatives GetRealOutputDerivatives DoStep CancelStep GetStatus GetRealStatus "
+        "GetIntegerStatus GetBooleanStatus GetStringStatus"
+    ).split()
+}
+assert len(FMI2_CS_FUNCTIONS) == 34
+
+# DLLs every 64-bit Windows (10/11) has in System32; anything else (libgcc_s_seh-1, libwinpthread-1, ...) would have
+# to be shipped beside the FMU's DLL, which FMI does not allow for.
+WINDOWS_SYSTEM_DLLS = {
+    "kernel32.dll", "ntdll.dll", "msvcrt.dll", "advapi32.dll", "bcryptprimitives.dll", "userenv.dll",
+    "ws2_32.dll", "bcrypt.dll", "shell32.dll", "ole32.dll", "user32.dll", "secur32.dll", "crypt32.dll",
+}
+GLIBC_LIBRARIES = {"libc.so.6", "libm.so.6", "libgcc_s.so.1", "ld-linux-x86-64.so.2", "ld-linux-aarch64.so.1"}
+
+WINE = Path("/usr/lib/wine/wine64")
+QEMU = "qemu-aarch64"
+AARCH64_SYSROOT = Path("/usr/aarch64-linux-gnu")
+TOOLS = {
+    "cc": "cc",
+    "mingw": "x86_64-w64-mingw32-gcc",
+    "mingw-objdump": "x86_64-w64-mingw32-objdump",
+    "aarch64-gcc": "aarch64-linux-gnu-gcc",
+    "aarch64-readelf": "aarch64-linux-gnu-readelf",
+    "aarch64-nm": "aarch64-linux-gnu-nm",
+    "readelf": "readelf",
+    "nm": "nm",
+    "qemu": QEMU,
+}
+PLATFORMS = ("linux64", "win64", "aarch64-linux")
+LIBRARY = {"linux64": "VehicleRide.so", "win64": "VehicleRide.dll", "aarch64-linux": "VehicleRide.so"}
+
+
+def fail(message: str) -> None:
+    print(f"test-platforms: FAILED: {message}", file=sys.stderr)
+    sys.exit(1)
+
+
+def run(cmd, **kw) -> subprocess.CompletedProcess:
+    r = subprocess.run([str(c) for c in cmd], capture_output=True, text=True, **kw)
+    return r
+
+
+def must(cmd, what: str, **kw) -> subprocess.CompletedProcess:
+    r = run(cmd, **kw)
+    if r.returncode != 0:
+        fail(f"{what} (exit {r.returncode}): {' '.join(map(str, cmd))}\n{r.stdout[-3000:]}\n{r.stderr[-3000:]}")
+    return r
+
+
+def tools() -> dict[str, str]:
+    found = {k: shutil.which(v) for k, v in TOOLS.items()}
+    missing = [TOOLS[k] for k, v in found.items() if v is None]
+    if not WINE.is_file():
+        missing.append(str(WINE))
+    if not (AARCH64_SYSROOT / "lib" / "ld-linux-aarch64.so.1").exists():
+        missing.append(str(AARCH64_SYSROOT / "lib/ld-linux-aarch64.so.1"))
+    if missing:
+        fail(f"missing {', '.join(missing)}: run scripts/install-cross (./fmu-build --all runs it)")
+    return found  # type: ignore[return-value]
+
+
+class Host:
+    """lifecycle.c built for one platform, and how to run it."""
+
+    def __init__(self, platform: str, work: Path, t: dict[str, str]):
+        self.platform = platform
+        self.work = work
+        flags = ["-std=c11", "-O1", "-Wall", "-Wextra", "-Werror"]
+        if platform == "linux64":
+            self.exe = work / "lifecycle-linux64"
+            must([t["cc"], *flags, "-D_GNU_SOURCE", "-o", self.exe, HOST, "-ldl"], "building the native host")
+            self.prefix: list = []
+        elif platform == "aarch64-linux":
+            self.exe = work / "lifecycle-aarch64"
+            must([t["aarch64-gcc"], *flags, "-D_GNU_SOURCE", "-o", self.exe, HOST, "-ldl"], "building the aarch64 host")
+            self.prefix = [t["qemu"], "-L", AARCH64_SYSROOT]
+        else:
+            wdir = work / "win64-host"
+            wdir.mkdir()
+            self.exe = wdir / "lifecycle.exe"
+            must([t["mingw"], *flags, "-o", self.exe, HOST], "building the win64 host with mingw-w64")
+            # Test only: Wine 8.0 has no bcryptprimitives.dll. Beside the .exe, found first by the loader; never
+            # in the FMU (the check of the DLL's imports below runs on the FMU's own bytes).
+            must([t["mingw"], "-std=c11", "-O1", "-Wall", "-Wextra", "-Werror", "-shared", "-o",
+                  wdir / "bcryptprimitives.dll", STANDIN, "-ladvapi32"], "building the test-only bcryptprimitives stand-in")
+            self.prefix = [WINE]
+            self.env = dict(os.environ, WINEPREFIX=str(work / "wineprefix"), WINEDEBUG="-all",
+                            WINEDLLOVERRIDES="mscoree,mshtml=", DISPLAY="")
+            self.env.pop("WAYLAND_DISPLAY", None)
+
+    def path(self, p: Path) -> str:
+        """How the host names a file: Wine maps the Unix root to drive Z:."""
+        return "Z:" + str(p).replace("/", "\\") if self.platform == "win64" else str(p)
+
+    def __call__(self, library: Path, guid: str, *args, timeout=600) -> subprocess.CompletedProcess:
+        argv = [*self.prefix, self.exe, self.path(library), guid, *args]
+        return run(argv, env=getattr(self, "env", None), timeout=timeout, cwd=self.work)
+
+
+def imports(platform: str, lib: Path, t: dict[str, str]) -> list[str]:
+    if platform == "win64":
+        out = must([t["mingw-objdump"], "-p", lib], "reading the DLL's imports").stdout
+        names = re.findall(r"DLL Name: (\S+)", out)
+        # api-ms-win-*: API sets, which Windows' own loader resolves to its system DLLs.
+        bad = [n for n in names if n.lower() not in WINDOWS_SYSTEM_DLLS and not n.lower().startswith("api-ms-win-")]
+    else:
+        readelf = t["readelf"] if platform == "linux64" else t["aarch64-readelf"]
+        out = must([readelf, "-d", lib], "reading the library's dynamic section").stdout
+        names = re.findall(r"\(NEEDED\)\s+Shared library: \[(\S+)\]", out)
+        bad = [n for n in names if n not in GLIBC_LIBRARIES]
+    if bad:
+        fail(f"{platform}: the library imports {bad}, which a user's machine need not have")
+    return names
+
+
+def glibc_floor(platform: str, lib: Path, t: dict[str, str]) -> str:
+    readelf = t["readelf"] if platform == "linux64" else t["aarch64-readelf"]
+    out = must([readelf, "-V", lib], "reading symbol versions").stdout
+    versions = {tuple(map(int, v.split("."))) for v in re.findall(r"GLIBC_(\d+(?:\.\d+)+)", out)}
+    return "GLIBC_" + ".".join(map(str, max(versions))) if versions else "none"
+
+
+def exports(platform: str, lib: Path, t: dict[str, str]) -> set[str]:
+    if platform == "win64":
+        out = must([t["mingw-objdump"], "-p", lib], "reading the DLL's exports").stdout
+        table = out.split("[Ordinal/Name Pointer] Table", 1)
+        if len(table) != 2:
+            fail("win64: the DLL has no export name table")
+        names = set(re.findall(r"^\s*\[\s*\d+\]\s+(\S+)\s*$", table[1].split("\n\n", 1)[0], re.M))
+    else:
+        nm = t["nm"] if platform == "linux64" else t["aarch64-nm"]
+        out = must([nm, "-D", "--defined-only", lib], "reading the library's exports").stdout
+        names = {line.split()[-1] for line in out.splitlines() if line.split()[1:2] == ["T"]}
+    return {n for n in names if n.startswith("fmi2")}
+
+
+def read_description(xml: bytes) -> tuple[str, list[int], list[str]]:
+    root = ET.fromstring(xml)
+    vrs, names = [], []
+    for v in root.iter("ScalarVariable"):
+        if v.get("causality") == "output" and v.find("Real") is not None:
+            vrs.append(int(v.get("valueReference")))
+            names.append(v.get("name"))
+    return root.get("guid"), vrs, names
+
+
+def trace(host: Host, lib: Path, guid: str, mode: str, out: Path, state: Path, vrs: list[int]) -> np.ndarray:
+    r = host(lib, guid, mode, STEPS, SAVE_AT, host.path(out), host.path(state), *vrs)
+    if r.returncode != 0 or f"{mode}: 0 failures" not in r.stdout:
+        fail(f"{host.platform} {mode} (exit {r.returncode}):\n{r.stdout[-2000:]}\n{r.stderr[-3000:]}")
+    rows = STEPS - SAVE_AT if mode == "resume" else STEPS
+    y = np.fromfile(out, dtype="<f8")
+    if y.size != rows * len(vrs):
+        fail(f"{host.platform} {mode}: {y.size} values written, {rows * len(vrs)} expected")
+    return y.reshape(rows, len(vrs))
+
+
+def agreement(y: np.ndarray, ref: np.ndarray, names: list[str], what: str) -> tuple[float, int]:
+    """Worst max|y - ref| / RMS(ref) over the signals (must be <= BOUND), and the count of identical samples."""
+    if not np.all(np.isfinite(y)):
+        fail(f"{what}: non-finite outputs")
+    rms = np.sqrt(np.mean(ref**2, axis=0))
+    diff = np.max(np.abs(y - ref), axis=0)
+    worst = 0.0
+    for name, d, s in zip(names, diff, rms):
+        if s == 0.0:
+            if d != 0.0:
+                fail(f"{what}: {name} is identically 0 on linux64 but differs by {d:.3g}")
+            continue
+        if d > BOUND * s:
+            fail(f"{what}: {name} differs by {d:.3g}, more than {BOUND:g} of its RMS {s:.3g} ({d / s:.3g})")
+        worst = max(worst, d / s)
+    return worst, int(np.sum(y == ref))
+
+
+def main() -> None:
+    fmu = Path(sys.argv[1] if len(sys.argv) > 1 else ROOT / "build" / "VehicleRide.fmu").resolve()
+    if not fmu.is_file():
+        fail(f"{fmu} does not exist: build it with ./fmu-build --all")
+    t = tools()
+    started = time.monotonic()
+    with tempfile.TemporaryDirectory(prefix="vr-platforms-") as tmp:
+        work = Path(tmp)
+        with zipfile.ZipFile(fmu) as z:
+            names_in_zip = set(z.namelist())
+            for p in PLATFORMS:
+                if f"binaries/{p}/{LIBRARY[p]}" not in names_in_zip:
+                    fail(f"{fmu} has no binaries/{p}/{LIBRARY[p]}: build it with ./fmu-build --all")
+            z.extractall(work / "fmu")
+            guid, vrs, names = read_description(z.read("modelDescription.xml"))
+        libs = {p: work / "fmu" / "binaries" / p / LIBRARY[p] for p in PLATFORMS}
+
+        reference = None
+        for p in PLATFORMS:
+            got = exports(p, libs[p], t)
+            if got != FMI2_CS_FUNCTIONS:
+                fail(f"{p}: exports differ from FMI 2.0 CS: missing {sorted(FMI2_CS_FUNCTIONS - got)}, "
+                     f"extra {sorted(got - FMI2_CS_FUNCTIONS)}")
+            reference = reference or got
+            if got != reference:
+                fail(f"{p}: exported fmi2* functions differ from linux64's")
+            imp = imports(p, libs[p], t)
+            floor = "" if p == "win64" else f", needs {glibc_floor(p, libs[p], t)}"
+            print(f"{p}: {len(got)} fmi2* exports; imports {', '.join(imp)}{floor}")
+
+        hosts = {p: Host(p, work, t) for p in PLATFORMS}
+        for p, host in hosts.items():
+            t0 = time.monotonic()
+            r = host(libs[p], guid, "lifecycle")
+            if r.returncode != 0 or "lifecycle: 0 failures" not in r.stdout:
+                fail(f"{p} lifecycle (exit {r.returncode}):\n{r.stdout[-2000:]}\n{r.stderr[-3000:]}")
+            # The refused SetReal's sentence must have reached the host's variadic logger, naming the reference.
+            if not re.search(r"\] 3 \S+: .*99999", r.stderr):
+                fail(f"{p} lifecycle: no error message naming value reference 99999 reached the logger:\n"
+                     f"{r.stderr[-2000:]}")
+            print(f"{p}: lifecycle passed ({r.stdout.strip().splitlines()[-1]}) in {time.monotonic() - t0:.1f} s")
+
+        runs, states = {}, {}
+        for p, host in hosts.items():
+            t0 = time.monotonic()
+            states[p] = work / f"state-{p}.bin"
+            runs[p] = trace(host, libs[p], guid, "trace", work / f"trace-{p}.bin", states[p], vrs)
+            print(f"{p}: 10 s run, {runs[p].size} samples of {len(vrs)} Real outputs in {time.monotonic() - t0:.1f} s")
+        for p in PLATFORMS[1:]:
+            worst, same = agreement(runs[p], runs["linux64"], names, f"{p} against linux64")
+            print(f"{p} against linux64: max |diff| / RMS = {worst:.3g} (bound {BOUND:g}); "
+                  f"{same} of {runs[p].size} samples bit-identical")
+        sizes = {p: states[p].stat().st_size for p in PLATFORMS}
+        for a in PLATFORMS:  # state saved on a
+            for b in PLATFORMS:  # resumed on b
+                y = trace(hosts[b], libs[b], guid, "resume", work / f"resume-{a}-{b}.bin", states[a], vrs)
+                tail_a, tail_b = runs[a][SAVE_AT:], runs[b][SAVE_AT:]
+                if a == b and not np.array_equal(y, tail_a):
+                    fail(f"{a}: resuming its own serialized state is not bit-identical to the uninterrupted run")
+                worst, same = agreement(y, tail_a, names, f"state of {a} resumed on {b}")
+                print(f"state saved on {a} ({sizes[a]} bytes), resumed on {b}: max |diff| / RMS = {worst:.3g} "
+                      f"against {a}'s run, {same} of {y.size} samples bit-identical; bit-identical to {b}'s own "
+                      f"run: {bool(np.array_equal(y, tail_b))}")
+    print(f"test-platforms: passed in {time.monotonic() - started:.0f} s")
+
+
+if __name__ == "__main__":
+    main()
