@@ -39,8 +39,8 @@ STANDIN = ROOT / "tests" / "c" / "wine-bcryptprimitives.c"
 # sin/cos/exp/log/pow/hypot against glibc's, which do not round alike) is not amplified by the stepping: it stays
 # at the level of a few ulp of the signal's size. Measured here on win64: 3e-14 of RMS at worst (issue 10, and
 # the figures this script prints); aarch64-linux: bit-identical. 1e-11 leaves a factor of ~300 to that
-# measurement while still failing on anything physical (a wrong road sample, a missed step or input, a
-# different integrator are >= 1e-6 of RMS).
+# measurement while still failing on any real disagreement (another road, step or input timing moves a signal
+# by a part of its RMS).
 BOUND = 1e-11
 STEPS, SAVE_AT = 10_000, 5_000
 
