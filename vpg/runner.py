@@ -1,0 +1,177 @@
+"""One drive: one FMU instance, in a worker thread, through fmpy.simulate_fmu, streamed in chunks as it runs.
+
+The numbers are fmpy's own: the run is `fmpy.simulate_fmu` on the extracted FMU with the given start values,
+stop time and output interval; `step_finished` only hands the rows recorded so far to the server (and stops the
+loop when asked), so a drive equals a direct fmpy run with the same arguments bit for bit.
+"""
+
+from __future__ import annotations
+
+import threading
+import time
+from typing import Callable
+
+import numpy as np
+from fmpy.fmi1 import FMICallException
+from fmpy.simulation import instantiate_fmu, simulate_fmu
+
+from .model import SCENE_PARAMETERS, Model
+
+STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
+FLUSH_SECONDS = 0.05  # a chunk at least this often, so the page sees the drive move at once
+FLUSH_ROWS = 2000  # and at most this many rows per chunk
+MAX_STOP_TIME = 3600.0
+
+
+class BadRequest(Exception):
+    """A drive request the server refuses before the FMU sees it (unknown name, not a number)."""
+
+    def __init__(self, field: str | None, message: str):
+        super().__init__(message)
+        self.field = field
+        self.message = message
+
+
+def coerce_start_values(model: Model, raw: dict) -> dict:
+    """JSON values → the Python types fmpy sets, by the variable's type; the FMU judges the values themselves."""
+    vs = model.variables
+    out = {}
+    for name, value in (raw or {}).items():
+        v = vs.get(name)
+        if v is None or v.causality not in ("parameter", "input") or v.variability == "constant":
+            raise BadRequest(name, f"{name} is not a parameter or input of {model.md.modelName}.")
+        if isinstance(value, bool) or value is None or not isinstance(value, (int, float, str)):
+            if v.type == "Boolean" and isinstance(value, bool):
+                out[name] = value
+                continue
+            raise BadRequest(name, f"{name}: a number is needed, got {value!r}.")
+        try:
+            x = float(value)
+        except ValueError:
+            raise BadRequest(name, f"{name}: a number is needed, got {value!r}.") from None
+        if v.type == "Real":
+            out[name] = x  # NaN and infinities are the FMU's to refuse
+        elif v.type in ("Integer", "Enumeration"):
+            if not x.is_integer():
+                raise BadRequest(name, f"{name} is an integer, got {value!r}.")
+            out[name] = int(x)
+        elif v.type == "Boolean":
+            out[name] = bool(x)
+        else:
+            raise BadRequest(name, f"{name} has type {v.type}, which the form does not set.")
+    return out
+
+
+def check_experiment(stop_time, output_interval) -> tuple[float, float]:
+    try:
+        t, h = float(stop_time), float(output_interval)
+    except (TypeError, ValueError):
+        raise BadRequest("stopTime", "Drive time and output interval must be numbers.") from None
+    if not (0 < t <= MAX_STOP_TIME):
+        raise BadRequest("stopTime", f"Drive time {t:g} s: must be more than 0 and at most {MAX_STOP_TIME:g} s.")
+    if not (0.001 <= h <= 0.1) or h > t:
+        raise BadRequest("outputInterval", f"Output interval {h:g} s: must be between 0.001 and 0.1 s "
+                                           "and at most the drive time.")
+    return t, h
+
+
+def field_of(message: str, names) -> str | None:
+    """The variable a logged sentence names: the longest of `names` that occurs in it."""
+    hits = [n for n in names if n in message]
+    return max(hits, key=len) if hits else None
+
+
+class Drive:
+    """A drive in a worker thread. `on_start(columns, meta)`, `on_chunk(rows)` and `on_end(summary)` are called
+    from the worker thread (the server forwards them to its event loop)."""
+
+    def __init__(self, model: Model, start_values: dict, stop_time: float, output_interval: float,
+                 on_start: Callable, on_chunk: Callable, on_end: Callable):
+        self.model = model
+        self.start_values = start_values
+        self.stop_time = stop_time
+        self.output_interval = output_interval
+        self.on_start, self.on_chunk, self.on_end = on_start, on_chunk, on_end
+        self.messages: list[dict] = []
+        self._stop = threading.Event()
+        self.thread = threading.Thread(target=self._run, name="vpg-drive", daemon=True)
+
+    def start(self):
+        self.thread.start()
+        return self
+
+    def stop(self):
+        self._stop.set()
+
+    def _log(self, env, instance, status, category, message):
+        self.messages.append({"status": STATUS[status] if 0 <= status < len(STATUS) else str(status),
+                              "category": (category or b"").decode(errors="replace"),
+                              "message": (message or b"").decode(errors="replace")})
+
+    def _run(self):
+        t0 = time.perf_counter()
+        sent = 0
+        last_flush = 0.0
+        started = False
+        fmu = None
+        status = "completed"
+
+        def flush(recorder):
+            nonlocal sent, last_flush
+            rows = recorder.rows[sent:]
+            if rows:
+                self.on_chunk(np.array(rows, dtype=np.float64))
+                sent += len(rows)
+            last_flush = time.perf_counter()
+
+        def step_finished(t, recorder):
+            nonlocal started
+            if not started:
+                started = True
+                vs = self.model.variables
+                names = [n for n in SCENE_PARAMETERS if n in vs]
+                values = fmu.getReal([vs[n].valueReference for n in names])
+                self.on_start([c[0] for c in recorder.cols], dict(zip(names, values)))
+                flush(recorder)
+            elif len(recorder.rows) - sent >= FLUSH_ROWS or time.perf_counter() - last_flush >= FLUSH_SECONDS:
+                flush(recorder)
+            return not self._stop.is_set()
+
+        recorder_ref = {}
+
+        def step_finished_keep(t, recorder):
+            recorder_ref["r"] = recorder
+            return step_finished(t, recorder)
+
+        try:
+            fmu = instantiate_fmu(str(self.model.unzipdir), self.model.md, "CoSimulation", debug_logging=True,
+                                  logger=self._log)
+            simulate_fmu(str(self.model.unzipdir), model_description=self.model.md, fmu_instance=fmu,
+                         fmi_type="CoSimulation", validate=False, start_values=dict(self.start_values),
+                         stop_time=self.stop_time, output_interval=self.output_interval,
+                         output=self.model.outputs(), step_finished=step_finished_keep)
+            if "r" in recorder_ref:
+                flush(recorder_ref["r"])
+            if self._stop.is_set():
+                status = "stopped"
+        except FMICallException as e:
+            status = "error"
+            self.messages.append({"status": "Error", "category": "fmpy",
+                                  "message": f"{e.function} returned {STATUS[e.status] if e.status < 6 else e.status}"})
+        except Exception as e:  # fmpy's own checks raise plain exceptions; the server keeps serving
+            status = "error"
+            self.messages.append({"status": "Error", "category": "server", "message": str(e)})
+        finally:
+            if fmu is not None:
+                try:
+                    fmu.freeInstance()
+                except Exception:
+                    pass
+        errors = {}
+        for m in self.messages:
+            if m["status"] in ("Error", "Fatal", "Discard"):
+                f = field_of(m["message"], self.start_values.keys())
+                if f and f not in errors:
+                    errors[f] = m["message"]
+        self.on_end({"status": status, "rows": sent, "wall": time.perf_counter() - t0,
+                     "messages": self.messages, "fieldErrors": errors})
