@@ -1,0 +1,175 @@
+// Browser end-to-end tests of the virtual proving ground: headless Debian Chromium driven by playwright-core
+// against a real server on 127.0.0.1. Screenshots go to build/vpg-e2e/ (VPG_TEST_OUTPUT). Any console error fails.
+import { test, before, after } from "node:test";
+import assert from "node:assert/strict";
+import { readFileSync } from "node:fs";
+import { join } from "node:path";
+import { startServer, launch, openPage, reference, setField, driveAndWait, OUT } from "./harness.mjs";
+
+let server, browser, model;
+before(async () => {
+  server = await startServer();
+  browser = await launch();
+  model = await (await fetch(server.url + "api/model")).json();
+});
+after(async () => {
+  await browser?.close();
+  server?.stop();
+});
+
+const shot = (page, name, selector) => (selector ? page.locator(selector) : page).screenshot({ path: join(OUT, name) });
+
+test("Drive: speed and road class from the form, the verdict is the FMU's, the scene animates", async () => {
+  const { page, context, errors } = await openPage(browser, server.url);
+  await setField(page, "vehicle.speed", 80);
+  await setField(page, "road.class", 4);
+  await page.fill("#stopTime", "120");
+  const run = await driveAndWait(page);
+  assert.equal(run.status, "completed");
+  assert.equal(run.startValues["vehicle.speed"], 80 / 3.6);
+  assert.equal(run.startValues["road.class"], 4);
+  await page.waitForSelector('#verdict[data-final="true"]');
+  const ref = reference({ startValues: run.startValues, stopTime: 120, outputInterval: run.h });
+  assert.equal(run.n, ref.rows);
+  const shown = async (id) => ({ text: await page.textContent(id), value: await page.getAttribute(id, "data-value") });
+  const aw = await shown("#v-aw");
+  assert.equal(Number(aw.value), ref.last["comfort.seat.aw"], "a_w on the page is the FMU's, bit for bit");
+  assert.equal(aw.text, ref.last["comfort.seat.aw"].toPrecision(4));
+  for (const [id, name] of [["#v-vdv", "comfort.seat.vdv"], ["#v-mtvv", "comfort.seat.mtvv"], ["#v-cf", "comfort.seat.crestFactor"], ["#v-av", "comfort.overall"]]) {
+    assert.equal(Number((await shown(id)).value), ref.last[name], name);
+  }
+  const reaction = ref.reaction[ref.last["comfort.reaction"] - 1];
+  assert.equal((await page.textContent("#v-reaction")).replace(/\s/g, "").toLowerCase(), reaction.toLowerCase());
+  // The seat PSD's √∫Wk²G df (page: Welch on the 10 ms samples, the standard's Wk) against the FMU's a_w (exact
+  // filters on the 1 ms grid): same record, but Welch weights it by overlapping Hann windows (the first and last
+  // 5 s count less), so on 120 s they differ by about 1 %; a wrong Wk or PSD scale is off by tens of %.
+  const psdAw = await page.evaluate((id) => window.__vpg.plots.psdInfo[id], run.id);
+  const rel = Math.abs(psdAw / ref.last["comfort.seat.aw"] - 1);
+  console.log(`seat PSD on the page: sqrt(int Wk^2 G df) = ${psdAw.toPrecision(5)} m/s2, FMU a_w ${ref.last["comfort.seat.aw"].toPrecision(5)} (${(100 * rel).toFixed(2)} %)`);
+  assert.ok(rel < 0.03, "the page's PSD and Wk do not reproduce the FMU's a_w within 3 %");
+  // the scene moves: two pictures of it half a second apart differ
+  await page.evaluate(() => { window.__vpg.state.t = 2; window.__vpg.state.playing = true; });
+  const a = await page.locator("#scene").screenshot();
+  await page.waitForTimeout(500);
+  const b = await page.locator("#scene").screenshot();
+  assert.notEqual(Buffer.compare(a, b), 0, "the scene did not change while playing");
+  await page.selectOption("#camera", "side");
+  await page.waitForTimeout(300);
+  await shot(page, "side-camera.png", "#scene");
+  await page.selectOption("#camera", "chase");
+  await shot(page, "drive.png");
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("A value the FMU refuses: its own sentence next to the field, and the page drives on", async () => {
+  const { page, context, errors } = await openPage(browser, server.url);
+  await setField(page, "tire.pressure", -1); // bar
+  await page.fill("#stopTime", "5");
+  await driveAndWait(page);
+  const expected = reference({ refuse: { "tire.pressure": -1e5 } }).messages[0];
+  await page.waitForFunction(() => document.querySelector('[data-error-for="tire.pressure"]').textContent.length > 0);
+  assert.equal(await page.textContent('[data-error-for="tire.pressure"]'), expected);
+  assert.ok(await page.locator(".field.bad [data-name='tire.pressure']").count());
+  await shot(page, "refused.png", "#panel");
+  await setField(page, "tire.pressure", 2.2);
+  const run = await driveAndWait(page);
+  assert.equal(run.status, "completed");
+  assert.equal(run.startValues["tire.pressure"], 220000);
+  assert.equal(await page.textContent('[data-error-for="tire.pressure"]'), "");
+  assert.deepEqual(errors.filter((e) => !e.includes("favicon")), []);
+  await context.close();
+});
+
+test("Lift-off: a wheel visibly leaves the road when the FMU says it does", async (t) => {
+  if (!model.hasContact) {
+    t.skip("this FMU has no tire.front.inContact output (unilateral contact, issue 9, not merged here)");
+    return;
+  }
+  const { page, context, errors } = await openPage(browser, server.url);
+  await setField(page, "vehicle.speed", 110);
+  await setField(page, "road.class", 6);
+  await page.fill("#stopTime", "20");
+  const run = await driveAndWait(page);
+  assert.equal(run.status, "completed");
+  const found = await page.evaluate(() => {
+    const r = window.__vpg.state.selected;
+    for (const which of ["front", "rear"]) {
+      const c = r.col(`tire.${which}.inContact`), t = r.col("time");
+      for (let i = 1; i < c.length; i++) if (c[i] < 0.5 && c[i - 1] < 0.5) return { which, t: t[i] };
+    }
+    return null;
+  });
+  assert.ok(found, "no lift-off on a class F road at 110 km/h");
+  await page.selectOption("#camera", "side");
+  await page.evaluate((t) => { window.__vpg.state.playing = false; window.__vpg.state.t = t; }, found.t);
+  await page.waitForTimeout(300);
+  const gap = await page.evaluate((w) => window.__vpg.scene.gaps[w], found.which);
+  assert.ok(gap > 0, `the ${found.which} wheel is drawn on the road (gap ${gap}) while the FMU says it is airborne`);
+  assert.match(await page.textContent("#contact"), new RegExp(`${found.which}.*off the road`));
+  await shot(page, "lift-off.png", "#view");
+  // and at the start, in contact, it touches the road
+  await page.evaluate(() => { window.__vpg.state.t = 0; });
+  await page.waitForTimeout(200);
+  assert.equal(await page.evaluate((w) => window.__vpg.scene.gaps[w], found.which), 0);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("Two tabs drive independently; overlay, CSV and PNG export", async () => {
+  const tabs = [await openPage(browser, server.url), await openPage(browser, server.url)];
+  for (const [i, { page }] of tabs.entries()) {
+    await setField(page, "road.seed", 11 + i);
+    await setField(page, "vehicle.speed", 50 + 20 * i);
+    await page.fill("#stopTime", "40");
+  }
+  const runs = await Promise.all(tabs.map(({ page }) => driveAndWait(page)));
+  for (const [i, run] of runs.entries()) {
+    const ref = reference({ startValues: run.startValues, stopTime: 40, outputInterval: run.h });
+    const aw = Number(await tabs[i].page.getAttribute("#v-aw", "data-value"));
+    assert.equal(aw, ref.last["comfort.seat.aw"], `tab ${i}`);
+    assert.equal(run.startValues["road.seed"], 11 + i);
+  }
+  const { page } = tabs[0];
+  // a second run in the first tab, overlaid on the first, then both exported
+  await setField(page, "suspension.front.stiffness", 60);
+  await driveAndWait(page);
+  await page.locator('#runTable tr[data-run="1"] input').check();
+  assert.equal(await page.locator("#runTable tbody tr").count(), 2);
+  assert.match(await page.textContent('#runTable tr[data-run="2"] .diff'), /front stiffness 60 kN\/m/);
+  const [csv] = await Promise.all([page.waitForEvent("download"), page.click("#exportCsv")]);
+  const text = readFileSync(await csv.path(), "utf8").trim().split("\n");
+  const n = await page.evaluate(() => window.__vpg.state.selected.n);
+  assert.equal(text.length, n + 1);
+  const header = text[0].split(","), last = text[n].split(",");
+  assert.equal(header[0], "time");
+  assert.equal(Number(last[header.indexOf("comfort.seat.aw")]), Number(await page.getAttribute("#v-aw", "data-value")));
+  const [png] = await Promise.all([page.waitForEvent("download"), page.click("#exportPng")]);
+  const bytes = readFileSync(await png.path());
+  assert.deepEqual([...bytes.subarray(1, 4)].map((c) => String.fromCharCode(c)).join(""), "PNG");
+  await png.saveAs(join(OUT, "comparison.png"));
+  await shot(page, "overlay.png");
+  for (const tab of tabs) { assert.deepEqual(tab.errors, []); await tab.context.close(); }
+});
+
+test("Benchmark (printed, not asserted): Drive → first frame and → verdict; scene frame rate", async () => {
+  const { page, context, errors } = await openPage(browser, server.url);
+  const lines = [];
+  for (const stop of [60, 600]) {
+    await page.fill("#stopTime", String(stop));
+    await driveAndWait(page, 300000);
+    await page.waitForSelector('#verdict[data-final="true"]');
+    const t = await page.evaluate(() => {
+      const r = window.__vpg.state.selected;
+      return { first: r.tFirstFrame - r.tDrive, rows: r.tFirstRows - r.tDrive, verdict: r.tVerdict - r.tDrive };
+    });
+    lines.push(`vpg benchmark: ${stop} s drive: Drive → first rows ${t.rows.toFixed(0)} ms, → first frame ${t.first.toFixed(0)} ms, → verdict ${t.verdict.toFixed(0)} ms`);
+  }
+  await page.evaluate(() => { window.__vpg.state.t = 1; window.__vpg.state.playing = true; });
+  const fps = await page.evaluate(() => window.__vpg.measureFps(3000));
+  const size = await page.evaluate(() => { const c = document.querySelector("#scene canvas"); return `${c.width}×${c.height}`; });
+  lines.push(`vpg benchmark: scene frame rate in headless Chromium (software GL), ${size} px: ${fps.toFixed(1)} frames/s`);
+  console.log(lines.join("\n"));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
