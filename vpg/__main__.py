@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import socket
 import sys
 import tempfile
@@ -30,9 +31,10 @@ def main(argv=None):
         sock = socket.socket(socket.AF_INET, socket.SOCK_STREAM)
         sock.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         sock.bind((args.host, args.port))
+        sock.listen(128)  # connections made as soon as the URL is printed wait in the backlog for uvicorn
         port = sock.getsockname()[1]
         print(f"VehicleRide virtual proving ground: http://{args.host}:{port}/", flush=True)
-        config = uvicorn.Config(app, log_level="warning", ws="websockets-sansio", lifespan="off")
+        config = uvicorn.Config(app, log_level=os.environ.get("VPG_LOG_LEVEL", "warning"), ws="websockets-sansio", lifespan="off")
         uvicorn.Server(config).run(sockets=[sock])
 
 

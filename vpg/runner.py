@@ -7,13 +7,17 @@ loop when asked), so a drive equals a direct fmpy run with the same arguments bi
 
 from __future__ import annotations
 
+import ctypes as C
 import threading
 import time
 from typing import Callable
 
 import numpy as np
+from fmpy import calloc, free
 from fmpy.fmi1 import FMICallException
-from fmpy.simulation import instantiate_fmu, simulate_fmu
+from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE,
+                       fmi2CallbackFunctions, fmi2CallbackLoggerTYPE)
+from fmpy.simulation import simulate_fmu
 
 from .model import SCENE_PARAMETERS, Model
 
@@ -81,6 +85,30 @@ def field_of(message: str, names) -> str | None:
     return max(hits, key=len) if hits else None
 
 
+# The FMU logs as logger(env, name, status, category, "%s", message) (src/fmi2/boundary.rs); on x86_64 the first
+# vararg arrives as a 6th pointer argument, so a fixed 6-argument callback reads it (as tests/python/capi.py does).
+# fmpy's own C proxy (fmpy.logging.addLoggerProxy) keeps ONE logger for the whole process: with drives in several
+# threads, messages went to the wrong drive and a finished drive's freed callback was called (a segfault).
+LOGGER6 = C.CFUNCTYPE(None, C.c_void_p, C.c_char_p, C.c_int, C.c_char_p, C.c_char_p, C.c_char_p)
+
+
+def instantiate(model: Model, name: str, log: Callable[[int, bytes, bytes], None]):
+    """An FMU2Slave with its own logger; returns (fmu, keep), `keep` to be held as long as the instance lives."""
+
+    def logger(env, instance, status, category, fmt, arg):
+        log(status, category, arg if fmt == b"%s" else fmt)
+
+    c_logger = LOGGER6(logger)
+    cb = fmi2CallbackFunctions()
+    cb.logger = C.cast(c_logger, fmi2CallbackLoggerTYPE)
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    fmu = FMU2Slave(guid=model.md.guid, unzipDirectory=str(model.unzipdir),
+                    modelIdentifier=model.md.coSimulation.modelIdentifier, instanceName=name)
+    fmu.instantiate(callbacks=cb, loggingOn=True)
+    return fmu, (c_logger, cb)
+
+
 class Drive:
     """A drive in a worker thread. `on_start(columns, meta)`, `on_chunk(rows)` and `on_end(summary)` are called
     from the worker thread (the server forwards them to its event loop)."""
@@ -103,7 +131,7 @@ class Drive:
     def stop(self):
         self._stop.set()
 
-    def _log(self, env, instance, status, category, message):
+    def _log(self, status, category, message):
         self.messages.append({"status": STATUS[status] if 0 <= status < len(STATUS) else str(status),
                               "category": (category or b"").decode(errors="replace"),
                               "message": (message or b"").decode(errors="replace")})
@@ -144,8 +172,7 @@ class Drive:
             return step_finished(t, recorder)
 
         try:
-            fmu = instantiate_fmu(str(self.model.unzipdir), self.model.md, "CoSimulation", debug_logging=True,
-                                  logger=self._log)
+            fmu, self._keep = instantiate(self.model, "drive", self._log)
             simulate_fmu(str(self.model.unzipdir), model_description=self.model.md, fmu_instance=fmu,
                          fmi_type="CoSimulation", validate=False, start_values=dict(self.start_values),
                          stop_time=self.stop_time, output_interval=self.output_interval,

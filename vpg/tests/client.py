@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import json
+import urllib.request
 
 import numpy as np
 from websockets.sync.client import connect
@@ -58,3 +59,8 @@ def drive(base, start_values=None, stop_time=10.0, output_interval=0.01, ws=None
     ws.send(json.dumps({"type": "drive", "startValues": start_values or {}, "stopTime": stop_time,
                         "outputInterval": output_interval}))
     return receive_drive(ws, run, DriveResult(), on_chunk=on_chunk)
+
+
+def get_json(url):
+    with urllib.request.urlopen(url, timeout=10) as r:
+        return json.loads(r.read())

@@ -3,12 +3,10 @@
 
 from __future__ import annotations
 
-import json
 import os
 import subprocess
 import sys
 import time
-import urllib.request
 from pathlib import Path
 
 import pytest
@@ -35,30 +33,31 @@ def model_description(fmu_path):
 
 
 @pytest.fixture(scope="session")
-def server(fmu_path):
-    """Base URL of a server started as ./scripts/vpg starts it (the page bundle is not needed for the API)."""
+def server(fmu_path, tmp_path_factory):
+    """Base URL of a server started as ./scripts/vpg starts it (the page bundle is not needed for the API); its
+    output goes to a log file (a pipe nobody reads would fill up and stall it)."""
     env = dict(os.environ, PYTHONPATH=str(ROOT))
+    log_path = tmp_path_factory.mktemp("vpg") / "server.log"
+    log = open(log_path, "w")
     proc = subprocess.Popen([sys.executable, "-m", "vpg", "--port", "0", "--fmu", str(fmu_path)], cwd=ROOT, env=env,
-                            stdout=subprocess.PIPE, stderr=subprocess.STDOUT, text=True)
-    line = proc.stdout.readline()
-    if "http://" not in line:
-        proc.kill()
-        pytest.fail(f"server did not start: {line}{proc.stdout.read()}")
-    url = line[line.index("http://"):].strip().rstrip("/")
-    for _ in range(100):
-        try:
-            urllib.request.urlopen(url + "/api/health", timeout=1).read()
+                            stdout=log, stderr=subprocess.STDOUT, text=True)
+    url = None
+    for _ in range(400):
+        text = log_path.read_text()
+        if "http://" in text:
+            url = text[text.index("http://"):].split()[0].rstrip("/")
             break
-        except OSError:
-            time.sleep(0.05)
+        if proc.poll() is not None:
+            break
+        time.sleep(0.025)
+    if url is None:
+        proc.kill()
+        pytest.fail(f"server did not start:\n{log_path.read_text()}")
     yield url
     proc.terminate()
     try:
         proc.wait(timeout=10)
     except subprocess.TimeoutExpired:
         proc.kill()
-
-
-def get_json(url):
-    with urllib.request.urlopen(url, timeout=10) as r:
-        return json.loads(r.read())
+    log.close()
+    print(f"\nvpg server log ({log_path}):\n{log_path.read_text()[-3000:]}")

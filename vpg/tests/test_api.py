@@ -13,8 +13,9 @@ import numpy as np
 import pytest
 from websockets.sync.client import connect
 
-from client import drive, receive_drive, DriveResult, ws_url
-from conftest import ROOT, get_json
+from client import DriveResult, drive, get_json, receive_drive, ws_url
+
+ROOT = Path(__file__).resolve().parents[2]
 
 sys.path.insert(0, str(ROOT / "tests" / "python"))
 from slave import FMICallException, instantiate_slave  # noqa: E402  (the project's fmpy helper, tests/python)
@@ -139,6 +140,32 @@ def test_concurrent_drives_do_not_mix(server, fmu_path, model_description):
     # they really ran side by side: several chunks each, and different roads
     assert all(len(r.chunks) > 1 for r in results)
     assert not np.array_equal(results[0].col("road.front.height")[:100], results[1].col("road.front.height")[:100])
+
+
+def test_concurrent_drives_keep_their_own_fmu_messages(server, fmu_path, model_description, tmp_path):
+    """Refusals and good drives at once, from a cold start: each drive gets its own instance's sentences only (fmpy's
+    process-wide logger proxy mixed them up, and crashed the server, before the runner used its own loggers)."""
+    cases = [{"tire.pressure": -1.0}, {}, {"suspension.rear.damping": -3.0}, {"road.seed": 9}] * 2
+    expected = {k: fmu_refusal(fmu_path, model_description, tmp_path / k, k, v)[0]
+                for c in cases for k, v in c.items() if k != "road.seed"}
+    results = [None] * len(cases)
+
+    def one(i):
+        results[i] = drive(server, cases[i], 3.0)
+
+    threads = [threading.Thread(target=one, args=(i,)) for i in range(len(cases))]
+    for t in threads:
+        t.start()
+    for t in threads:
+        t.join(120)
+    for case, r in zip(cases, results):
+        assert r is not None
+        errors = [m["message"] for m in r.end["messages"] if m["status"] == "Error" and m["category"] != "fmpy"]
+        bad = [k for k in case if k in expected]
+        if bad:
+            assert r.end["status"] == "error" and errors == [expected[bad[0]]], (case, r.end)
+        else:
+            assert r.end["status"] == "completed" and errors == [], (case, r.end)
 
 
 def test_stop_ends_a_drive_early(server):
