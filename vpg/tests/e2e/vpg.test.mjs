@@ -155,15 +155,20 @@ test("Two tabs drive independently; overlay, CSV and PNG export", async () => {
 test("Benchmark (printed, not asserted): Drive → first frame and → verdict; scene frame rate", async () => {
   const { page, context, errors } = await openPage(browser, server.url);
   const lines = [];
-  for (const stop of [60, 600]) {
-    await page.fill("#stopTime", String(stop));
-    await driveAndWait(page, 300000);
-    await page.waitForSelector('#verdict[data-final="true"]');
-    const t = await page.evaluate(() => {
-      const r = window.__vpg.state.selected;
-      return { first: r.tFirstFrame - r.tDrive, rows: r.tFirstRows - r.tDrive, verdict: r.tVerdict - r.tDrive };
-    });
-    lines.push(`vpg benchmark: ${stop} s drive: Drive → first rows ${t.rows.toFixed(0)} ms, → first frame ${t.first.toFixed(0)} ms, → verdict ${t.verdict.toFixed(0)} ms`);
+  const span = (xs) => (xs.length > 1 ? `${Math.min(...xs).toFixed(0)}–${Math.max(...xs).toFixed(0)}` : xs[0].toFixed(0));
+  for (const [stop, repeats] of [[60, 3], [600, 2]]) {
+    const rows = [], first = [], verdict = [];
+    for (let k = 0; k < repeats; k++) {
+      await page.fill("#stopTime", String(stop));
+      await driveAndWait(page, 300000);
+      await page.waitForSelector('#verdict[data-final="true"]');
+      const t = await page.evaluate(() => {
+        const r = window.__vpg.state.selected;
+        return { first: r.tFirstFrame - r.tDrive, rows: r.tFirstRows - r.tDrive, verdict: r.tVerdict - r.tDrive };
+      });
+      rows.push(t.rows); first.push(t.first); verdict.push(t.verdict);
+    }
+    lines.push(`vpg benchmark: ${stop} s drive (${repeats} runs): Drive → first rows ${span(rows)} ms, → first frame ${span(first)} ms, → verdict ${span(verdict)} ms`);
   }
   await page.evaluate(() => { window.__vpg.state.t = 1; window.__vpg.state.playing = true; });
   const fps = await page.evaluate(() => window.__vpg.measureFps(3000));

@@ -251,7 +251,7 @@ function frame(now) {
     if (now - state.lastPlot > (r.status === "running" ? 1000 : 250)) {
       state.lastPlot = now;
       if (r.status === "running") { plots.update(plotRuns(), false); showVerdict(r); }
-      plots.setCursor(state.t);
+      plots.setCursor(state.t, Number($("window").value), r.tLast);
     }
     if (r.status === "running" && now - state.lastTable > 1000) { state.lastTable = now; renderTable(); }
   }

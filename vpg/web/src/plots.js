@@ -50,7 +50,7 @@ export class Plots {
       const div = document.createElement("div");
       this.el.appendChild(div);
       const u = new uPlot({
-        title: `${spec.title}, ${spec.unit}`, width: w, height: 150, series, legend: { show: true, live: false },
+        title: `${spec.title}, ${spec.unit}`, width: w, height: 128, series, legend: { show: true, live: false },
         scales: { x: { time: false } }, axes: [{ size: 30 }, { size: 50 }], hooks: this._cursorHook(),
         cursor: { drag: { x: true, y: false } },
       }, [[]].concat(series.slice(1).map(() => [])), div);
@@ -113,15 +113,25 @@ export class Plots {
     this.psdNote.textContent = notes.join(" · ");
   }
 
-  setCursor(t) {
+  // The playback cursor; with a window (s), the time plots show that span around it, else the whole run.
+  setCursor(t, window = 0, tEnd = 0) {
     this.cursorTime = t;
-    for (const p of this.plots) if (p.kind === "time") p.u.redraw(false, false);
+    for (const p of this.plots) {
+      if (p.kind !== "time") continue;
+      if (window > 0) {
+        const min = Math.max(0, Math.min(t - window / 2, tEnd - window));
+        p.u.setScale("x", { min, max: min + window });
+      } else if (this.windowed) {
+        p.u.setScale("x", { min: 0, max: tEnd });
+      } else p.u.redraw(false, false);
+    }
+    this.windowed = window > 0;
   }
 
   canvases() { return this.plots.map((p) => p.u); }
 }
 
-function drawOrder(runs) { return [...runs.slice(1), runs[0]]; }
+function drawOrder(runs) { return runs.length ? [...runs.slice(1), runs[0]] : []; }
 
 function resample(r, name, t, scale) {
   if (!r.has(name)) return new Array(t.length).fill(null);

@@ -185,6 +185,7 @@ export class Scene {
     this.road.geometry.computeBoundingSphere();
 
     const pitch = E * th;
+    this.ground.position.x = xcg;
     this.pivot.position.set(xcg, CG_HEIGHT + E * zb, 0);
     this.pivot.rotation.z = pitch;
     const bodyAt = (dx, dy) => new THREE.Vector3(dx, dy, 0).applyEuler(this.pivot.rotation).add(this.pivot.position);
