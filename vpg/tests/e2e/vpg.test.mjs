@@ -92,13 +92,21 @@ test("Lift-off: a wheel visibly leaves the road when the FMU says it does", asyn
   await page.fill("#stopTime", "20");
   const run = await driveAndWait(page);
   assert.equal(run.status, "completed");
+  // the middle of the longest time off the road, so the check does not sit on the instant of lift-off
   const found = await page.evaluate(() => {
-    const r = window.__vpg.state.selected;
+    const r = window.__vpg.state.selected, t = r.col("time");
+    let best = null;
     for (const which of ["front", "rear"]) {
-      const c = r.col(`tire.${which}.inContact`), t = r.col("time");
-      for (let i = 1; i < c.length; i++) if (c[i] < 0.5 && c[i - 1] < 0.5) return { which, t: t[i] };
+      const c = r.col(`tire.${which}.inContact`);
+      for (let i = 0; i < c.length; i++) {
+        if (c[i] >= 0.5) continue;
+        let j = i;
+        while (j + 1 < c.length && c[j + 1] < 0.5) j++;
+        if (!best || j - i > best.rows) best = { which, rows: j - i, t: t[Math.floor((i + j) / 2)] };
+        i = j;
+      }
     }
-    return null;
+    return best;
   });
   assert.ok(found, "no lift-off on a class F road at 110 km/h");
   await page.selectOption("#camera", "side");

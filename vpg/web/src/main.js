@@ -70,6 +70,7 @@ function onMessage(msg) {
 function logMessages(run, messages) {
   const ol = $("log");
   for (const m of messages) {
+    if (m.status === "OK") continue; // the FMU's state-change events: not news to the driver
     const li = document.createElement("li");
     li.textContent = `#${run.id} ${m.status} [${m.category}] ${m.message}`;
     ol.appendChild(li);
