@@ -34,7 +34,9 @@ def main(argv=None):
         sock.listen(128)  # connections made as soon as the URL is printed wait in the backlog for uvicorn
         port = sock.getsockname()[1]
         print(f"VehicleRide virtual proving ground: http://{args.host}:{port}/", flush=True)
-        config = uvicorn.Config(app, log_level=os.environ.get("VPG_LOG_LEVEL", "warning"), ws="websockets-sansio", lifespan="off")
+        # No permessage-deflate: float64 rows barely compress, and zlib on both ends costs the CPU the drive needs.
+        config = uvicorn.Config(app, log_level=os.environ.get("VPG_LOG_LEVEL", "warning"), ws="websockets-sansio",
+                                ws_per_message_deflate=False, lifespan="off")
         uvicorn.Server(config).run(sockets=[sock])
 
 
