@@ -1,4 +1,8 @@
-"""python -m study psd|parametric|speed-sweep|sweep|all|make-example --out DIR [options]
+"""python -m study psd|parametric|speed-sweep|sweep|all|optimize|make-example --out DIR [options]
+
+optimize: NSGA-II over design variables (default: front/rear spring rate and damping, tyre pressure) against seat
+a_w and RMS dynamic tyre load / static, under travel, stop-contact and airborne constraints, at class C 40/60/80 km/h;
+resumable from DIR/history. Example: python -m study optimize --out opt --var suspension.front.damping=1500:6000
 
 Every study is a set of independent FMU runs, run on a Dask LocalCluster (2 worker processes on 127.0.0.1) by
 default, on an existing cluster with --scheduler ADDRESS, or in this process with --serial. Results do not depend on
@@ -28,17 +32,18 @@ DOCS_FIGURES = {"psd/psd_places.png": "psd_places.png", "parametric/parametric_a
 def _parser():
     p = argparse.ArgumentParser(prog="python -m study", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("study", choices=["psd", "parametric", "speed-sweep", "sweep", "all", "make-example"])
+    p.add_argument("study", choices=["psd", "parametric", "speed-sweep", "sweep", "all", "optimize", "make-example"])
     p.add_argument("--out", required=True, type=Path, help="output folder (created)")
     p.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="FMU (default build/VehicleRide.fmu)")
     p.add_argument("--duration", type=float, help="simulated seconds per run (default per study: psd 120, "
-                   "others 60)")
-    p.add_argument("--interval", type=float, default=0.005, help="output interval, s (default 0.005)")
+                   "optimize 40, others 60)")
+    p.add_argument("--interval", type=float, help="output interval, s (default 0.005; optimize 0.01)")
     p.add_argument("--settle", type=float, default=3.0, help="seconds left out at the start of every run (3)")
     p.add_argument("--nperseg", type=int, default=4096, help="Welch segment length, samples (4096)")
     p.add_argument("--overlap", type=float, default=0.5, help="Welch overlap fraction (0.5)")
     p.add_argument("--window", default="hann", help="Welch window (hann)")
-    p.add_argument("--seeds", type=int, help="road seeds per case (psd 4, parametric 4, speed-sweep 1)")
+    p.add_argument("--seeds", type=int, help="road seeds per case (psd 4, parametric 4, speed-sweep 1; optimize: "
+                   "common road seeds 1 … N driven by every design, 2)")
     p.add_argument("--scheduler", help="address of an existing Dask scheduler (tcp://host:port)")
     p.add_argument("--workers", type=int, default=2, help="worker processes of the local cluster (2)")
     p.add_argument("--serial", action="store_true", help="run in this process, no Dask")
@@ -50,10 +55,32 @@ def _parser():
                         "'example' uses the project's synthetic example records")
     p.add_argument("--param", action="append", default=[], metavar="NAME=V1,V2,…",
                    help="sweep: a grid axis (FMU variable name); repeat for more axes")
-    p.add_argument("--set", action="append", default=[], metavar="NAME=V", help="sweep: a fixed start value")
+    p.add_argument("--set", action="append", default=[], metavar="NAME=V", help="sweep, optimize: a fixed start value")
     p.add_argument("--monte-carlo", type=int, default=1, metavar="N", help="sweep: road seeds per grid point")
     p.add_argument("--seed-base", type=int, default=1, help="sweep: first road seed (1)")
     p.add_argument("--docs-figures", type=Path, help="all: also copy the headline PNGs into this folder")
+    o = p.add_argument_group("optimize")
+    o.add_argument("--var", action="append", default=[], metavar="NAME=LO:HI",
+                   help="a design variable: any Real FMU parameter with bounds; repeat (default: the five of the "
+                        "issue)")
+    o.add_argument("--classes", default="C", help="road classes of the operating points, comma-separated (C)")
+    o.add_argument("--speeds", default="40,60,80", help="speeds of the operating points, km/h (40,60,80)")
+    o.add_argument("--generators", default="Spectral", help="road generators: Spectral, Harmonic, Wiener (Spectral)")
+    o.add_argument("--objectives", default="aw,tyre_load",
+                   help="metrics to minimise, comma-separated: aw, vdv, overall, pitch_aw, tyre_load, travel, "
+                        "airborne, stop_contacts, liftoffs (aw,tyre_load)")
+    o.add_argument("--constraint", action="append", default=None, metavar="METRIC<=LIMIT",
+                   help="repeat; default travel<=20 (mm), stop_contacts<=0 (per min), airborne<=0.1 (%%)")
+    o.add_argument("--no-constraints", action="store_true", help="no constraints at all")
+    o.add_argument("--linear", action="store_true", help="the linear model: tire.unilateralContact = false and "
+                   "suspension.stops = false (when the FMU has them)")
+    o.add_argument("--pop", type=int, default=32, help="NSGA-II population (32)")
+    o.add_argument("--generations", type=int, default=25, help="NSGA-II generations (25)")
+    o.add_argument("--opt-seed", type=int, default=1, help="seed of the optimiser's random numbers (1)")
+    o.add_argument("--fresh-seeds", type=int, default=8, help="fresh road seeds (1001 …) for re-evaluating the "
+                   "Pareto set (8)")
+    o.add_argument("--max-pareto", type=int, default=20, help="at most this many Pareto designs re-evaluated (20)")
+    o.add_argument("--restart", action="store_true", help="discard DIR/history and start again")
     return p
 
 
@@ -76,8 +103,67 @@ def _measured(args):
     return out, note
 
 
+def _optimize(args):
+    """Check every option before anything is written; then search, re-evaluate and report."""
+    from fmpy import read_model_description
+
+    from .optimize import OptionError, build_problem, fmu_sha256, optimise
+    from .optimize_report import finalise
+
+    if not args.fmu.is_file():
+        raise SystemExit(f"{args.fmu} not found: run ./fmu-build first")
+    md = read_model_description(str(args.fmu), validate=False)
+    try:
+        fixed = {}
+        for s in args.set:
+            name, vals = parse_param(s, md)
+            fixed[name] = vals[0]
+        cons = [] if args.no_constraints else args.constraint
+        n_seeds = args.seeds or 2
+        problem = build_problem(
+            md, variables=args.var, classes=args.classes, speeds=args.speeds, generators=args.generators,
+            objectives=[o.strip() for o in args.objectives.split(",") if o.strip()], constraints=cons, fixed=fixed,
+            linear=args.linear, seeds=tuple(range(1, n_seeds + 1)) if n_seeds > 0 else (),
+            fresh_seeds=tuple(range(1001, 1001 + args.fresh_seeds)) if args.fresh_seeds > 0 else (),
+            duration=args.duration or 40.0, settle=args.settle, interval=args.interval or 0.01, pop_size=args.pop,
+            generations=args.generations, algorithm_seed=args.opt_seed)
+    except (OptionError, ValueError, KeyError) as e:
+        raise SystemExit(f"optimize: {e}") from None
+    if args.max_pareto < 1:
+        raise SystemExit("optimize: --max-pareto must be at least 1")
+    for n in problem.notes:
+        print(f"note: {n}", file=sys.stderr)
+    out = args.out
+    out.mkdir(parents=True, exist_ok=True)
+    t0 = time.perf_counter()
+    with Executor(args.fmu, serial=args.serial, scheduler=args.scheduler, workers=args.workers,
+                  send_fmu=args.send_fmu, progress=False) as ex:
+        print(f"running on {ex.where}", file=sys.stderr)
+        try:
+            hist, gen_log = optimise(problem, ex, out, fmu_sha256(args.fmu), restart=args.restart,
+                                     progress=not args.no_progress, log=lambda m: print(m, file=sys.stderr))
+        except OptionError as e:
+            raise SystemExit(f"optimize: {e}") from None
+        t_search = time.perf_counter() - t0
+        timing = (f"{ex.where}: search {t_search:.1f} s (cluster start {ex.startup:.1f} s), "
+                  "re-evaluation and report")
+        done = finalise(problem, ex, hist, gen_log, out, cap=args.max_pareto, timing=timing + " follow",
+                        progress=not args.no_progress)
+    wall = time.perf_counter() - t0
+    (out / "wall_time.txt").write_text(f"{ex.where}\nsearch {t_search:.2f} s\ntotal {wall:.2f} s\n")
+    print(f"optimize: {done['report']}")
+    for g in done["gains"]:
+        print("  " + g["operating point"] + ": " + ", ".join(
+            f"{m} {g[f'{m} gain %']:+.1f} ± {g[f'{m} gain ± %']:.1f} %" for m in problem.objectives))
+    print(f"wall time {wall:.1f} s on {ex.where} (search {t_search:.1f} s)", file=sys.stderr)
+    return 0
+
+
 def main(argv=None):
     args = _parser().parse_args(argv)
+    if args.study == "optimize":
+        return _optimize(args)
+    args.interval = args.interval or 0.005
     st = Settings(duration=args.duration, interval=args.interval, nperseg=args.nperseg, overlap=args.overlap,
                   window=args.window, settle=args.settle, seeds=args.seeds)
     if args.interval > 0.005 + 1e-12 and args.study in ("psd", "all"):

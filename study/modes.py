@@ -73,3 +73,15 @@ def damped_modes(values: dict | None = None) -> list[tuple[float, float]]:
 def engine_frequency(values: dict | None = None) -> float:
     p = dict(DEFAULTS, **(values or {}))
     return p["engine.order"] * p["engine.speed"] / 60.0
+
+
+def static_axle_loads(values: dict | None = None) -> tuple[float, float]:
+    """Static tyre loads (N) of the front and rear axle: body and engine weight shared by their lever arms, plus the
+    axle's own weight (the defaults give 800.5 / 532.5 kg, spec §2)."""
+    p = dict(DEFAULTS, **(values or {}))
+    a, b, e = p["geometry.frontAxle"], p["geometry.rearAxle"], p["geometry.engineMount"]
+    L = a + b
+    mb, me = p["body.mass"], p["engine.mass"]
+    front = mb * b / L + me * (b + e) / L + p["axle.front.mass"]
+    rear = mb * a / L + me * (a - e) / L + p["axle.rear.mass"]
+    return G0 * front, G0 * rear

@@ -51,6 +51,7 @@ class RunSpec:
     outputs: tuple = SERIES
     keep_series: bool = True
     meta: tuple = ()  # ((name, value), ...) free tags: factor, level, seed, speed …
+    final: tuple = ()  # more outputs whose value at the end goes into the summary (counters, airborne times)
 
     @staticmethod
     def make(key, start_values=None, meta=None, **kw) -> "RunSpec":
@@ -123,7 +124,7 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
     try:
         unzip, md = _prepared(fmu)
         names = {v.name for v in md.modelVariables}
-        want = [n for n in dict.fromkeys(tuple(spec.outputs) + FINAL + FLAGS) if n in names]
+        want = [n for n in dict.fromkeys(tuple(spec.outputs) + FINAL + FLAGS + tuple(spec.final)) if n in names]
         sv = {"solver.internalStep": 0.001, "comfort.startTime": spec.settle}
         sv.update(spec.values)
         res = fmpy.simulate_fmu(unzip, model_description=md, fmi_type="CoSimulation", start_time=0.0,
@@ -142,7 +143,7 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
         if n in res.dtype.names:
             x = np.asarray(res[n], float)[after]
             summ[f"rms:{n}"] = float(np.sqrt(np.mean(x * x))) if len(x) else float("nan")
-    for n in FINAL:
+    for n in FINAL + tuple(spec.final):
         if n in res.dtype.names:
             summ[n] = float(res[n][-1])
     for n in FLAGS:
@@ -215,7 +216,8 @@ class Executor:
             self.cluster.close()
         self.client = self.cluster = None
 
-    def map(self, specs, desc="FMU runs") -> list[dict]:
+    def map(self, specs, desc="FMU runs", on_result=None, progress=None) -> list[dict]:
+        """on_result(i, result) is called as each run finishes (in completion order); progress=False hides the bar."""
         from tqdm import tqdm
 
         specs = list(specs)
@@ -223,13 +225,15 @@ class Executor:
         if len(set(keys)) != len(keys):
             raise ValueError("run keys must be unique")
         bar = tqdm(total=len(specs), desc=desc, unit="run", delay=1.0, file=sys.stderr,
-                   disable=not self.progress, leave=False)
+                   disable=not (self.progress if progress is None else progress), leave=False)
         t0 = time.perf_counter()
         try:
             if self.client is None:
                 out = []
-                for s in specs:
+                for i, s in enumerate(specs):
                     out.append(run_one(s, self._fmu_arg))
+                    if on_result is not None:
+                        on_result(i, out[-1])
                     bar.update()
                 return out
             from distributed import as_completed
@@ -239,7 +243,10 @@ class Executor:
             index = {f.key: i for i, f in enumerate(futs)}
             out = [None] * len(specs)
             for fut in as_completed(futs):
-                out[index[fut.key]] = fut.result()
+                i = index[fut.key]
+                out[i] = fut.result()
+                if on_result is not None:
+                    on_result(i, out[i])
                 bar.update()
                 fut.release()
             return out
