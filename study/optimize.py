@@ -357,13 +357,16 @@ class History:
                 raise OptionError(f"{self.folder} holds an optimisation with other {', '.join(diff)}: use another "
                                   "--out, the same options, or --restart")
             if ev.is_file():
-                for line in ev.read_text().splitlines():
-                    if line.strip():
-                        try:
-                            rec = json.loads(line)
-                        except json.JSONDecodeError:
-                            continue  # a line cut off by a kill
-                        self._add(rec)
+                text = ev.read_text()
+                good = []
+                for line in text.splitlines():
+                    try:
+                        self._add(json.loads(line))
+                        good.append(line)
+                    except json.JSONDecodeError:
+                        continue  # a line cut off by a kill
+                if text and (not text.endswith("\n") or len(good) != len(text.splitlines())):
+                    ev.write_text("".join(g + "\n" for g in good))  # so that appends start on a line of their own
         else:
             self.folder.mkdir(parents=True, exist_ok=True)
             ev.unlink(missing_ok=True)
