@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import itertools
 import math
+import textwrap
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -596,12 +597,19 @@ def speed_sweep_study(ex, out: Path, st: Settings, measured: dict | None = None,
             label="sim, Python Wk (resampled 2 kHz)")
     mv = [r for r in rows if "a_w measured, m/s²" in r]
     if mv:
+        # a short legend entry; the record's full description goes under the axes, wrapped to the figure's width
+        synthetic = "SYNTHETIC" in (measured_note or "")
         ax.plot([r["speed km/h"] for r in mv], [r["a_w measured, m/s²"] for r in mv], "k^", ms=8,
-                label="record (" + (measured_note or "measured") + ")")
+                label="record (synthetic example, not a measurement)" if synthetic else "record")
         for r in mv:
             ax.annotate(f"{r['difference %']:+.2f} %", (r["speed km/h"], r["a_w measured, m/s²"]),
                         textcoords="offset points", xytext=(6, -12), fontsize=8)
-    ax.set_xlabel("speed, km/h"), ax.set_ylabel("seat a_w, m/s²"), ax.grid(alpha=0.3), ax.legend(fontsize=8)
+        if measured_note:
+            fig.text(0.01, -0.02, textwrap.fill("Record: " + measured_note, 110), fontsize=7, va="top",
+                     color="0.3")
+    ax.margins(x=0.15, y=0.12)
+    ax.set_xlabel("speed, km/h"), ax.set_ylabel("seat a_w, m/s²"), ax.grid(alpha=0.3)
+    ax.legend(fontsize=8, loc="upper left")
     ax.set_title(f"Seat a_w on a rough road (Gd(n0) = {roughness * 1e6:g}e-6 m³, class F)", fontsize=10)
     fig.tight_layout()
     figs.append((save_figure(fig, out / "speed_sweep_aw.png"), "Seat a_w against speed, simulated and record"))
