@@ -18,7 +18,7 @@ import time
 from pathlib import Path
 
 from . import measured as meas
-from .report import Report
+from .index import write_index
 from .runner import DEFAULT_FMU, Executor
 from .studies import Settings, parametric_study, parse_param, psd_study, speed_sweep_study, sweep_study
 
@@ -210,11 +210,9 @@ def main(argv=None):
         startup = ex.startup
     wall = time.perf_counter() - t0
     if args.study == "all":
-        rep = Report("VehicleRide studies", out)
-        rep.p(f"Ran on {where} in {wall:.1f} s wall time (cluster start {startup:.1f} s; {timing}).")
-        for d in done:
-            rep.link(f"{d['name']}/report.html", f"{d['name']}: {d['report'].parent.name}/report.html")
-        rep.write("index.html")
+        write_index(out, done, f"Ran on {where} in {wall:.1f} s wall time (cluster start {startup:.1f} s; "
+                               f"{timing}). Each section: headline figures, verdicts and the study's main figure; "
+                               "the heading opens the full report.")
         if args.docs_figures:
             args.docs_figures.mkdir(parents=True, exist_ok=True)
             for src, dst in DOCS_FIGURES.items():

@@ -344,7 +344,15 @@ def _run_metrics(r, st):
             "travel_f": 1e3 * s["rms:suspension.front.travel"], "travel_r": 1e3 * s["rms:suspension.rear.travel"],
             "load_f": s["rms:tire.front.load"], "load_r": s["rms:tire.rear.load"],
             "peak_main": gm, "f_main": fm, "peak_hop": gh, "f_hop": fh,
-            "liftoff": s.get("tire.liftOff", False), "_psd": (f, g)}
+            "liftoff": s.get("tire.liftOff", False), "_psd": (f, g),
+            # None when the FMU predates tyre contact (then a lift-off means the linear tyre pulled the road)
+            "airborne_f": s.get("tire.front.airborneTime"), "airborne_r": s.get("tire.rear.airborneTime"),
+            "liftoffs": s.get("tire.liftOffCount"), "stop_contacts": s.get("suspension.stopContactCount")}
+
+
+CONTACT_FINAL = ("tire.front.airborneTime", "tire.rear.airborneTime", "tire.liftOffCount",
+                 "suspension.stopContactCount")
+LIFTOFF_MARK = "†"
 
 
 def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) -> dict:
@@ -368,7 +376,7 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
         for s in range(1, seeds + 1):
             specs.append(RunSpec.make(f"par-{factor}-{li}-seed{s}", dict(vals, **{"road.seed": s}),
                                       meta={"cell": cell, "seed": s}, duration=duration, interval=st.interval,
-                                      settle=st.settle))
+                                      settle=st.settle, final=CONTACT_FINAL))
     res = ex.map(specs, desc="parametric runs")
     failed = _failed(res)
     per = {}  # cell -> list of metric dicts (seed order)
@@ -389,11 +397,20 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
                 row[k] = float(vals.mean()) if len(vals) else float("nan")
                 row[k + "_sd"] = float(vals.std(ddof=1)) if len(vals) > 1 else 0.0
             row["tyre lift-off"] = any(m["liftoff"] for m in ms)
+            n_lift = sum(bool(m["liftoff"]) for m in ms)
+            row["runs with lift-off"] = f"{n_lift} of {len(ms)}"
+            for k, name in (("airborne_f", "airborne F, s"), ("airborne_r", "airborne R, s"),
+                            ("liftoffs", "lift-offs per run"), ("stop_contacts", "stop contacts per run")):
+                vals = [m[k] for m in ms if m[k] is not None]
+                row[name] = float(np.mean(vals)) if vals and len(vals) == len(ms) else None
+            row["level shown"] = lab + (f" {LIFTOFF_MARK}" if n_lift else "")
             ref = SPEC_AW_B["base"] if li == 1 else SPEC_AW_B[(factor, li)]
             row["spec §7 a_w (class C, cut-off road)"] = 2 * ref if road_class == 3 else None
             table.append(row)
     cols = ["factor", "level", "seeds ok"] + [k for k, _ in METRICS] + [k + "_sd" for k, _ in METRICS] + [
-        "tyre lift-off", "spec §7 a_w (class C, cut-off road)"]
+        "tyre lift-off", "runs with lift-off", "airborne F, s", "airborne R, s", "lift-offs per run",
+        "stop contacts per run", "spec §7 a_w (class C, cut-off road)"]
+    has_contact = any(r["airborne F, s"] is not None for r in table)
     write_csv(out / "parametric_table.csv", table, cols)
 
     # trend checks: the paper's claims
@@ -475,7 +492,7 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
                     label="spec §7 exact (cut-off road)" if k == 0 else None)
         ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
         xs += list(pos)
-        labels += [r["level"] for r in rows]
+        labels += [r["level shown"] for r in rows]
         k += 4
     ax.set_xticks(xs, labels, fontsize=8)
     ax.set_ylabel("seat a_w, m/s²")
@@ -490,9 +507,22 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
           f"0.25 MPa unless varied; engine {'running' if engine else 'off (engine.unbalance = 0: road excitation only, as in the paper)'}. "
           f"Springs and dampers are scaled front and rear together. {seeds} road seeds × {duration:g} s per level; the "
           f"same seeds at every level (the same road, paired comparison). {st.welch_text(1 / st.interval)}")
-    show = ["factor", "level", "aw", "aw_psd", "body_rms", "travel_f", "travel_r", "load_f", "load_r", "peak_main",
-            "f_main", "f_hop", "tyre lift-off", "spec §7 a_w (class C, cut-off road)"]
-    rep.table(table, show, headers=dict(METRICS))
+    show = ["factor", "level shown", "aw", "aw_psd", "body_rms", "travel_f", "travel_r", "load_f", "load_r", "peak_main",
+            "f_main", "f_hop", "runs with lift-off"] + (
+        ["airborne F, s", "airborne R, s", "lift-offs per run", "stop contacts per run"] if has_contact else []) + [
+        "spec §7 a_w (class C, cut-off road)"]
+    rep.table(table, show, headers=dict(METRICS, **{"level shown": "level"}))
+    n_marked = sum(LIFTOFF_MARK in r["level shown"] for r in table)
+    if has_contact:
+        rep.p(f"{LIFTOFF_MARK}: {n_marked} of {len(table)} levels have runs in which a tyre left the road (counted "
+              "in 'runs with lift-off'); the FMU's unilateral contact lets the wheel fly and land, so those figures "
+              "hold, but they include the landings. Airborne times are the mean per run of each tyre's total time "
+              f"off the road ({duration:g} s drives, from the start).")
+    else:
+        rep.p(f"{LIFTOFF_MARK}: {n_marked} of {len(table)} levels have runs in which the dynamic tyre load reached "
+              "minus the static load (tire.liftOff). This FMU has no tyre contact model (no tire.*.airborneTime "
+              "outputs), so there the linear tyre pulled the road down: those figures come from a model outside its "
+              "validity. Build the FMU with unilateral contact for airborne times.")
     rep.h("The paper's trends")
     rep.table(trend_rows, ["claim", "low", "base", "high", "high − low", "± 2 SE (paired seeds)", "verdict", "reason"])
     rep.figure(p_sum, "Seat a_w per factor level")

@@ -142,9 +142,14 @@ def test_all_studies_end_to_end(fmu, tmp_path):
     _check_report(out / "speed-sweep" / "report.html", 2)
     _check_report(out / "sweep" / "report.html", 1)
     idx = _Refs()
-    idx.feed((out / "index.html").read_text(encoding="utf-8"))
+    index_html = (out / "index.html").read_text(encoding="utf-8")
+    idx.feed(index_html)
     for h in idx.hrefs:
         assert (out / h).is_file()
+    # an actionable summary: a thumbnail per study, the trend verdicts, headline figures
+    assert len([s for s in idx.srcs if s.startswith("data:image/png;base64,")]) == 4
+    assert "of 12</b> reproduced" in index_html and "of 6</b> places" in index_html
+    assert "Default vehicle, class C, 60 km/h: seat a_w" in index_html and "against the record" in index_html
     for name in ("psd/psd_peaks.csv", "psd/psd_spectra.csv", "parametric/parametric_table.csv",
                  "parametric/parametric_trends.csv", "speed-sweep/speed_sweep.csv", "sweep/sweep_points.csv",
                  "sweep/sweep_runs.csv"):
@@ -230,3 +235,33 @@ def test_measured_comparison_reproduces_known_difference(fmu, tmp_path):
     assert out["rows"][0]["difference %"] == pytest.approx(expected, abs=1e-9)
     assert round(out["rows"][0]["difference %"], 2) == -4.76
     assert out250["rows"][0]["difference %"] == pytest.approx(expected, abs=0.3)
+
+
+# ---------------------------------------------------------------------------------------------------------------------
+# parametric table: airborne time per level, levels with lift-off marked (issue #7)
+# ---------------------------------------------------------------------------------------------------------------------
+
+def test_parametric_table_marks_lift_off_and_reports_airborne_time(fmu, model_description, tmp_path):
+    """Each level says in how many runs a tyre left the road and marks its figures (†). With the contact model
+    the airborne times are reported and agree with the marks: a marked level has airborne time and lift-offs, an
+    unmarked one none."""
+    from study.studies import parametric_study
+
+    with Executor(fmu, serial=True, progress=False) as ex:
+        d = parametric_study(ex, tmp_path, Settings(duration=12.0, seeds=2), road_class=4)
+    names = {v.name for v in model_description.modelVariables}
+    html_text = (tmp_path / "report.html").read_text(encoding="utf-8")
+    for r in d["table"]:
+        n_lift = int(r["runs with lift-off"].split(" of ")[0])
+        assert ("†" in r["level shown"]) == (n_lift > 0)
+    assert any("†" in r["level shown"] for r in d["table"]), "class D at 60 km/h lifts a tyre off in 12 s"
+    assert "runs with lift-off" in html_text
+    if "tire.front.airborneTime" not in names:
+        assert all(r["airborne F, s"] is None for r in d["table"])
+        assert "no tyre contact model" in html_text
+        pytest.skip("this FMU has no tire.*.airborneTime (built before unilateral contact): marks checked only")
+    for r in d["table"]:
+        air = r["airborne F, s"] + r["airborne R, s"]
+        n_lift = int(r["runs with lift-off"].split(" of ")[0])
+        assert 0 <= air < 12.0
+        assert (air > 0) == (n_lift > 0) == (r["lift-offs per run"] > 0), r
