@@ -145,8 +145,8 @@ class Problem:
     duration: float = 40.0
     settle: float = 3.0
     interval: float = 0.01  # RMS of travel and tyre load from 100 Hz samples: unbiased; a_w is the FMU's own (1 ms)
-    pop_size: int = 32
-    generations: int = 25
+    pop_size: int = 24
+    generations: int = 20
     algorithm_seed: int = 1
     notes: list = field(default_factory=list)  # what was adapted to the FMU (said in the report)
 
