@@ -145,9 +145,10 @@ def _optimize(args):
         except OptionError as e:
             raise SystemExit(f"optimize: {e}") from None
         t_search = time.perf_counter() - t0
-        timing = (f"{ex.where}: search {t_search:.1f} s (cluster start {ex.startup:.1f} s), "
-                  "re-evaluation and report")
-        done = finalise(problem, ex, hist, gen_log, out, cap=args.max_pareto, timing=timing + " follow",
+        timing = (f"{ex.where}: search {t_search:.1f} s for {problem.generations} generations of "
+                  f"{problem.pop_size} (cluster start {ex.startup:.1f} s" + (
+                      f"; resumed from a history of {hist.resumed} designs" if hist.resumed else "") + ")")
+        done = finalise(problem, ex, hist, gen_log, out, cap=args.max_pareto, timing=timing,
                         progress=not args.no_progress)
     wall = time.perf_counter() - t0
     (out / "wall_time.txt").write_text(f"{ex.where}\nsearch {t_search:.2f} s\ntotal {wall:.2f} s\n")

@@ -141,7 +141,7 @@ class Problem:
     constraints: tuple  # ((metric, limit), ...): metric ≤ limit at every operating point
     fixed: dict = field(default_factory=dict)
     seeds: tuple = (1, 2)  # common random numbers: the same roads for every design
-    fresh_seeds: tuple = tuple(range(101, 109))  # for the final re-evaluation, never seen by the optimiser
+    fresh_seeds: tuple = tuple(range(1001, 1009))  # for the final re-evaluation, never seen by the optimiser
     duration: float = 40.0
     settle: float = 3.0
     interval: float = 0.01  # RMS of travel and tyre load from 100 Hz samples: unbiased; a_w is the FMU's own (1 ms)
@@ -347,6 +347,7 @@ class History:
         self.identity = identity
         self.records: dict = {}  # design key -> record
         self.order: list = []
+        self.resumed = 0  # designs found in the file when opened
 
     def open(self, restart=False):
         cfg, ev = self.folder / "config.json", self.folder / "evaluations.jsonl"
@@ -448,7 +449,7 @@ def optimise(problem: Problem, ex, out: Path, fmu_sha256: str, restart=False, pr
     from tqdm import tqdm
 
     hist = History(Path(out) / "history", problem.identity(fmu_sha256)).open(restart=restart)
-    resumed = len(hist.records)
+    resumed = hist.resumed = len(hist.records)
     if resumed:
         log(f"resuming: {resumed} designs recorded in {hist.folder}")
     names = [v.name for v in problem.variables]

@@ -131,19 +131,27 @@ def hypervolume_log(problem: Problem, records: list) -> list:
     return out
 
 
-def _fmt(m, v):
-    return f"{v:.4g}"
+def num(v) -> str:
+    """A design value or figure for a reader: whole numbers above 10⁴ (N/m, Pa), else 4 significant digits."""
+    return f"{v:.0f}" if abs(v) >= 1e4 else f"{v:.4g}"
 
 
 def finalise(problem: Problem, ex, hist, gen_log: list, out: Path, cap: int = 20, timing: str = "",
              progress=False) -> dict:
+    """timing: how the search went (where, how long); the re-evaluation's own time is added here."""
+    import time
+
     out = Path(out)
+    t0 = time.perf_counter()
     names = [v.name for v in problem.variables]
     records = [hist.records[k] for k in hist.order]
     front, front_note = pareto_records(problem, records, cap)
     default_x = {v.name: v.default for v in problem.variables}
     designs = [dict(zip(names, r["x"])) for r in front] + [default_x]
     fresh = evaluate_designs(problem, ex, designs, problem.fresh_seeds, "fresh", progress=progress)
+    n_fresh = len(designs) * len(problem.points) * len(problem.fresh_seeds)
+    timing = (timing + "; " if timing else "") + (f"re-evaluation of {len(designs)} designs ({n_fresh} runs) "
+                                                  f"{time.perf_counter() - t0:.1f} s")
     fresh_default = fresh[-1]
     fresh_front = fresh[:-1]
     if not fresh_default["ok"]:
@@ -303,7 +311,7 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
         rep.h("Recommendation")
         rep.p("Recommended compromise (equal-weight achievement scalarisation of the normalised objectives on fresh "
               "seeds, among the Pareto designs that meet the constraints there): "
-              + "; ".join(f"{n} = {rx[n]:.4g} (default {default_x[n]:.4g})" for n in names) + ".")
+              + "; ".join(f"{n} = {num(rx[n])} (default {num(default_x[n])})" for n in names) + ".")
         rows = []
         for m in problem.metrics:
             for pi, p in enumerate(problem.points + [None]):
@@ -318,8 +326,9 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
         rep.p(f"± is the 95 % confidence half-width over {len(problem.fresh_seeds)} fresh road seeds "
               f"({problem.fresh_seeds[0]} … {problem.fresh_seeds[-1]}), never seen by the optimiser.")
         rep.h("Gain of the compromise over the default vehicle (paired, fresh seeds; positive = better)")
-        cols = ["operating point"] + [c for m in problem.objectives for c in (f"{m} gain %", f"{m} gain ± %")]
-        rep.table(gain_rows, cols)
+        rep.table([{"operating point": g["operating point"], **{
+            _label(m): f"{g[f'{m} gain %']:+.1f} % ± {g[f'{m} gain ± %']:.1f} %" for m in problem.objectives}}
+            for g in gain_rows])
     else:
         rep.p("No Pareto design could be re-evaluated (see the failures below).")
     for p, cap in figs:
@@ -344,7 +353,7 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
     rep.h(f"Pareto set ({len(front)} designs) on fresh seeds, over all operating points")
     prow = []
     for j, r in enumerate(front):
-        row = {"design": r["id"], **{n: x for n, x in zip(names, r["x"])}}
+        row = {"design": r["id"], **{n: num(x) for n, x in zip(names, r["x"])}}
         if j in summ:
             for m in problem.metrics:
                 mean, hw = summ[j]["all"][m]
