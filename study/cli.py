@@ -37,7 +37,7 @@ def _parser():
     p.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="FMU (default build/VehicleRide.fmu)")
     p.add_argument("--duration", type=float, help="simulated seconds per run (default per study: psd 120, "
                    "optimize 40, others 60)")
-    p.add_argument("--interval", type=float, help="output interval, s (default 0.005; optimize 0.01)")
+    p.add_argument("--interval", type=float, help="output interval, s (default 0.005; optimize 0.02)")
     p.add_argument("--settle", type=float, default=3.0, help="seconds left out at the start of every run (3)")
     p.add_argument("--nperseg", type=int, default=4096, help="Welch segment length, samples (4096)")
     p.add_argument("--overlap", type=float, default=0.5, help="Welch overlap fraction (0.5)")
@@ -125,7 +125,7 @@ def _optimize(args):
             objectives=[o.strip() for o in args.objectives.split(",") if o.strip()], constraints=cons, fixed=fixed,
             linear=args.linear, seeds=tuple(range(1, n_seeds + 1)) if n_seeds > 0 else (),
             fresh_seeds=tuple(range(1001, 1001 + args.fresh_seeds)) if args.fresh_seeds > 0 else (),
-            duration=args.duration or 40.0, settle=args.settle, interval=args.interval or 0.01, pop_size=args.pop,
+            duration=args.duration or 40.0, settle=args.settle, interval=args.interval or 0.02, pop_size=args.pop,
             generations=args.generations, algorithm_seed=args.opt_seed)
     except (OptionError, ValueError, KeyError) as e:
         raise SystemExit(f"optimize: {e}") from None
