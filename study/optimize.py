@@ -86,7 +86,8 @@ METRICS = {m.name: m for m in [
     Metric("tyre_load", "RMS dynamic tyre load / static (worse axle)", "1", ("tire.front.load", "tire.rear.load")),
     Metric("travel", "suspension travel RMS (worse axle)", "mm", ("suspension.front.travel", "suspension.rear.travel")),
     Metric("airborne", "airborne time, both tyres, % of the drive", "%",
-           ("tire.front.airborneTime", "tire.rear.airborneTime"), ("tire.front.airborneTime", "tire.rear.airborneTime")),
+           ("tire.front.airborneTime", "tire.rear.airborneTime"),
+           ("tire.front.airborneTime", "tire.rear.airborneTime")),
     Metric("stop_contacts", "suspension stop contacts per minute", "1/min", ("suspension.stopContactCount",),
            ("suspension.stopContactCount",)),
     Metric("liftoffs", "tyre lift-offs per minute", "1/min", ("tire.liftOffCount",), ("tire.liftOffCount",)),
@@ -457,7 +458,8 @@ def optimise(problem: Problem, ex, out: Path, fmu_sha256: str, restart=False, pr
     names = [v.name for v in problem.variables]
     n_con = len(problem.constraints)
     pp = PymooProblem(n_var=len(names), n_obj=len(problem.objectives), n_ieq_constr=n_con,
-                      xl=np.array([v.lower for v in problem.variables]), xu=np.array([v.upper for v in problem.variables]))
+                      xl=np.array([v.lower for v in problem.variables]),
+                      xu=np.array([v.upper for v in problem.variables]))
     algo = NSGA2(pop_size=problem.pop_size, sampling=LHS(), eliminate_duplicates=True)
     algo.setup(pp, termination=("n_gen", problem.generations), seed=problem.algorithm_seed, verbose=False)
     total = problem.pop_size * problem.generations

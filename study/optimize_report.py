@@ -199,7 +199,8 @@ def finalise(problem: Problem, ex, hist, gen_log: list, out: Path, cap: int = 20
         hrows.append(row)
     hcols = (["design", "generation"] + names + ["ok", "feasible"] + list(problem.objectives)
              + [m for m, _ in problem.constraints if m not in problem.objectives]
-             + [f"{m} @ {p.label}" for m in problem.metrics for p in problem.points] + ["error", "failed runs", "wall_s"])
+             + [f"{m} @ {p.label}" for m in problem.metrics for p in problem.points]
+             + ["error", "failed runs", "wall_s"])
     write_csv(out / "history.csv", hrows, hcols)
     hv = hypervolume_log(problem, records)
     for g, h in zip(gen_log, hv):
