@@ -75,7 +75,7 @@ def _parser():
     o.add_argument("--linear", action="store_true", help="the linear model: tire.unilateralContact = false and "
                    "suspension.stops = false (when the FMU has them)")
     o.add_argument("--pop", type=int, default=24, help="NSGA-II population (24)")
-    o.add_argument("--generations", type=int, default=20, help="NSGA-II generations (20)")
+    o.add_argument("--generations", type=int, default=30, help="NSGA-II generations (30)")
     o.add_argument("--opt-seed", type=int, default=1, help="seed of the optimiser's random numbers (1)")
     o.add_argument("--fresh-seeds", type=int, default=8, help="fresh road seeds (1001 …) for re-evaluating the "
                    "Pareto set (8)")

@@ -149,7 +149,7 @@ class Problem:
     # is unbiased (aliasing moves power in frequency, not its total), and a_w is the FMU's own at 1 ms
     interval: float = 0.02
     pop_size: int = 24
-    generations: int = 20
+    generations: int = 30
     algorithm_seed: int = 1
     notes: list = field(default_factory=list)  # what was adapted to the FMU (said in the report)
 

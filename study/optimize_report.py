@@ -364,7 +364,7 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
             row["error"] = fresh_front[j]["error"]
         row["recommended"] = j == rec_i
         prow.append(row)
-    rep.table(prow)
+    rep.table(prow, wide=True)
     bad = [r for r in records if not r["ok"]]
     if bad:
         rep.h(f"Failed designs ({len(bad)} of {len(records)}; recorded as infeasible, the search went on)")

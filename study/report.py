@@ -16,7 +16,8 @@ import matplotlib.pyplot as plt  # noqa: E402
 CSS = """body{font-family:system-ui,sans-serif;max-width:1100px;margin:2em auto;padding:0 1em;color:#222}
 table{border-collapse:collapse;margin:1em 0;font-size:90%}td,th{border:1px solid #bbb;padding:3px 8px;text-align:right}
 th{background:#eee}td.l,th.l{text-align:left}figure{margin:1.5em 0}figcaption{font-size:90%;color:#444}
-img{max-width:100%}.ok{color:#060}.no{color:#a00}code{background:#f4f4f4;padding:0 3px}"""
+img{max-width:100%}.ok{color:#060}.no{color:#a00}code{background:#f4f4f4;padding:0 3px}
+.wide{overflow-x:auto}.wide td{white-space:nowrap}"""
 
 
 def write_csv(path, rows: list[dict], columns: list[str] | None = None):
@@ -67,7 +68,9 @@ class Report:
         lis = "".join(f"<li>{i if raw else html.escape(i)}</li>" for i in items)
         self.parts.append(f"<ul>{lis}</ul>")
 
-    def table(self, rows: list[dict], columns: list[str] | None = None, headers: dict | None = None, digits=4):
+    def table(self, rows: list[dict], columns: list[str] | None = None, headers: dict | None = None, digits=4,
+              wide=False):
+        """wide: in a horizontally scrolling box, cells not wrapped (many columns)."""
         columns = columns or list(dict.fromkeys(k for r in rows for k in r))
         headers = headers or {}
         th = "".join(f"<th>{html.escape(headers.get(c, c))}</th>" for c in columns)
@@ -79,7 +82,8 @@ class Report:
                 cls = ' class="l"' if isinstance(v, str) else ""
                 tds.append(f"<td{cls}>{html.escape(_cell(v, digits))}</td>")
             body.append("<tr>" + "".join(tds) + "</tr>")
-        self.parts.append(f"<table><tr>{th}</tr>{''.join(body)}</table>")
+        table = f"<table><tr>{th}</tr>{''.join(body)}</table>"
+        self.parts.append(f'<div class="wide">{table}</div>' if wide else table)
 
     def figure(self, png, caption: str):
         png = Path(png)
