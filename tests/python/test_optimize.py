@@ -307,3 +307,29 @@ def test_static_axle_loads_match_the_fmu(simulate):
     r = simulate(start_values=vals, output=["vehicle.frontAxleLoadShare"], stop_time=0.01)
     f, rear = modes.static_axle_loads(vals)
     assert float(r["vehicle.frontAxleLoadShare"][-1]) == pytest.approx(f / (f + rear), rel=1e-12)
+
+
+def test_contact_metrics_agree_with_a_direct_fmpy_run(fmu, model_description, unzipdir, has_contact):
+    """With tyre contact and stops: airborne % and stop contacts per minute of one design on a rough road (class E,
+    80 km/h) equal the FMU's own outputs of the same drive run directly through fmpy."""
+    names = {v.name for v in model_description.modelVariables}
+    need = ("tire.front.airborneTime", "tire.rear.airborneTime", "suspension.stopContactCount", "tire.liftOffCount")
+    if not has_contact or not all(n in names for n in need):
+        pytest.skip("this FMU has no tyre contact / stop outputs (built before unilateral contact)")
+    import fmpy
+
+    p = build_problem(model_description, variables=["suspension.front.damping=1000:6000"], classes="E",
+                      speeds="80", objectives=["aw", "airborne"], constraints=["stop_contacts<=0", "liftoffs<=0"],
+                      seeds=(3,), fresh_seeds=(1001,), duration=10.0)
+    with Executor(fmu, serial=True, progress=False) as ex:
+        rec = evaluate_designs(p, ex, [{"suspension.front.damping": 1200.0}], p.seeds, "c")[0]
+    assert rec["ok"], rec["error"]
+    sv = {"suspension.front.damping": 1200.0, "road.class": 5, "vehicle.speed": 80 * KMH, "road.seed": 3,
+          "comfort.startTime": 3.0}
+    r = fmpy.simulate_fmu(str(unzipdir), model_description=model_description, stop_time=10.0, output_interval=0.02,
+                          start_values=sv, output=list(need), validate=False)
+    air = 100 * (r["tire.front.airborneTime"][-1] + r["tire.rear.airborneTime"][-1]) / 10.0
+    assert rec["objectives"]["airborne"] == pytest.approx(air, rel=1e-12, abs=1e-12)
+    assert rec["constraints"]["stop_contacts"] == pytest.approx(6.0 * r["suspension.stopContactCount"][-1])
+    assert rec["constraints"]["liftoffs"] == pytest.approx(6.0 * r["tire.liftOffCount"][-1])
+    assert air > 0, "class E at 80 km/h with soft front dampers lifts a wheel within 10 s"
