@@ -476,7 +476,7 @@ def optimise(problem: Problem, ex, out: Path, fmu_sha256: str, restart=False, pr
             keys = [design_key(x) for x in X]
             todo = [i for i, k in enumerate(keys) if k not in hist.records]
             bar.update(len(X) - len(todo))
-            base_id = len(hist.records)
+            base_id = 1 + max((r["id"] for r in hist.records.values()), default=-1)  # unique after a resume
 
             def on_design(j, rec, todo=todo, X=X, gen=gen, base_id=base_id):
                 i = todo[j]

@@ -144,7 +144,7 @@ def finalise(problem: Problem, ex, hist, gen_log: list, out: Path, cap: int = 20
     out = Path(out)
     t0 = time.perf_counter()
     names = [v.name for v in problem.variables]
-    records = [hist.records[k] for k in hist.order]
+    records = sorted((hist.records[k] for k in hist.order), key=lambda r: r["id"])  # not completion order
     front, front_note = pareto_records(problem, records, cap)
     default_x = {v.name: v.default for v in problem.variables}
     designs = [dict(zip(names, r["x"])) for r in front] + [default_x]

@@ -209,6 +209,7 @@ def test_resume_after_a_kill_gives_the_uninterrupted_history(fmu, model_descript
     resumed, _ = _search(p, fmu, cut)
     strip = lambda recs: [{k: v for k, v in r.items() if k not in ("wall", "id")} for r in recs]
     assert strip(_records(resumed)) == strip(_records(full))
+    assert len({r["id"] for r in _records(resumed)}) == 18
 
     class NoRuns(Executor):
         def map(self, specs, **kw):
