@@ -492,9 +492,12 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
                     label="spec §7 exact (cut-off road)" if k == 0 else None)
         ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
         xs += list(pos)
-        labels += [r["level shown"] for r in rows]
+        labels += [r["level shown"].replace(f" {LIFTOFF_MARK}", f"\n{LIFTOFF_MARK}") for r in rows]
         k += 4
     ax.set_xticks(xs, labels, fontsize=8)
+    if any(LIFTOFF_MARK in r["level shown"] for r in table):
+        fig.text(0.01, -0.01, f"{LIFTOFF_MARK}: levels with runs in which a tyre left the road (see the table)",
+                 fontsize=7, va="top", color="0.3")
     ax.set_ylabel("seat a_w, m/s²")
     ax.set_title(f"Seat a_w (ISO 2631-1 Wk) per factor level, {seeds} seeds × {duration:g} s", fontsize=10, pad=18)
     ax.grid(axis="y", alpha=0.3)
