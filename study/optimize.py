@@ -433,7 +433,9 @@ def evaluate_designs(problem: Problem, ex, designs: list, seeds, tag_prefix: str
         if done[di] == n_runs[di]:
             finish(di)
 
-    ex.map(specs, desc=f"FMU runs ({tag_prefix.rstrip('d')})", on_result=got, progress=progress)
+    # one Dask task per design (its points × seeds): a 40 s drive is ~0.06 s of CPU, a task's own cost ~0.02 s
+    ex.map(specs, desc=f"FMU runs ({tag_prefix.rstrip('d')})", on_result=got, progress=progress,
+           chunk=max(1, len(problem.points) * len(seeds)))
     return out
 
 

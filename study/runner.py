@@ -163,6 +163,10 @@ def _run_remote(spec, fmu):  # module-level so that it pickles by reference
     return run_one(spec, fmu)
 
 
+def _run_chunk(specs, fmu):  # several short runs per task: Dask's per-task cost stays small beside them
+    return [run_one(s, fmu) for s in specs]
+
+
 class Executor:
     """Runs specs serially, on a LocalCluster (default: 2 worker processes on 127.0.0.1) or on `scheduler`.
 
@@ -216,8 +220,9 @@ class Executor:
             self.cluster.close()
         self.client = self.cluster = None
 
-    def map(self, specs, desc="FMU runs", on_result=None, progress=None) -> list[dict]:
-        """on_result(i, result) is called as each run finishes (in completion order); progress=False hides the bar."""
+    def map(self, specs, desc="FMU runs", on_result=None, progress=None, chunk=1) -> list[dict]:
+        """on_result(i, result) is called as each run finishes (in completion order); progress=False hides the bar.
+        chunk: runs per Dask task (for runs of a fraction of a second, where the task's own cost would show)."""
         from tqdm import tqdm
 
         specs = list(specs)
@@ -238,16 +243,23 @@ class Executor:
                 return out
             from distributed import as_completed
 
-            futs = self.client.map(_run_remote, specs, fmu=self._fmu_arg, pure=False,
-                                   key=[f"run-{k}-{os.urandom(4).hex()}" for k in keys])
-            index = {f.key: i for i, f in enumerate(futs)}
             out = [None] * len(specs)
+            if chunk > 1:
+                groups = [list(range(j, min(j + chunk, len(specs)))) for j in range(0, len(specs), chunk)]
+                futs = self.client.map(_run_chunk, [[specs[i] for i in g] for g in groups], fmu=self._fmu_arg,
+                                       pure=False, key=[f"runs-{keys[g[0]]}-{os.urandom(4).hex()}" for g in groups])
+            else:
+                groups = [[i] for i in range(len(specs))]
+                futs = self.client.map(_run_remote, specs, fmu=self._fmu_arg, pure=False,
+                                       key=[f"run-{k}-{os.urandom(4).hex()}" for k in keys])
+            index = {f.key: gi for gi, f in enumerate(futs)}
             for fut in as_completed(futs):
-                i = index[fut.key]
-                out[i] = fut.result()
-                if on_result is not None:
-                    on_result(i, out[i])
-                bar.update()
+                res = fut.result()
+                for i, r in zip(groups[index[fut.key]], res if chunk > 1 else [res]):
+                    out[i] = r
+                    if on_result is not None:
+                        on_result(i, r)
+                    bar.update()
                 fut.release()
             return out
         finally:
