@@ -160,6 +160,26 @@ test("Two tabs drive independently; overlay, CSV and PNG export", async () => {
   for (const tab of tabs) { assert.deepEqual(tab.errors, []); await tab.context.close(); }
 });
 
+test("A closed tab stops its drive; Stop stops one", async () => {
+  const health = async () => (await (await fetch(server.url + "api/health")).json()).drives;
+  assert.equal(await health(), 0);
+  const { page, context, errors } = await openPage(browser, server.url);
+  await page.fill("#stopTime", "3600");
+  await page.click("#drive");
+  await page.waitForFunction(() => window.__vpg.state.selected?.n > 0);
+  await page.click("#stop");
+  await page.waitForFunction(() => window.__vpg.state.selected.status === "stopped");
+  assert.equal(await page.isEnabled("#drive"), true);
+  await page.click("#drive");
+  await page.waitForFunction(() => window.__vpg.state.selected?.n > 0);
+  assert.equal(await health(), 1);
+  assert.deepEqual(errors, []);
+  await context.close(); // the tab goes away mid-drive (an hour's drive takes about a minute here)
+  const t0 = Date.now();
+  while ((await health()) > 0 && Date.now() - t0 < 10000) await new Promise((r) => setTimeout(r, 50));
+  assert.equal(await health(), 0, "the closed tab's drive is still running");
+});
+
 test("Benchmark (printed, not asserted): Drive → first frame and → verdict; scene frame rate", async () => {
   const { page, context, errors } = await openPage(browser, server.url);
   const lines = [];
