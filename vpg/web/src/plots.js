@@ -51,7 +51,7 @@ export class Plots {
       this.el.appendChild(div);
       const u = new uPlot({
         title: `${spec.title}, ${spec.unit}`, width: w, height: 128, series, legend: { show: true, live: false },
-        scales: { x: { time: false } }, axes: [{ size: 30 }, { size: 50 }], hooks: this._cursorHook(),
+        scales: { x: { time: false } }, axes: [{ size: 30 }, { size: 50, space: 18 }], hooks: this._cursorHook(),
         cursor: { drag: { x: true, y: false } },
       }, [[]].concat(series.slice(1).map(() => [])), div);
       this.plots.push({ u, spec, kind: "time" });
