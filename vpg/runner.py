@@ -152,8 +152,11 @@ class Drive:
                 sent += len(rows)
             last_flush = time.perf_counter()
 
+        recorder_ref = {}  # fmpy's recorder, for the last flush after its loop
+
         def step_finished(t, recorder):
             nonlocal started
+            recorder_ref["r"] = recorder
             if not started:
                 started = True
                 vs = self.model.variables
@@ -165,18 +168,12 @@ class Drive:
                 flush(recorder)
             return not self._stop.is_set()
 
-        recorder_ref = {}
-
-        def step_finished_keep(t, recorder):
-            recorder_ref["r"] = recorder
-            return step_finished(t, recorder)
-
         try:
             fmu, self._keep = instantiate(self.model, "drive", self._log)
             simulate_fmu(str(self.model.unzipdir), model_description=self.model.md, fmu_instance=fmu,
                          fmi_type="CoSimulation", validate=False, start_values=dict(self.start_values),
                          stop_time=self.stop_time, output_interval=self.output_interval,
-                         output=self.model.outputs(), step_finished=step_finished_keep)
+                         output=self.model.outputs(), step_finished=step_finished)
             if "r" in recorder_ref:
                 flush(recorder_ref["r"])
             if self._stop.is_set():
