@@ -354,7 +354,7 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
     rep.h(f"Pareto set ({len(front)} designs) on fresh seeds, over all operating points")
     prow = []
     for j, r in enumerate(front):
-        row = {"design": r["id"], **{n: num(x) for n, x in zip(names, r["x"])}}
+        row = {"design": r["id"], "recommended": j == rec_i}  # figures first, the long variable names after
         if j in summ:
             for m in problem.metrics:
                 mean, hw = summ[j]["all"][m]
@@ -362,7 +362,7 @@ def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, 
             row["meets constraints"] = summ[j]["feasible"]
         else:
             row["error"] = fresh_front[j]["error"]
-        row["recommended"] = j == rec_i
+        row.update({n: num(x) for n, x in zip(names, r["x"])})
         prow.append(row)
     rep.table(prow, wide=True)
     bad = [r for r in records if not r["ok"]]
