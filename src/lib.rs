@@ -2,15 +2,15 @@
 //!
 //! Three rooms and a bridge: [`fmi2`] is a generic FMI layer that knows no vehicle, [`ride`] is the
 //! physics and knows no FMI, [`description`] writes `modelDescription.xml` from a variable table.
+//! The first and the last are the `fmi2-cs` crate (crates/fmi2-cs), re-exported here under their old paths.
 #![deny(unsafe_op_in_unsafe_fn)]
 
-pub mod description;
-pub mod fmi2;
+pub use fmi2_cs::{description, export_fmi2, fmi2};
 pub mod ride;
 pub mod ride_fmu;
 pub mod variables;
 
 /// The FMI 2.0 C API of `VehicleRide`, exported from the cdylib.
 pub mod exports {
-    crate::export_fmi2!(crate::ride_fmu::RideModel);
+    fmi2_cs::export_fmi2!(crate::ride_fmu::RideModel);
 }

@@ -386,6 +386,7 @@ pub static INFO: ModelInfo = ModelInfo {
     author: "VehicleRide developers",
     version: env!("CARGO_PKG_VERSION"),
     license: "MIT OR Apache-2.0",
+    generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")),
     capabilities: Capabilities {
         can_handle_variable_communication_step_size: true,
         can_interpolate_inputs: true,

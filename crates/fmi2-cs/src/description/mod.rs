@@ -22,10 +22,9 @@ pub use table::check;
 /// description declares exactly the categories the layer accepts.
 pub use crate::fmi2::STANDARD_LOG_CATEGORIES;
 
-/// `generationTool`: this crate and its version.
-pub fn generation_tool() -> String {
-    concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")).to_owned()
-}
+/// This crate and its version, for a model's [`crate::fmi2::ModelInfo::generation_tool`] when it wants to
+/// name the layer rather than its own crate.
+pub const GENERATION_TOOL: &str = concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"));
 
 /// The complete FMI 2.0 `modelDescription.xml` of `M`, with `guid` as its GUID (`M::guid()` is not called).
 ///
@@ -46,7 +45,8 @@ pub fn model_description_xml<M: Model>(guid: &str) -> String {
 /// Name-based (v5) UUID of the description written with an empty GUID, as `{xxxxxxxx-xxxx-...}`:
 /// it changes exactly when the description's content changes.
 pub fn guid<M: Model>() -> String {
-    // Namespace: the v5 UUID of this crate's name in the URL namespace (fixed forever).
+    // Namespace: the v5 UUID of a fixed URN in the URL namespace (fixed forever: it names the crate this
+    // layer grew up in, and changing it would change every model's GUID).
     let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:vehicle-ride:modelDescription");
     let xml = model_description_xml::<M>("");
     uuid::Uuid::new_v5(&namespace, xml.as_bytes()).braced().to_string()

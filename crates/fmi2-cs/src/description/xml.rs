@@ -371,7 +371,7 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M, guid
         author: non_empty(info.author),
         version: non_empty(info.version),
         license: non_empty(info.license),
-        generation_tool: super::generation_tool(),
+        generation_tool: info.generation_tool.to_owned(),
         variable_naming_convention: "structured",
         number_of_event_indicators: 0,
         co_simulation: CoSimulation {

@@ -205,6 +205,9 @@ pub struct ModelInfo {
     pub author: &'static str,
     pub version: &'static str,
     pub license: &'static str,
+    /// `generationTool`: the crate (and version) that writes the description, e.g.
+    /// `concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION"))` in the model's crate.
+    pub generation_tool: &'static str,
     pub capabilities: Capabilities,
     pub default_experiment: DefaultExperiment,
     pub units: &'static [Unit],
