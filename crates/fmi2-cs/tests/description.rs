@@ -1,10 +1,11 @@
 //! `modelDescription.xml`, GUID, documentation and FMU packaging, checked on toy models defined here
-//! (every kind of variable, an enumeration, units), and the committed description against the real table.
+//! (every kind of variable, an enumeration, units). The committed descriptions of the workspace's FMUs are
+//! checked by their own crates' tests.
 
 use serde::{Deserialize, Serialize};
 use std::collections::{BTreeMap, BTreeSet};
-use vehicle_ride::description::{self, cli};
-use vehicle_ride::fmi2::{
+use fmi2_cs::description::{self, cli};
+use fmi2_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Experiment, Initial, Kind, Log,
     Model, ModelInfo, ModelResult, Unit, Variability, Variable,
 };
@@ -100,6 +101,7 @@ macro_rules! toy_model {
                 default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, step_size: 0.001 },
                 units: UNITS,
                 enum_types: ENUMS,
+                generation_tool: fmi2_cs::description::GENERATION_TOOL,
                 log_categories: &[("logRoad", "Road generator <messages>")],
             };
 
@@ -546,7 +548,7 @@ fn header_capabilities_units_types_categories() {
     assert_eq!(md.model_name, "Toy");
     assert_eq!(md.guid, "{guid}");
     assert_eq!(md.description, "A toy <model> & its \"description\"");
-    assert_eq!(md.generation_tool, format!("vehicle-ride {}", env!("CARGO_PKG_VERSION")));
+    assert_eq!(md.generation_tool, format!("fmi2-cs {}", env!("CARGO_PKG_VERSION")));
     assert_eq!(md.naming, "structured");
     assert_eq!(md.event_indicators, 0);
 
@@ -894,19 +896,4 @@ fn guid_mismatch_and_stale_file_are_explained() {
     let e = cli::check_file::<Toy>(&path).unwrap_err();
     assert!(e.contains("cargo run --bin model-description"), "{e}");
     let _ = std::fs::remove_dir(&dir);
-}
-
-// ---------------------------------------------------------------------------------------------------------
-// (b) The committed description is what the real table generates.
-#[test]
-fn committed_model_description_is_current() {
-    committed_description_is_current::<vehicle_ride::ride_fmu::RideModel>();
-}
-
-/// Fails with the first differing line and the command to run when the committed file is stale.
-fn committed_description_is_current<M: Model>() {
-    let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(cli::DEFAULT_DESCRIPTION_PATH);
-    if let Err(e) = cli::check_file::<M>(&path) {
-        panic!("{e}\n(run `cargo run --bin model-description` from the repository root)");
-    }
 }

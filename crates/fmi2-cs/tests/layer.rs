@@ -18,10 +18,10 @@ use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
-use vehicle_ride::fmi2::boundary::instance_mut;
-use vehicle_ride::fmi2::fmu_state::{self, Snapshot};
-use vehicle_ride::fmi2::types::*;
-use vehicle_ride::fmi2::*;
+use fmi2_cs::fmi2::boundary::instance_mut;
+use fmi2_cs::fmi2::fmu_state::{self, Snapshot};
+use fmi2_cs::fmi2::types::*;
+use fmi2_cs::fmi2::*;
 
 // -------------------------------------------------------------------------------------------------------------
 // The toy model
@@ -333,6 +333,7 @@ static INFO: ModelInfo = ModelInfo {
             EnumItem { name: "C", value: 3, description: "" },
         ],
     }],
+    generation_tool: fmi2_cs::description::GENERATION_TOOL,
     log_categories: &[("logToy", "the toy's messages")],
 };
 
@@ -377,7 +378,7 @@ impl Model for Toy {
 }
 
 mod toy_fmu {
-    vehicle_ride::export_fmi2!(super::Toy, mangled);
+    fmi2_cs::export_fmi2!(super::Toy, mangled);
 }
 use toy_fmu::*;
 
@@ -1482,5 +1483,5 @@ fn the_state_table_matches_the_standard_for_key_functions() {
 
 #[test]
 fn the_description_writes_the_categories_the_layer_accepts() {
-    assert_eq!(vehicle_ride::description::STANDARD_LOG_CATEGORIES, vehicle_ride::fmi2::STANDARD_LOG_CATEGORIES);
+    assert_eq!(fmi2_cs::description::STANDARD_LOG_CATEGORIES, fmi2_cs::fmi2::STANDARD_LOG_CATEGORIES);
 }
