@@ -27,7 +27,7 @@ use std::time::{Duration, Instant};
 use criterion::{Criterion, Throughput};
 
 use vehicle_ride::ride::{Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX};
-use vehicle_ride::ride_fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
+use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
 
 #[path = "support/capi.rs"]
 mod capi;

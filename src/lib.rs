@@ -7,10 +7,9 @@
 
 pub use fmi2_cs::{description, export_fmi2, fmi2};
 pub mod ride;
-pub mod ride_fmu;
-pub mod variables;
+pub mod fmu;
 
 /// The FMI 2.0 C API of `VehicleRide`, exported from the cdylib.
 pub mod exports {
-    fmi2_cs::export_fmi2!(crate::ride_fmu::RideModel);
+    fmi2_cs::export_fmi2!(crate::fmu::RideModel);
 }

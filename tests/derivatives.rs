@@ -8,7 +8,7 @@ use vehicle_ride::exports::*;
 use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
 use vehicle_ride::fmi2::Model;
 use vehicle_ride::ride::{Generator, VehicleParams};
-use vehicle_ride::ride_fmu::RideModel;
+use vehicle_ride::fmu::RideModel;
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 

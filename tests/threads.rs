@@ -11,7 +11,7 @@ use std::thread;
 use vehicle_ride::fmi2::instance::InstantiateArgs;
 use vehicle_ride::fmi2::types::fmi2Type;
 use vehicle_ride::fmi2::{BaseType, Causality, Instance, Model, State, Status};
-use vehicle_ride::ride_fmu::RideModel;
+use vehicle_ride::fmu::RideModel;
 
 const THREADS: usize = 8;
 const STEPS: usize = 3000;

@@ -3,7 +3,7 @@
 
 use vehicle_ride::fmi2::{Kind, Model};
 use vehicle_ride::ride::VehicleParams;
-use vehicle_ride::ride_fmu::RideModel;
+use vehicle_ride::fmu::RideModel;
 
 #[test]
 fn advertised_minimum_is_the_physics_rule_for_every_vehicle_parameter() {

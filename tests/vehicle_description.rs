@@ -4,7 +4,7 @@
 
 use vehicle_ride::description::cli;
 use vehicle_ride::fmi2::Model;
-use vehicle_ride::ride_fmu::RideModel;
+use vehicle_ride::fmu::RideModel;
 
 fn committed() -> String {
     let path = std::path::Path::new(env!("CARGO_MANIFEST_DIR")).join(cli::DEFAULT_DESCRIPTION_PATH);

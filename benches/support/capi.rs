@@ -9,7 +9,7 @@ use std::ptr::null;
 use vehicle_ride::exports::*;
 use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
 use vehicle_ride::fmi2::{Causality, Kind, Model};
-use vehicle_ride::ride_fmu::{RideModel, DEFAULT_SPEED};
+use vehicle_ride::fmu::{RideModel, DEFAULT_SPEED};
 
 pub const OK: fmi2Status = fmi2Status::fmi2OK;
 

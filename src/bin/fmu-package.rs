@@ -2,5 +2,5 @@
 //! refusing when the committed description is stale. See `vehicle_ride::description::cli`.
 
 fn main() -> std::process::ExitCode {
-    vehicle_ride::description::cli::package_main::<vehicle_ride::ride_fmu::RideModel>()
+    vehicle_ride::description::cli::package_main::<vehicle_ride::fmu::RideModel>()
 }

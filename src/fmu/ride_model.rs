@@ -206,7 +206,7 @@ impl RideModel {
 
 impl Model for RideModel {
     fn info() -> &'static ModelInfo {
-        &crate::variables::INFO
+        &super::variables::INFO
     }
 
     fn guid() -> &'static str {
@@ -215,7 +215,7 @@ impl Model for RideModel {
     }
 
     fn variables() -> &'static [Variable<Self>] {
-        crate::variables::VARIABLES
+        super::variables::VARIABLES
     }
 
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {

@@ -8,7 +8,7 @@ use crate::fmi2::{
     Unit, Variability, Variable,
 };
 use crate::ride::Signal;
-use crate::ride_fmu::RideModel;
+use super::RideModel;
 
 /// A parameter (initial exact) of type Real.
 macro_rules! real_parameter {
