@@ -1,7 +1,125 @@
 //! The bridge between the FMI layer and the physics: the FMU's state and setters ([`RideModel`], in
-//! `ride_model.rs`) and the one table of its variables ([`variables`]).
+//! `ride_model.rs`), the one table of its variables ([`variables`]), and here `impl Model`, which joins the
+//! two (the table names `RideModel`'s accessors; `impl Model` hands the table to the layer).
 
 mod ride_model;
 pub mod variables;
 
 pub use ride_model::*;
+use ride_model::model_error;
+
+use std::sync::OnceLock;
+
+use crate::fmi2::{Experiment, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
+use crate::ride::{check_height, check_internal_step, check_speed, Simulation};
+
+impl Model for RideModel {
+    fn info() -> &'static ModelInfo {
+        &variables::INFO
+    }
+
+    fn guid() -> &'static str {
+        static GUID: OnceLock<String> = OnceLock::new();
+        GUID.get_or_init(crate::description::guid::<RideModel>)
+    }
+
+    fn variables() -> &'static [Variable<Self>] {
+        variables::VARIABLES
+    }
+
+    fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
+        self.start_time = experiment.start_time;
+        self.sim = Some(self.start(experiment.start_time).map_err(model_error)?);
+        Ok(())
+    }
+
+    fn do_step(&mut self, _current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
+        let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
+        // From the run's own time: the layer accepted current_time within its tolerance of it, and a host that
+        // accumulates t += h drifts from the grid by more than the grid's snap, which would cost a partial step
+        // (a matrix exponential) per call.
+        let target = sim.time() + step;
+        sim.check_target(target).map_err(model_error)?;
+        let report = sim.advance_to(target);
+        let a = report.new_advisories;
+        for (flag, what) in [
+            (a.crest_factor_above_9, "the seat's crest factor exceeds 9"),
+            (a.mtvv_ratio_above_1_5, "MTVV/a_w exceeds 1.5"),
+            (a.vdv_ratio_above_1_75, "VDV/(a_w T^(1/4)) exceeds 1.75"),
+        ] {
+            if flag {
+                log.warning(
+                    "logStatusWarning",
+                    &format!(
+                        "ISO 2631-1 advisory at t = {} s: {what}, so the basic evaluation method (a_w) may underestimate \
+                         the effects of vibration; see comfort.seat.mtvv and comfort.seat.vdv.",
+                        sim.time()
+                    ),
+                );
+            }
+        }
+        if let Some((t, axle, load, static_load)) = report.lift_off {
+            let which = ["front", "rear"][axle];
+            log.warning(
+                "logStatusWarning",
+                &format!(
+                    "Tyre lift-off at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
+                     axle load ({static_load:.1} N); the linear model no longer holds (tire.liftOff is now true)."
+                ),
+            );
+        }
+        Ok(())
+    }
+
+    fn time(&self) -> f64 {
+        self.sim.as_ref().map_or(self.start_time, Simulation::time)
+    }
+
+    fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {
+        match (name, &mut self.sim) {
+            ("vehicle.speed", Some(sim)) => sim.set_speed_rate(rate).map_err(model_error),
+            ("vehicle.speed", None) => Ok(self.speed_rate = rate),
+            ("road.heightInput", Some(sim)) => sim.set_height_rate(rate).map_err(model_error),
+            ("road.heightInput", None) => Ok(self.height_rate = rate),
+            _ => Err(ModelError::new(format!("{name} cannot be interpolated"))),
+        }
+    }
+
+    fn rate_view(&self) -> Option<Self> {
+        // Before the run (an error during initialisation): the rates at the start, like the getters' values.
+        let view = match &self.sim {
+            Some(sim) => sim.rate_view(),
+            None => self.start(self.start_time).ok()?.rate_view(),
+        };
+        // Everything but the run is small; the run's view leaves out the road and the comfort buffers.
+        Some(Self {
+            vehicle: self.vehicle.clone(),
+            road: self.road.clone(),
+            internal_step: self.internal_step,
+            speed: self.speed,
+            height_input: self.height_input,
+            comfort_start: self.comfort_start,
+            speed_rate: self.speed_rate,
+            height_rate: self.height_rate,
+            start_time: self.start_time,
+            sim: Some(view),
+        })
+    }
+
+    fn after_deserialize(&mut self) -> ModelResult {
+        // Bytes with the right framing and checksum can still hold values no setter would have accepted.
+        self.vehicle.validate().map_err(model_error)?;
+        self.road.validate().map_err(model_error)?;
+        check_internal_step(self.internal_step).map_err(model_error)?;
+        check_speed(self.speed).map_err(model_error)?;
+        check_height(self.height_input).map_err(model_error)?;
+        if !(self.comfort_start.is_finite() && self.start_time.is_finite() && self.speed_rate.is_finite() && self.height_rate.is_finite()) {
+            return Err(ModelError::new("the FMU state is corrupt: a time or input rate is not a finite number."));
+        }
+        if let Some(sim) = &mut self.sim {
+            sim.validate().map_err(model_error)?;
+            sim.rebuild();
+        }
+        Ok(())
+    }
+}
