@@ -14,6 +14,7 @@ mod model;
 pub use model::*;
 
 pub mod boundary;
+mod export_macro;
 pub mod exports;
 pub mod fmu_state;
 pub mod instance;
