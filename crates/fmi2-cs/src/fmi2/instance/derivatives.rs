@@ -1,0 +1,155 @@
+//! `Instance` methods for the optional derivative functions: `fmi2SetRealInputDerivatives`,
+//! `fmi2GetRealOutputDerivatives`, `fmi2GetDirectionalDerivative` (each behind its capability flag).
+
+use super::*;
+
+impl<M: Model> Instance<M> {
+    fn require(&self, on: bool, capability: &str) -> Result<(), Failure> {
+        if on {
+            Ok(())
+        } else {
+            Err(Failure::error(format!("this FMU does not support it ({capability} is false).")))
+        }
+    }
+
+    fn check_order(order: i32, name: &str) -> Result<(), Failure> {
+        if order == 1 {
+            Ok(())
+        } else {
+            Err(Failure::error(format!(
+                "order {order} for {name} is not supported: only first derivatives (order 1) are."
+            )))
+        }
+    }
+
+    /// `fmi2SetRealInputDerivatives`: first derivatives of continuous Real inputs, used over the next steps.
+    pub fn set_real_input_derivatives(&mut self, vr: Arg<&[u32]>, order: Arg<&[i32]>, value: Arg<&[f64]>) -> Status {
+        self.call(Func::SetRealInputDerivatives, |s| {
+            s.require(M::info().capabilities.can_interpolate_inputs, "canInterpolateInputs")?;
+            let (vr, order, value) = (vr?, order?, value?);
+            Self::check_lengths(vr, value.len())?;
+            Self::check_lengths(vr, order.len())?;
+            let mut targets = Vec::with_capacity(vr.len());
+            for ((&r, &o), &x) in vr.iter().zip(order).zip(value) {
+                let v = s.variable(BaseType::Real, r)?;
+                if v.causality != Causality::Input || v.variability != Variability::Continuous {
+                    return Err(Failure::error(format!("{} is not a continuous input: it has no input derivative.", v.name)));
+                }
+                Self::check_order(o, v.name)?;
+                if !x.is_finite() {
+                    return Err(Failure::error(format!("der({}) = {x} is invalid: it must be a finite number.", v.name)));
+                }
+                targets.push((v.name, x));
+            }
+            for (name, x) in targets {
+                s.model.set_input_rate(name, x)?;
+            }
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2GetRealOutputDerivatives`: first time derivatives of Real outputs at the current time.
+    pub fn get_real_output_derivatives(&mut self, vr: Arg<&[u32]>, order: Arg<&[i32]>, value: Arg<&mut [f64]>) -> Status {
+        self.call(Func::GetRealOutputDerivatives, |s| {
+            s.require(M::info().capabilities.max_output_derivative_order >= 1, "maxOutputDerivativeOrder > 0")?;
+            let (vr, order, value) = (vr?, order?, value?);
+            Self::check_lengths(vr, value.len())?;
+            Self::check_lengths(vr, order.len())?;
+            let view = s.model.rate_view().ok_or_else(|| Failure::error("no output derivatives are available now."))?;
+            for ((&r, &o), out) in vr.iter().zip(order).zip(value.iter_mut()) {
+                let v = s.variable(BaseType::Real, r)?;
+                if v.causality != Causality::Output {
+                    return Err(Failure::error(format!("{} is not an output: it has no output derivative.", v.name)));
+                }
+                Self::check_order(o, v.name)?;
+                let Kind::Real { get, .. } = &v.kind else { unreachable!("a Real value reference is a Real variable") };
+                *out = get(&view);
+            }
+            Ok(Status::Ok)
+        })
+    }
+
+    /// `fmi2GetDirectionalDerivative`: `dvUnknown = J · dvKnown` for the Jacobian of the unknowns (outputs, or in
+    /// initialization mode also calculated parameters) with respect to the knowns (inputs, or in
+    /// initialization mode also parameters with initial exact).
+    ///
+    /// Computed exactly where the dependence is affine, which holds for every output of a linear model with
+    /// respect to its inputs: the model is probed at two points along the seed (`k + t·seed`, `k + 2t·seed`)
+    /// on clones; an affine map gives `y(2t) − y(0) = 2 (y(t) − y(0))` to rounding, and then
+    /// `(y(t) − y(0))/t` is its exact directional derivative. A dependence that is not affine is refused
+    /// with an error rather than approximated.
+    pub fn get_directional_derivative(
+        &mut self,
+        unknowns: Arg<&[u32]>,
+        knowns: Arg<&[u32]>,
+        seed: Arg<&[f64]>,
+        out: Arg<&mut [f64]>,
+    ) -> Status {
+        self.call(Func::GetDirectionalDerivative, |s| {
+            s.require(M::info().capabilities.provides_directional_derivative, "providesDirectionalDerivative")?;
+            let (unknowns, knowns, seed, out) = (unknowns?, knowns?, seed?, out?);
+            Self::check_lengths(knowns, seed.len())?;
+            Self::check_lengths(unknowns, out.len())?;
+            let init = s.state == State::InitializationMode;
+            let mut readers = Vec::with_capacity(unknowns.len());
+            for &r in unknowns {
+                let v = s.variable(BaseType::Real, r)?;
+                let ok = v.causality == Causality::Output || (init && v.causality == Causality::CalculatedParameter);
+                let Kind::Real { get, .. } = &v.kind else { unreachable!("a Real value reference is a Real variable") };
+                if !ok {
+                    return Err(Failure::error(format!("{} is not an unknown of the Jacobian (an output{}).", v.name,
+                        if init { " or calculated parameter" } else { "" })));
+                }
+                readers.push(*get);
+            }
+            let mut writers = Vec::with_capacity(knowns.len());
+            for (&r, &d) in knowns.iter().zip(seed) {
+                let v = s.variable(BaseType::Real, r)?;
+                let ok = v.causality == Causality::Input
+                    || (init && v.causality == Causality::Parameter && effective_initial(v) == Some(Initial::Exact));
+                let Kind::Real { get, set: Some(set), .. } = &v.kind else {
+                    return Err(Failure::error(format!("{} cannot be a known of the Jacobian: it cannot be set.", v.name)));
+                };
+                if !ok {
+                    return Err(Failure::error(format!("{} is not a known of the Jacobian (an input{}).", v.name,
+                        if init { " or exact parameter" } else { "" })));
+                }
+                if !d.is_finite() {
+                    return Err(Failure::error(format!("the seed for {} is {d}: it must be a finite number.", v.name)));
+                }
+                writers.push((v.name, *get, *set, d));
+            }
+            if writers.iter().all(|w| w.3 == 0.0) {
+                out.iter_mut().for_each(|o| *o = 0.0);
+                return Ok(Status::Ok);
+            }
+            // Step along the seed: a thousandth of each known's scale.
+            let t = writers
+                .iter()
+                .filter(|w| w.3 != 0.0)
+                .map(|(_, get, _, d)| 1e-3 * get(&s.model).abs().max(1.0) / d.abs())
+                .fold(f64::INFINITY, f64::min);
+            let probe = |k: f64| -> Result<Vec<f64>, Failure> {
+                let mut m = s.model.clone();
+                for (name, get, set, d) in &writers {
+                    let x = get(&s.model) + k * t * d;
+                    set(&mut m, x).map_err(|e| Failure::error(format!("probing {name} = {x}: {e}")))?;
+                }
+                Ok(readers.iter().map(|get| get(&m)).collect())
+            };
+            let y0: Vec<f64> = readers.iter().map(|get| get(&s.model)).collect();
+            let (y1, y2) = (probe(1.0)?, probe(2.0)?);
+            for (i, ((a, b), c)) in y0.iter().zip(&y1).zip(&y2).enumerate() {
+                let residual = (c - a - 2.0 * (b - a)).abs();
+                if residual > 1e-9 * (a.abs() + b.abs() + c.abs()) {
+                    let name = M::variables()[s.index.find(BaseType::Real, unknowns[i]).expect("checked")].name;
+                    return Err(Failure::error(format!(
+                        "{name} does not depend affinely on the knowns here, so no exact directional derivative is provided."
+                    )));
+                }
+                out[i] = (b - a) / t;
+            }
+            Ok(Status::Ok)
+        })
+    }
+}
