@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{2c211e7f-f46b-516a-9804-2d3e2d66f73d}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{f3af85ed-7aa1-5b4b-8c53-3f2db4a5c8e0}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -191,6 +191,27 @@
     <ScalarVariable name="comfort.startTime" valueReference="28" description="ISO 2631-1 figures ignore what comes before this time" causality="parameter" variability="fixed" initial="exact">
       <Real unit="s" start="0"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.bumpTravel" valueReference="29" description="Free compression travel of the front suspension from static to the bump stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.bumpTravel" valueReference="30" description="Free compression travel of the rear suspension from static to the bump stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.08"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.reboundTravel" valueReference="31" description="Free extension travel of the front suspension from static to the rebound stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.reboundTravel" valueReference="32" description="Free extension travel of the rear suspension from static to the rebound stop" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stopStiffness" valueReference="33" description="Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="N/m" min="0" start="250000"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.unilateralContact" valueReference="2" description="The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre of the model spec section 1" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stops" valueReference="3" description="Bump and rebound stops act beyond the free travel; false: no stops (the linear model)" causality="parameter" variability="fixed" initial="exact">
+      <Boolean start="true"/>
+    </ScalarVariable>
     <ScalarVariable name="engine.order" valueReference="1" description="Excitation order of the crank speed (2: an inline-4's second-order shaking force)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="16" start="2"/>
     </ScalarVariable>
@@ -275,6 +296,18 @@
     <ScalarVariable name="tire.rear.load" valueReference="118" description="Dynamic rear tyre load (whole axle), compression positive" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="tire.front.airborneTime" valueReference="122" description="Total time the front tyre has spent off the road since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.airborneTime" valueReference="123" description="Total time the rear tyre has spent off the road since the start" causality="output" variability="continuous" initial="calculated">
+      <Real unit="s"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.stopForce" valueReference="124" description="Force of the front bump (+) or rebound (-) stop" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.stopForce" valueReference="125" description="Force of the rear bump (+) or rebound (-) stop" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="road.front.height" valueReference="119" description="Road height under the front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -311,56 +344,69 @@
     <ScalarVariable name="comfort.reaction" valueReference="5" description="Likely comfort reaction to comfort.overall (ISO 2631-1 Annex C; overlapping bands split at their geometric means)" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="ComfortReaction"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre's dynamic load has reached minus its static load during the run (the linear model no longer holds)" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre has left the road at some time during the run (with tire.unilateralContact = false: its dynamic load has reached minus its static load, where the linear tyre would pull)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.front.inContact" valueReference="4" description="The front tyre touches the road now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.rear.inContact" valueReference="5" description="The rear tyre touches the road now" causality="output" variability="discrete" initial="calculated">
+      <Boolean/>
+    </ScalarVariable>
+    <ScalarVariable name="tire.liftOffCount" valueReference="6" description="Lift-offs of either tyre since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.stopContactCount" valueReference="7" description="Bump or rebound stop engagements of either axle since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
     </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="38" dependencies=""/>
-      <Unknown index="39" dependencies=""/>
-      <Unknown index="40" dependencies=""/>
-      <Unknown index="41" dependencies=""/>
-      <Unknown index="42" dependencies=""/>
-      <Unknown index="43" dependencies=""/>
-      <Unknown index="44" dependencies=""/>
       <Unknown index="45" dependencies=""/>
       <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies="37"/>
+      <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies="37"/>
+      <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="37"/>
+      <Unknown index="57" dependencies="44"/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies=""/>
+      <Unknown index="62" dependencies="44"/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies=""/>
+      <Unknown index="68" dependencies="44"/>
       <Unknown index="69" dependencies=""/>
+      <Unknown index="70" dependencies=""/>
+      <Unknown index="71" dependencies=""/>
+      <Unknown index="72" dependencies=""/>
+      <Unknown index="73" dependencies=""/>
+      <Unknown index="74" dependencies=""/>
+      <Unknown index="75" dependencies=""/>
+      <Unknown index="76" dependencies=""/>
+      <Unknown index="77" dependencies=""/>
+      <Unknown index="78" dependencies=""/>
+      <Unknown index="79" dependencies=""/>
+      <Unknown index="80" dependencies=""/>
+      <Unknown index="81" dependencies=""/>
+      <Unknown index="82" dependencies=""/>
+      <Unknown index="83" dependencies=""/>
+      <Unknown index="84" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="33" dependencies="18 19 20"/>
-      <Unknown index="34" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="35" dependencies="22 30"/>
-      <Unknown index="38"/>
-      <Unknown index="39"/>
-      <Unknown index="40"/>
-      <Unknown index="41"/>
-      <Unknown index="42"/>
-      <Unknown index="43"/>
-      <Unknown index="44"/>
+      <Unknown index="40" dependencies="18 19 20"/>
+      <Unknown index="41" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="42" dependencies="22 37"/>
       <Unknown index="45"/>
       <Unknown index="46"/>
       <Unknown index="47"/>
@@ -386,6 +432,21 @@
       <Unknown index="67"/>
       <Unknown index="68"/>
       <Unknown index="69"/>
+      <Unknown index="70"/>
+      <Unknown index="71"/>
+      <Unknown index="72"/>
+      <Unknown index="73"/>
+      <Unknown index="74"/>
+      <Unknown index="75"/>
+      <Unknown index="76"/>
+      <Unknown index="77"/>
+      <Unknown index="78"/>
+      <Unknown index="79"/>
+      <Unknown index="80"/>
+      <Unknown index="81"/>
+      <Unknown index="82"/>
+      <Unknown index="83"/>
+      <Unknown index="84"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

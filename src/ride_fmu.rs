@@ -5,11 +5,11 @@ use std::sync::OnceLock;
 use serde::{Deserialize, Serialize};
 
 use crate::fmi2::{Experiment, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
-use crate::ride::{
-    check_height, check_internal_step, check_speed, Generator, InvalidParameter, RoadClass, RoadParams,
-    ComfortFigures, Signal, Simulation, VehicleParams,
-};
 use crate::ride::comfort::ComfortReaction;
+use crate::ride::{
+    check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator,
+    InvalidParameter, RoadClass, RoadParams, Signal, Simulation, VehicleParams,
+};
 
 /// Default internal step, s.
 pub const DEFAULT_INTERNAL_STEP: f64 = 0.001;
@@ -50,6 +50,11 @@ impl Default for RideModel {
     }
 }
 
+/// An FMI Integer output of a count (saturates instead of wrapping).
+fn clamp_count(n: u64) -> i32 {
+    i32::try_from(n).unwrap_or(i32::MAX)
+}
+
 fn model_error(e: InvalidParameter) -> ModelError {
     ModelError::new(e.to_string())
 }
@@ -57,7 +62,11 @@ fn model_error(e: InvalidParameter) -> ModelError {
 impl RideModel {
     /// Apply a change to the vehicle parameters if the changed one (`name`) keeps its rule; during a run the
     /// discretisation is rebuilt at once.
-    pub fn set_vehicle(&mut self, name: &str, apply: impl FnOnce(&mut VehicleParams)) -> ModelResult {
+    pub fn set_vehicle(
+        &mut self,
+        name: &str,
+        apply: impl FnOnce(&mut VehicleParams),
+    ) -> ModelResult {
         let mut candidate = self.vehicle.clone();
         apply(&mut candidate);
         candidate.check_one(name).map_err(model_error)?;
@@ -70,7 +79,12 @@ impl RideModel {
 
     /// Road parameters are fixed: each must be a finite number when set; their rules, some of which relate
     /// two of them, are checked together when the run starts.
-    pub fn set_road_real(&mut self, name: &str, value: f64, apply: impl FnOnce(&mut RoadParams)) -> ModelResult {
+    pub fn set_road_real(
+        &mut self,
+        name: &str,
+        value: f64,
+        apply: impl FnOnce(&mut RoadParams),
+    ) -> ModelResult {
         if !value.is_finite() {
             return Err(ModelError::invalid(name, value, "must be a finite number"));
         }
@@ -109,7 +123,14 @@ impl RideModel {
     }
 
     fn start(&self, t0: f64) -> Result<Simulation, InvalidParameter> {
-        let mut sim = Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)?;
+        let mut sim = Simulation::new(
+            &self.vehicle,
+            &self.road,
+            self.internal_step,
+            t0,
+            self.speed,
+            self.height_input,
+        )?;
         sim.set_comfort_start(self.comfort_start)?;
         if self.speed_rate != 0.0 {
             sim.set_speed_rate(self.speed_rate)?;
@@ -122,7 +143,11 @@ impl RideModel {
 
     pub fn set_comfort_start(&mut self, t: f64) -> ModelResult {
         if !t.is_finite() {
-            return Err(ModelError::invalid("comfort.startTime", t, "must be a finite number"));
+            return Err(ModelError::invalid(
+                "comfort.startTime",
+                t,
+                "must be a finite number",
+            ));
         }
         self.comfort_start = t;
         Ok(())
@@ -159,6 +184,36 @@ impl RideModel {
         self.sim.as_ref().is_some_and(Simulation::lift_off)
     }
 
+    /// Whether the front (0) or rear (1) tyre touches the road now (true before the run).
+    pub fn in_contact(&self, axle: usize) -> bool {
+        self.with_sim(|sim| sim.in_contact(axle), true)
+    }
+
+    pub fn airborne_time(&self, axle: usize) -> f64 {
+        self.sim.as_ref().map_or(0.0, |sim| sim.airborne_time(axle))
+    }
+
+    pub fn lift_off_count(&self) -> i32 {
+        self.sim
+            .as_ref()
+            .map_or(0, |sim| clamp_count(sim.lift_off_count()))
+    }
+
+    pub fn stop_contact_count(&self) -> i32 {
+        self.sim
+            .as_ref()
+            .map_or(0, |sim| clamp_count(sim.stop_contact_count()))
+    }
+
+    /// A fixed Boolean of the vehicle (contact or stops on or off).
+    pub fn set_limit_flag(
+        &mut self,
+        name: &str,
+        apply: impl FnOnce(&mut VehicleParams),
+    ) -> ModelResult {
+        self.set_vehicle(name, apply)
+    }
+
     pub fn simulation(&self) -> Option<&Simulation> {
         self.sim.as_ref()
     }
@@ -169,7 +224,8 @@ impl RideModel {
     }
 
     pub fn comfort_reaction(&self) -> i32 {
-        self.comfort().map_or(ComfortReaction::NotUncomfortable, |c| c.reaction) as i32
+        self.comfort()
+            .map_or(ComfortReaction::NotUncomfortable, |c| c.reaction) as i32
     }
 
     pub fn road_class(&self) -> i32 {
@@ -177,14 +233,19 @@ impl RideModel {
     }
 
     pub fn set_road_class(&mut self, v: i32) -> ModelResult {
-        let class = RoadClass::from_i32(v)
-            .ok_or_else(|| ModelError::invalid("road.class", v, "must be 1 (A) to 8 (H) or 9 (Custom)"))?;
+        let class = RoadClass::from_i32(v).ok_or_else(|| {
+            ModelError::invalid("road.class", v, "must be 1 (A) to 8 (H) or 9 (Custom)")
+        })?;
         self.set_road(|r| r.class = class)
     }
 
     pub fn set_generator(&mut self, v: i32) -> ModelResult {
         let g = Generator::from_i32(v).ok_or_else(|| {
-            ModelError::invalid("road.generator", v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)")
+            ModelError::invalid(
+                "road.generator",
+                v,
+                "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)",
+            )
         })?;
         self.set_road(|r| r.generator = g)
     }
@@ -198,9 +259,41 @@ impl RideModel {
 
     pub fn set_engine_order(&mut self, v: i32) -> ModelResult {
         if v < 1 {
-            return Err(ModelError::invalid("engine.order", v, "must be an integer from 1 to 16"));
+            return Err(ModelError::invalid(
+                "engine.order",
+                v,
+                "must be an integer from 1 to 16",
+            ));
         }
         self.set_vehicle("engine.order", |p| p.engine.order = v as u32)
+    }
+}
+
+/// One sentence for the event log.
+fn describe_event(e: &Event) -> String {
+    let which = ["front", "rear"][e.axle];
+    match e.kind {
+        EventKind::LiftOff => format!("t = {} s: the {which} tyre left the road.", e.time),
+        EventKind::Landing { airborne } => {
+            format!(
+                "t = {} s: the {which} tyre landed after {airborne:.6} s in the air.",
+                e.time
+            )
+        }
+        EventKind::StopContact { bump } => {
+            format!(
+                "t = {} s: the {which} suspension reached its {} stop.",
+                e.time,
+                if bump { "bump" } else { "rebound" }
+            )
+        }
+        EventKind::StopRelease { bump } => {
+            format!(
+                "t = {} s: the {which} suspension left its {} stop.",
+                e.time,
+                if bump { "bump" } else { "rebound" }
+            )
+        }
     }
 }
 
@@ -225,13 +318,25 @@ impl Model for RideModel {
     }
 
     fn do_step(&mut self, _current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
-        let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
+        let sim = self
+            .sim
+            .as_mut()
+            .ok_or_else(|| ModelError::new("the run has not been initialised"))?;
         // From the run's own time: the layer accepted current_time within its tolerance of it, and a host that
         // accumulates t += h drifts from the grid by more than the grid's snap, which would cost a partial step
         // (a matrix exponential) per call.
         let target = sim.time() + step;
         sim.check_target(target).map_err(model_error)?;
         let report = sim.advance_to(target);
+        // Status policy: physical events and ISO 2631 advisories are facts about the ride, not failures of the
+        // call, so they leave fmi2DoStep at fmi2OK. Events go to logEvents; each advisory is logged once, as a
+        // warning message.
+        let events = sim.take_events();
+        if log.enabled("logEvents") {
+            for e in &events {
+                log.info("logEvents", &describe_event(e));
+            }
+        }
         let a = report.new_advisories;
         for (flag, what) in [
             (a.crest_factor_above_9, "the seat's crest factor exceeds 9"),
@@ -239,7 +344,7 @@ impl Model for RideModel {
             (a.vdv_ratio_above_1_75, "VDV/(a_w T^(1/4)) exceeds 1.75"),
         ] {
             if flag {
-                log.warning(
+                log.advisory(
                     "logStatusWarning",
                     &format!(
                         "ISO 2631-1 advisory at t = {} s: {what}, so the basic evaluation method (a_w) may underestimate \
@@ -251,11 +356,12 @@ impl Model for RideModel {
         }
         if let Some((t, axle, load, static_load)) = report.lift_off {
             let which = ["front", "rear"][axle];
-            log.warning(
+            log.advisory(
                 "logStatusWarning",
                 &format!(
-                    "Tyre lift-off at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
-                     axle load ({static_load:.1} N); the linear model no longer holds (tire.liftOff is now true)."
+                    "Tyre lift-off advisory at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
+                     axle load ({static_load:.1} N); with tire.unilateralContact = false the linear tyre pulls the road \
+                     down from here on (tire.liftOff is now true)."
                 ),
             );
         }
@@ -304,8 +410,14 @@ impl Model for RideModel {
         check_internal_step(self.internal_step).map_err(model_error)?;
         check_speed(self.speed).map_err(model_error)?;
         check_height(self.height_input).map_err(model_error)?;
-        if !(self.comfort_start.is_finite() && self.start_time.is_finite() && self.speed_rate.is_finite() && self.height_rate.is_finite()) {
-            return Err(ModelError::new("the FMU state is corrupt: a time or input rate is not a finite number."));
+        if !(self.comfort_start.is_finite()
+            && self.start_time.is_finite()
+            && self.speed_rate.is_finite()
+            && self.height_rate.is_finite())
+        {
+            return Err(ModelError::new(
+                "the FMU state is corrupt: a time or input rate is not a finite number.",
+            ));
         }
         if let Some(sim) = &mut self.sim {
             sim.validate().map_err(model_error)?;

@@ -30,10 +30,10 @@ macro_rules! real_parameter {
 
 /// A vehicle parameter stored in `RideModel::vehicle` at `$($field).+`.
 macro_rules! vehicle_parameter {
-    ($name:literal, $vr:literal, $variability:ident, $unit:expr, $display:expr, $min:expr, $desc:literal, $($field:ident).+) => {
+    ($name:literal, $vr:literal, $variability:ident, $unit:expr, $display:expr, $min:expr, $desc:literal, $($field:tt)+) => {
         real_parameter!($name, $vr, $variability, $unit, $display, $min, None, $desc,
-            get: |m: &RideModel| m.vehicle.$($field).+,
-            set: |m: &mut RideModel, v: f64| m.set_vehicle($name, |p| p.$($field).+ = v))
+            get: |m: &RideModel| m.vehicle.$($field)+,
+            set: |m: &mut RideModel, v: f64| m.set_vehicle($name, |p| p.$($field)+ = v))
     };
 }
 
@@ -69,6 +69,29 @@ macro_rules! output {
     };
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, $signal:ident, depends_on: $deps:expr) => {
         output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.signal(Signal::$signal), depends_on: $deps)
+    };
+}
+
+/// A discrete Boolean or Integer output.
+macro_rules! discrete_output {
+    ($name:literal, $vr:literal, $desc:literal, Boolean, $get:expr) => {
+        discrete_output!(@ $name, $vr, $desc, Kind::Boolean { get: $get, set: None })
+    };
+    ($name:literal, $vr:literal, $desc:literal, Integer, $get:expr) => {
+        discrete_output!(@ $name, $vr, $desc, Kind::Integer { min: Some(0), max: None, get: $get, set: None })
+    };
+    (@ $name:literal, $vr:literal, $desc:literal, $kind:expr) => {
+        Variable {
+            name: $name,
+            value_reference: $vr,
+            description: $desc,
+            causality: Causality::Output,
+            variability: Variability::Discrete,
+            initial: Some(Initial::Calculated),
+            kind: $kind,
+            initial_dependencies: None,
+            dependencies: &[],
+        }
     };
 }
 
@@ -133,6 +156,40 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     real_parameter!("comfort.startTime", 28, Fixed, Some("s"), None, None, None, "ISO 2631-1 figures ignore what comes before this time",
         get: |m: &RideModel| m.comfort_start,
         set: |m: &mut RideModel, v: f64| m.set_comfort_start(v)),
+    // Contact and travel limits (spec section 8).
+    vehicle_parameter!("suspension.front.bumpTravel", 29, Fixed, M, None, ZERO, "Free compression travel of the front suspension from static to the bump stop", limits.bump_travel[0]),
+    vehicle_parameter!("suspension.rear.bumpTravel", 30, Fixed, M, None, ZERO, "Free compression travel of the rear suspension from static to the bump stop", limits.bump_travel[1]),
+    vehicle_parameter!("suspension.front.reboundTravel", 31, Fixed, M, None, ZERO, "Free extension travel of the front suspension from static to the rebound stop", limits.rebound_travel[0]),
+    vehicle_parameter!("suspension.rear.reboundTravel", 32, Fixed, M, None, ZERO, "Free extension travel of the rear suspension from static to the rebound stop", limits.rebound_travel[1]),
+    vehicle_parameter!("suspension.stopStiffness", 33, Tunable, N_PER_M, None, ZERO, "Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop", limits.stop_stiffness),
+    Variable {
+        name: "tire.unilateralContact",
+        value_reference: 2,
+        description: "The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre of the model spec section 1",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Boolean {
+            get: |m: &RideModel| m.vehicle.limits.unilateral_contact,
+            set: Some(|m: &mut RideModel, v: bool| m.set_limit_flag("tire.unilateralContact", |p| p.limits.unilateral_contact = v)),
+        },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    Variable {
+        name: "suspension.stops",
+        value_reference: 3,
+        description: "Bump and rebound stops act beyond the free travel; false: no stops (the linear model)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Boolean {
+            get: |m: &RideModel| m.vehicle.limits.stops,
+            set: Some(|m: &mut RideModel, v: bool| m.set_limit_flag("suspension.stops", |p| p.limits.stops = v)),
+        },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
     // Integer and enumeration parameters.
     Variable {
         name: "engine.order",
@@ -261,6 +318,12 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     output!("suspension.rear.travel", 116, M, "Rear suspension travel, compression positive", RearTravel),
     output!("tire.front.load", 117, Some("N"), "Dynamic front tyre load (whole axle), compression positive", FrontTireLoad, depends_on: EXTERNAL_ROAD),
     output!("tire.rear.load", 118, Some("N"), "Dynamic rear tyre load (whole axle), compression positive", RearTireLoad),
+    output!("tire.front.airborneTime", 122, Some("s"), "Total time the front tyre has spent off the road since the start",
+        get: |m: &RideModel| m.airborne_time(0)),
+    output!("tire.rear.airborneTime", 123, Some("s"), "Total time the rear tyre has spent off the road since the start",
+        get: |m: &RideModel| m.airborne_time(1)),
+    output!("suspension.front.stopForce", 124, Some("N"), "Force of the front bump (+) or rebound (-) stop", FrontStopForce),
+    output!("suspension.rear.stopForce", 125, Some("N"), "Force of the rear bump (+) or rebound (-) stop", RearStopForce),
     output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0), depends_on: EXTERNAL_ROAD),
     output!("road.rear.height", 120, M, "Road height under the rear wheel", get: |m: &RideModel| m.road_height(1)),
     output!("vehicle.distance", 121, M, "Distance travelled by the front wheel", get: |m: &RideModel| m.distance()),
@@ -294,7 +357,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     Variable {
         name: "tire.liftOff",
         value_reference: 1,
-        description: "A tyre's dynamic load has reached minus its static load during the run (the linear model no longer holds)",
+        description: "A tyre has left the road at some time during the run (with tire.unilateralContact = false: its dynamic load has reached minus its static load, where the linear tyre would pull)",
         causality: Causality::Output,
         variability: Variability::Discrete,
         initial: Some(Initial::Calculated),
@@ -302,6 +365,11 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
         initial_dependencies: None,
         dependencies: &[],
     },
+    discrete_output!("tire.front.inContact", 4, "The front tyre touches the road now", Boolean, |m: &RideModel| m.in_contact(0)),
+    discrete_output!("tire.rear.inContact", 5, "The rear tyre touches the road now", Boolean, |m: &RideModel| m.in_contact(1)),
+    discrete_output!("tire.liftOffCount", 6, "Lift-offs of either tyre since the start", Integer, |m: &RideModel| m.lift_off_count()),
+    discrete_output!("suspension.stopContactCount", 7, "Bump or rebound stop engagements of either axle since the start", Integer,
+        |m: &RideModel| m.stop_contact_count()),
 ];
 
 const fn base(kg: i8, m: i8, s: i8, rad: i8) -> [i8; 8] {

@@ -19,7 +19,7 @@ use std::sync::Mutex;
 
 use serde::{Deserialize, Serialize};
 use vehicle_ride::fmi2::boundary::instance_mut;
-use vehicle_ride::fmi2::fmu_state::{self, Snapshot};
+use vehicle_ride::fmi2::fmu_state::{self, Snapshot, FORMAT_VERSION};
 use vehicle_ride::fmi2::types::*;
 use vehicle_ride::fmi2::*;
 
@@ -1240,9 +1240,12 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
         blob[n..].copy_from_slice(&crc.to_le_bytes());
         blob
     };
-    let mut v2 = bytes.clone();
-    v2[4..8].copy_from_slice(&2u32.to_le_bytes());
-    check(&reseal(v2), "has format version 2; this FMU reads version 1 only.");
+    // Version 1 (before contact and stops carried their mode) and a future version are both refused.
+    for other in [1u32, FORMAT_VERSION + 1] {
+        let mut v = bytes.clone();
+        v[4..8].copy_from_slice(&other.to_le_bytes());
+        check(&reseal(v), &format!("has format version {other}; this FMU reads version {FORMAT_VERSION} only."));
+    }
     let mut foreign = bytes.clone();
     let g = 12 + 1; // a character inside the GUID
     foreign[g] = b'X';
@@ -1251,7 +1254,7 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
     let guid = GUID.as_bytes();
     let mut junk = Vec::new();
     junk.extend_from_slice(b"VRFS");
-    junk.extend_from_slice(&1u32.to_le_bytes());
+    junk.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     junk.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     junk.extend_from_slice(guid);
     junk.extend_from_slice(&3u64.to_le_bytes());
@@ -1264,7 +1267,7 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
     payload.push(0);
     let mut extra = Vec::new();
     extra.extend_from_slice(b"VRFS");
-    extra.extend_from_slice(&1u32.to_le_bytes());
+    extra.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
     extra.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     extra.extend_from_slice(guid);
     extra.extend_from_slice(&(payload.len() as u64).to_le_bytes());

@@ -136,7 +136,8 @@ impl Logger {
 }
 
 /// The [`Log`] handed to the model during a call: warnings become `fmi2Warning` messages in the model's
-/// category, and the call then returns `fmi2Warning`.
+/// category, and the call then returns `fmi2Warning`; advisories are `fmi2Warning` messages too, but leave the
+/// call's status alone.
 pub struct ModelLog<'a> {
     logger: &'a Logger,
     /// The worst status reported so far (`Ok` or `Warning`).
@@ -155,7 +156,15 @@ impl Log for ModelLog<'_> {
         self.logger.log(Status::Warning, category, message);
     }
 
+    fn advisory(&mut self, category: &'static str, message: &str) {
+        self.logger.log(Status::Warning, category, message);
+    }
+
     fn info(&mut self, category: &'static str, message: &str) {
         self.logger.log(Status::Ok, category, message);
+    }
+
+    fn enabled(&self, category: &'static str) -> bool {
+        self.logger.is_shown(Status::Ok, category)
     }
 }

@@ -65,9 +65,15 @@ pub type ModelResult<T = ()> = Result<T, ModelError>;
 
 /// How a model reports events that are not errors (warnings, information) to the importer.
 pub trait Log {
-    /// `category` is one of the names in [`ModelInfo::log_categories`].
+    /// A problem of the call: logged as an `fmi2Warning` message, and the call returns `fmi2Warning`.
+    /// `category` is one of the names in [`ModelInfo::log_categories`] or the layer's standard ones.
     fn warning(&mut self, category: &'static str, message: &str);
+    /// A fact the importer should see as a warning message, while the call still returns `fmi2OK` (an advisory
+    /// about the results, not a failure of the computation).
+    fn advisory(&mut self, category: &'static str, message: &str);
     fn info(&mut self, category: &'static str, message: &str);
+    /// Whether an `info` message in `category` would reach the importer (so the model can skip formatting it).
+    fn enabled(&self, category: &'static str) -> bool;
 }
 
 /// A [`Log`] that drops everything (tests, benches).
@@ -75,7 +81,11 @@ pub struct NoLog;
 
 impl Log for NoLog {
     fn warning(&mut self, _: &'static str, _: &str) {}
+    fn advisory(&mut self, _: &'static str, _: &str) {}
     fn info(&mut self, _: &'static str, _: &str) {}
+    fn enabled(&self, _: &'static str) -> bool {
+        false
+    }
 }
 
 /// Accessors and type-specific metadata of one variable.

@@ -18,23 +18,49 @@ pub fn augmented(ss: &StateSpace, h: f64) -> Augmented {
     z
 }
 
-/// One step of length `h`: `x(t+h) = Φ x(t) + Γu u(t) + Γw u̇`, exact when `u` is linear on the step.
+/// The Van Loan block matrix with the constant term as one more input (held at 1), times `h`:
+/// `[[A, B, Bw, c0], [0, 0, I, 0], [0, 0, 0, 0], [0, 0, 0, 0]]` acting on `[x; u; u̇; 1]`.
+pub const NA1: usize = NA + 1;
+pub type AugmentedAffine = SMatrix<f64, NA1, NA1>;
+
+pub fn augmented_affine(ss: &StateSpace, h: f64) -> AugmentedAffine {
+    let mut z = AugmentedAffine::zeros();
+    z.fixed_view_mut::<NA, NA>(0, 0).copy_from(&augmented(ss, h));
+    z.fixed_view_mut::<NX, 1>(0, NA).copy_from(&(ss.c0 * h));
+    z
+}
+
+/// One step of length `h`: `x(t+h) = Φ x(t) + Γu u(t) + Γw u̇ (+ Γc)`, exact when `u` is linear on the step.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Discrete {
     pub h: f64,
     pub phi: StateMatrix,
     pub gamma_u: InputMatrix,
     pub gamma_w: InputMatrix,
+    /// Response to the mode's constant term over the step, `∫₀ʰ e^{Aσ} dσ · c0`; `None` in a mode without one
+    /// (the linear model, discretised exactly as before contact and stops existed).
+    pub gamma_c: Option<State>,
 }
 
 impl Discrete {
     pub fn new(ss: &StateSpace, h: f64) -> Self {
+        if ss.is_affine() {
+            let e = augmented_affine(ss, h).exp();
+            return Self {
+                h,
+                phi: e.fixed_view::<NX, NX>(0, 0).into_owned(),
+                gamma_u: e.fixed_view::<NX, NU>(0, NX).into_owned(),
+                gamma_w: e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+                gamma_c: Some(e.fixed_view::<NX, 1>(0, NA).into_owned()),
+            };
+        }
         let e = augmented(ss, h).exp();
         Self {
             h,
             phi: e.fixed_view::<NX, NX>(0, 0).into_owned(),
             gamma_u: e.fixed_view::<NX, NU>(0, NX).into_owned(),
             gamma_w: e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+            gamma_c: None,
         }
     }
 
@@ -42,7 +68,11 @@ impl Discrete {
     #[inline]
     #[allow(clippy::op_ref)] // by reference: `self.phi * x` copies the 26×26 matrix on every step
     pub fn step(&self, x: &State, u: &Input, w: &Input) -> State {
-        &self.phi * x + &self.gamma_u * u + &self.gamma_w * w
+        let y = &self.phi * x + &self.gamma_u * u + &self.gamma_w * w;
+        match &self.gamma_c {
+            Some(c) => y + c,
+            None => y,
+        }
     }
 }
 

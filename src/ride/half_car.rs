@@ -9,6 +9,7 @@
 use nalgebra::{SMatrix, SVector};
 
 use super::comfort::{FilterStateSpace, Weighting};
+use super::mode::{Mode, StopState};
 use super::params::VehicleParams;
 
 /// Degrees of freedom.
@@ -26,6 +27,7 @@ pub const NU: usize = 2;
 
 pub type Mat5 = SMatrix<f64, NQ, NQ>;
 pub type Mat5x2 = SMatrix<f64, NQ, NU>;
+pub type Vec5 = SVector<f64, NQ>;
 pub type StateMatrix = SMatrix<f64, NX, NX>;
 pub type InputMatrix = SMatrix<f64, NX, NU>;
 pub type State = SVector<f64, NX>;
@@ -53,15 +55,40 @@ pub struct Matrices {
     pub k: Mat5,
     pub kq: Mat5x2,
     pub cq: Mat5x2,
+    /// Constant generalised forces of the mode (N, N·m): minus the static load on an airborne axle, the preload
+    /// of an engaged stop (spec §8). Zero in the linear model.
+    pub f0: Vec5,
+}
+
+/// `d` with `Δ = d·q` for the front (0) and rear (1) suspension deflection; travel is `−Δ`.
+pub fn suspension_row(axle: usize, p: &VehicleParams) -> Vec5 {
+    if axle == 0 {
+        Vec5::from([1.0, p.front_axle, 0.0, -1.0, 0.0])
+    } else {
+        Vec5::from([1.0, -p.rear_axle, 0.0, 0.0, -1.0])
+    }
 }
 
 /// Assemble `K` (or `C`) from the element values: the same pattern for stiffness and damping (spec §1).
-fn assemble(front: f64, rear: f64, mount: f64, tire_front: f64, tire_rear: f64, p: &VehicleParams) -> Mat5 {
+fn assemble(
+    front: f64,
+    rear: f64,
+    mount: f64,
+    tire_front: f64,
+    tire_rear: f64,
+    p: &VehicleParams,
+) -> Mat5 {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);
     let (f, r, m) = (front, rear, mount);
     let upper = [
         [f + r + m, f * a - r * b + m * e, -m, -f, -r],
-        [0.0, f * a * a + r * b * b + m * e * e, -m * e, -f * a, r * b],
+        [
+            0.0,
+            f * a * a + r * b * b + m * e * e,
+            -m * e,
+            -f * a,
+            r * b,
+        ],
         [0.0, 0.0, m, 0.0, 0.0],
         [0.0, 0.0, 0.0, f + tire_front, 0.0],
         [0.0, 0.0, 0.0, 0.0, r + tire_rear],
@@ -70,9 +97,27 @@ fn assemble(front: f64, rear: f64, mount: f64, tire_front: f64, tire_rear: f64, 
 }
 
 impl Matrices {
+    /// The linear model of spec §1 (both tyres on the road, both suspensions free).
     pub fn new(p: &VehicleParams) -> Self {
-        let kt = 2.0 * p.tire.stiffness();
-        let ct = p.tire.damping;
+        Self::for_mode(p, Mode::BASE)
+    }
+
+    /// The matrices of one mode of spec §8: an airborne axle loses its tyre spring and damper and carries minus
+    /// its static load; an engaged stop adds its rate to the suspension's and its preload to `f0`.
+    pub fn for_mode(p: &VehicleParams, mode: Mode) -> Self {
+        let kt_road = 2.0 * p.tire.stiffness();
+        let ct_road = p.tire.damping;
+        let tyre = |axle: usize, v: f64| if mode.axles[axle].airborne { 0.0 } else { v };
+        let (ktf, ktr) = (tyre(0, kt_road), tyre(1, kt_road));
+        let (ctf, ctr) = (tyre(0, ct_road), tyre(1, ct_road));
+        let kstop = p.limits.stop_stiffness;
+        let spring = |axle: usize, k: f64| {
+            if mode.axles[axle].stop == StopState::Free {
+                k
+            } else {
+                k + kstop
+            }
+        };
         let m = Mat5::from_diagonal(&SVector::from([
             p.body_mass,
             p.pitch_inertia,
@@ -80,55 +125,121 @@ impl Matrices {
             p.front_axle_mass,
             p.rear_axle_mass,
         ]));
-        let k = assemble(p.front_stiffness, p.rear_stiffness, p.mount_stiffness, kt, kt, p);
-        let c = assemble(p.front_damping, p.rear_damping, p.mount_damping, ct, ct, p);
+        let k = assemble(
+            spring(0, p.front_stiffness),
+            spring(1, p.rear_stiffness),
+            p.mount_stiffness,
+            ktf,
+            ktr,
+            p,
+        );
+        let c = assemble(
+            p.front_damping,
+            p.rear_damping,
+            p.mount_damping,
+            ctf,
+            ctr,
+            p,
+        );
         let mut kq = Mat5x2::zeros();
-        kq[(dof::FRONT, 0)] = kt;
-        kq[(dof::REAR, 1)] = kt;
+        kq[(dof::FRONT, 0)] = ktf;
+        kq[(dof::REAR, 1)] = ktr;
         let mut cq = Mat5x2::zeros();
-        cq[(dof::FRONT, 0)] = ct;
-        cq[(dof::REAR, 1)] = ct;
-        Self { m, c, k, kq, cq }
+        cq[(dof::FRONT, 0)] = ctf;
+        cq[(dof::REAR, 1)] = ctr;
+        let mut f0 = Vec5::zeros();
+        let statics = p.static_axle_loads();
+        for (axle, am) in mode.axles.iter().enumerate() {
+            if am.airborne {
+                // The road no longer carries the axle's share of the weight.
+                f0[[dof::FRONT, dof::REAR][axle]] -= statics[axle];
+            }
+            // Stop potential ½ kstop (s ∓ travel)², s = −d·q: generalised force −kstop (d·q ± travel) dᵀ.
+            let d = suspension_row(axle, p);
+            match am.stop {
+                StopState::Free => {}
+                StopState::Bump => f0 -= d * (kstop * p.limits.bump_travel[axle]),
+                StopState::Rebound => f0 += d * (kstop * p.limits.rebound_travel[axle]),
+            }
+        }
+        Self {
+            m,
+            c,
+            k,
+            kq,
+            cq,
+            f0,
+        }
     }
 
     /// Static deflection under a constant road height: `q = K⁻¹ Kq u`.
     pub fn static_position(&self, u: &Input) -> SVector<f64, NQ> {
         // K is symmetric positive definite for valid parameters (every element spring > 0).
-        let chol = self.k.cholesky().expect("K is positive definite for validated parameters");
+        let chol = self
+            .k
+            .cholesky()
+            .expect("K is positive definite for validated parameters");
         chol.solve(&(self.kq * u))
     }
 }
 
-/// `ẋ = A x + B u + Bw u̇`, with the engine oscillator inside `A`.
+/// `ẋ = A x + B u + Bw u̇ + c0`, with the engine oscillator inside `A`; `c0` is the constant term of a mode of
+/// spec §8 (zero in the linear model).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StateSpace {
     pub a: StateMatrix,
     pub b: InputMatrix,
     pub bw: InputMatrix,
+    pub c0: State,
 }
 
 impl StateSpace {
     pub fn new(mats: &Matrices, p: &VehicleParams) -> Self {
         let minv = Mat5::from_diagonal(&mats.m.diagonal().map(|v| 1.0 / v));
         let mut a = StateMatrix::zeros();
-        a.fixed_view_mut::<NQ, NQ>(0, NQ).copy_from(&Mat5::identity());
-        a.fixed_view_mut::<NQ, NQ>(NQ, 0).copy_from(&(-minv * mats.k));
-        a.fixed_view_mut::<NQ, NQ>(NQ, NQ).copy_from(&(-minv * mats.c));
+        a.fixed_view_mut::<NQ, NQ>(0, NQ)
+            .copy_from(&Mat5::identity());
+        a.fixed_view_mut::<NQ, NQ>(NQ, 0)
+            .copy_from(&(-minv * mats.k));
+        a.fixed_view_mut::<NQ, NQ>(NQ, NQ)
+            .copy_from(&(-minv * mats.c));
         let omega = p.engine.omega();
         a[(NQ + dof::ENGINE, OSC_COS)] = p.engine.amplitude() / p.engine_mass;
         a[(OSC_COS, OSC_SIN)] = -omega;
         a[(OSC_SIN, OSC_COS)] = omega;
         let mut b = InputMatrix::zeros();
-        b.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.kq));
+        b.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(minv * mats.kq));
         let mut bw = InputMatrix::zeros();
-        bw.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.cq));
+        bw.fixed_view_mut::<NQ, NU>(NQ, 0)
+            .copy_from(&(minv * mats.cq));
         // Body accelerations depend on the state only (the road acts on the axles), so the filters' inputs
         // are rows of A.
         let seat = seat_row(&a, p.seat);
         let pitch = a.fixed_view::<1, NX>(NQ + dof::PITCH, 0).into_owned();
         add_filter(&mut a, &Weighting::Wk.state_space(), WK0, &seat);
         add_filter(&mut a, &Weighting::We.state_space(), WE0, &pitch);
-        Self { a, b, bw }
+        let mut c0 = State::zeros();
+        if mats.f0 != Vec5::zeros() {
+            let acc = minv * mats.f0;
+            c0.fixed_rows_mut::<NQ>(NQ).copy_from(&acc);
+            // The filters see the constant part of the accelerations they weight.
+            let seat_c = acc[dof::BODY] + p.seat * acc[dof::PITCH];
+            for (f, first, input) in [
+                (Weighting::Wk.state_space(), WK0, seat_c),
+                (Weighting::We.state_space(), WE0, acc[dof::PITCH]),
+            ] {
+                for i in 0..f.order() {
+                    c0[first + i] += f.b[i] * input;
+                }
+            }
+        }
+        Self { a, b, bw, c0 }
+    }
+
+    /// Whether the mode has a constant term.
+    pub fn is_affine(&self) -> bool {
+        self.c0 != State::zeros()
     }
 }
 
@@ -158,36 +269,63 @@ fn filter_output(f: &FilterStateSpace, first: usize, input: &OutputRow) -> Outpu
     row
 }
 
-/// Linear output maps `y = Cx·x + Du·u + Dw·u̇`, one row per output.
+/// Affine output maps `y = Cx·x + Du·u + Dw·u̇ + d0`, one row per output (`d0` is zero in the linear model).
 #[derive(Clone, Debug, PartialEq)]
 pub struct OutputMap {
     pub cx: OutputRow,
     pub du: SMatrix<f64, 1, NU>,
     pub dw: SMatrix<f64, 1, NU>,
+    pub d0: f64,
 }
 
 impl OutputMap {
     fn from_row(cx: OutputRow) -> Self {
-        Self { cx, du: SMatrix::zeros(), dw: SMatrix::zeros() }
+        Self {
+            cx,
+            du: SMatrix::zeros(),
+            dw: SMatrix::zeros(),
+            d0: 0.0,
+        }
+    }
+
+    fn constant(d0: f64) -> Self {
+        Self {
+            cx: OutputRow::zeros(),
+            du: SMatrix::zeros(),
+            dw: SMatrix::zeros(),
+            d0,
+        }
     }
 
     fn state(i: usize) -> Self {
         let mut cx = OutputRow::zeros();
         cx[i] = 1.0;
-        Self { cx, du: SMatrix::zeros(), dw: SMatrix::zeros() }
+        Self::from_row(cx)
     }
 
     fn combine(terms: &[(f64, &OutputMap)]) -> Self {
-        let mut out = Self { cx: OutputRow::zeros(), du: SMatrix::zeros(), dw: SMatrix::zeros() };
+        let mut out = Self::constant(0.0);
         for (k, m) in terms {
             out.cx += m.cx * *k;
             out.du += m.du * *k;
             out.dw += m.dw * *k;
+            out.d0 += m.d0 * *k;
         }
         out
     }
 
     pub fn eval(&self, x: &State, u: &Input, w: &Input) -> f64 {
+        let y = self.eval_linear(x, u, w);
+        // Added only when there is one, so the linear model's values stay bit for bit (−0 + 0 would be +0).
+        if self.d0 != 0.0 {
+            y + self.d0
+        } else {
+            y
+        }
+    }
+
+    /// The linear part alone (the map's rate: applied to `(ẋ, u̇, 0)` it gives the output's time derivative).
+    pub fn eval_linear(&self, x: &State, u: &Input, w: &Input) -> f64 {
         (self.cx * x)[0] + (self.du * u)[0] + (self.dw * w)[0]
     }
 }
@@ -211,12 +349,20 @@ pub enum Quantity {
     WeightedSeat,
     /// ISO 2631-1 We-weighted pitch acceleration, rad/s².
     WeightedPitch,
+    /// Force of the front / rear bump (+) or rebound (−) stop, N.
+    FrontStopForce,
+    RearStopForce,
 }
 
-/// The linear output maps of a vehicle.
+/// The output maps of a vehicle in one mode.
 #[derive(Clone, Debug, PartialEq)]
 pub struct Outputs {
     accel: [OutputMap; NQ],
+    mode: Mode,
+    static_loads: [f64; 2],
+    stop_stiffness: f64,
+    bump_travel: [f64; 2],
+    rebound_travel: [f64; 2],
     seat: f64,
     a: f64,
     b: f64,
@@ -224,20 +370,45 @@ pub struct Outputs {
     force: f64,
     tire_k: f64,
     tire_c: f64,
-    weighted_seat: OutputRow,
-    weighted_pitch: OutputRow,
+    weighted_seat: OutputMap,
+    weighted_pitch: OutputMap,
 }
 
 impl Outputs {
+    /// The linear model's outputs.
     pub fn new(ss: &StateSpace, p: &VehicleParams) -> Self {
-        // q̈ is the lower half of ẋ = A x + B u + Bw u̇.
+        Self::for_mode(ss, p, Mode::BASE)
+    }
+
+    /// The outputs of `mode`, whose state space is `ss`.
+    pub fn for_mode(ss: &StateSpace, p: &VehicleParams, mode: Mode) -> Self {
+        // q̈ is the lower half of ẋ = A x + B u + Bw u̇ + c0.
         let accel = std::array::from_fn(|i| OutputMap {
             cx: ss.a.fixed_view::<1, NX>(NQ + i, 0).into_owned(),
             du: ss.b.fixed_view::<1, NU>(NQ + i, 0).into_owned(),
             dw: ss.bw.fixed_view::<1, NU>(NQ + i, 0).into_owned(),
+            d0: ss.c0[NQ + i],
         });
+        let seat_c = ss.c0[NQ + dof::BODY] + p.seat * ss.c0[NQ + dof::PITCH];
+        let mut weighted_seat = OutputMap::from_row(filter_output(
+            &Weighting::Wk.state_space(),
+            WK0,
+            &seat_row(&ss.a, p.seat),
+        ));
+        weighted_seat.d0 = Weighting::Wk.state_space().d * seat_c;
+        let mut weighted_pitch = OutputMap::from_row(filter_output(
+            &Weighting::We.state_space(),
+            WE0,
+            &ss.a.fixed_view::<1, NX>(NQ + dof::PITCH, 0).into_owned(),
+        ));
+        weighted_pitch.d0 = Weighting::We.state_space().d * ss.c0[NQ + dof::PITCH];
         Self {
             accel,
+            mode,
+            static_loads: p.static_axle_loads(),
+            stop_stiffness: p.limits.stop_stiffness,
+            bump_travel: p.limits.bump_travel,
+            rebound_travel: p.limits.rebound_travel,
             seat: p.seat,
             a: p.front_axle,
             b: p.rear_axle,
@@ -245,12 +416,8 @@ impl Outputs {
             force: p.engine.amplitude(),
             tire_k: 2.0 * p.tire.stiffness(),
             tire_c: p.tire.damping,
-            weighted_seat: filter_output(&Weighting::Wk.state_space(), WK0, &seat_row(&ss.a, p.seat)),
-            weighted_pitch: filter_output(
-                &Weighting::We.state_space(),
-                WE0,
-                &ss.a.fixed_view::<1, NX>(NQ + dof::PITCH, 0).into_owned(),
-            ),
+            weighted_seat,
+            weighted_pitch,
         }
     }
 
@@ -265,27 +432,57 @@ impl Outputs {
             Quantity::SeatAcceleration => {
                 OutputMap::combine(&[(1.0, &self.accel[BODY]), (self.seat, &self.accel[PITCH])])
             }
-            Quantity::EngineForce => OutputMap::combine(&[(self.force, &OutputMap::state(OSC_COS))]),
-            // travel = −Δ, Δf = zb + aθ − zf, Δr = zb − bθ − zr, Δm = ze − zb − eθ
-            Quantity::FrontTravel => {
-                OutputMap::combine(&[(-1.0, &pos(BODY)), (-self.a, &pos(PITCH)), (1.0, &pos(FRONT))])
+            Quantity::EngineForce => {
+                OutputMap::combine(&[(self.force, &OutputMap::state(OSC_COS))])
             }
+            // travel = −Δ, Δf = zb + aθ − zf, Δr = zb − bθ − zr, Δm = ze − zb − eθ
+            Quantity::FrontTravel => OutputMap::combine(&[
+                (-1.0, &pos(BODY)),
+                (-self.a, &pos(PITCH)),
+                (1.0, &pos(FRONT)),
+            ]),
             Quantity::RearTravel => {
                 OutputMap::combine(&[(-1.0, &pos(BODY)), (self.b, &pos(PITCH)), (1.0, &pos(REAR))])
             }
-            Quantity::MountTravel => {
-                OutputMap::combine(&[(-1.0, &pos(ENGINE)), (1.0, &pos(BODY)), (self.e, &pos(PITCH))])
-            }
+            Quantity::MountTravel => OutputMap::combine(&[
+                (-1.0, &pos(ENGINE)),
+                (1.0, &pos(BODY)),
+                (self.e, &pos(PITCH)),
+            ]),
             Quantity::FrontTireLoad => self.tire_load(FRONT, 0),
             Quantity::RearTireLoad => self.tire_load(REAR, 1),
-            Quantity::WeightedSeat => OutputMap::from_row(self.weighted_seat),
-            Quantity::WeightedPitch => OutputMap::from_row(self.weighted_pitch),
+            Quantity::WeightedSeat => self.weighted_seat.clone(),
+            Quantity::WeightedPitch => self.weighted_pitch.clone(),
+            Quantity::FrontStopForce => self.stop_force(0, self.map(Quantity::FrontTravel)),
+            Quantity::RearStopForce => self.stop_force(1, self.map(Quantity::RearTravel)),
         }
     }
 
-    /// `F = kt (q − z) + ct (q̇ − ż)`.
+    /// `kstop (s − bump travel)` on the bump stop, `kstop (s + rebound travel)` on the rebound stop, else 0.
+    fn stop_force(&self, axle: usize, travel: OutputMap) -> OutputMap {
+        let k = self.stop_stiffness;
+        match self.mode.axles[axle].stop {
+            StopState::Free => OutputMap::constant(0.0),
+            StopState::Bump => OutputMap::combine(&[
+                (k, &travel),
+                (-k * self.bump_travel[axle], &OutputMap::constant(1.0)),
+            ]),
+            StopState::Rebound => OutputMap::combine(&[
+                (k, &travel),
+                (k * self.rebound_travel[axle], &OutputMap::constant(1.0)),
+            ]),
+        }
+    }
+
+    /// `F = kt (q − z) + ct (q̇ − ż)` on the road; minus the static load in the air.
     fn tire_load(&self, axle: usize, wheel: usize) -> OutputMap {
-        let mut m = OutputMap::combine(&[(-self.tire_k, &OutputMap::state(axle)), (-self.tire_c, &OutputMap::state(NQ + axle))]);
+        if self.mode.axles[wheel].airborne {
+            return OutputMap::constant(-self.static_loads[wheel]);
+        }
+        let mut m = OutputMap::combine(&[
+            (-self.tire_k, &OutputMap::state(axle)),
+            (-self.tire_c, &OutputMap::state(NQ + axle)),
+        ]);
         m.du[wheel] = self.tire_k;
         m.dw[wheel] = self.tire_c;
         m

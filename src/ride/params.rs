@@ -81,7 +81,12 @@ pub struct TireParams {
 
 impl Default for TireParams {
     fn default() -> Self {
-        Self { pressure: 250_000.0, width: 0.195, rim_diameter: 0.381, damping: 0.0 }
+        Self {
+            pressure: 250_000.0,
+            width: 0.195,
+            rim_diameter: 0.381,
+            damping: 0.0,
+        }
     }
 }
 
@@ -109,7 +114,11 @@ pub struct EngineParams {
 
 impl Default for EngineParams {
     fn default() -> Self {
-        Self { speed: 750.0, order: 2, unbalance: 0.00645 }
+        Self {
+            speed: 750.0,
+            order: 2,
+            unbalance: 0.00645,
+        }
     }
 }
 
@@ -160,6 +169,51 @@ pub struct VehicleParams {
     pub mount_damping: f64,
     pub tire: TireParams,
     pub engine: EngineParams,
+    /// Unilateral tyre contact and suspension stops (spec §8).
+    pub limits: LimitParams,
+}
+
+/// Unilateral tyre contact and bump/rebound stops (spec §8); both off is the linear model of §1.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct LimitParams {
+    /// The tyre pushes but cannot pull: off the road the wheel flies (default true).
+    pub unilateral_contact: bool,
+    /// Bump and rebound stops act beyond the free travel (default true).
+    pub stops: bool,
+    /// Free compression travel from static to the bump stop [front, rear], m (0.080).
+    pub bump_travel: [f64; 2],
+    /// Free extension travel from static to the rebound stop [front, rear], m (0.100).
+    pub rebound_travel: [f64; 2],
+    /// Stop spring rate, whole axle, bump and rebound, N/m (250 000).
+    pub stop_stiffness: f64,
+}
+
+impl Default for LimitParams {
+    fn default() -> Self {
+        Self {
+            unilateral_contact: true,
+            stops: true,
+            bump_travel: [0.080, 0.080],
+            rebound_travel: [0.100, 0.100],
+            stop_stiffness: 250_000.0,
+        }
+    }
+}
+
+impl LimitParams {
+    /// Neither contact nor stops: the linear model of spec §1.
+    pub fn linear() -> Self {
+        Self {
+            unilateral_contact: false,
+            stops: false,
+            ..Self::default()
+        }
+    }
+
+    /// Whether any switch between linear modes can happen.
+    pub fn any(&self) -> bool {
+        self.unilateral_contact || self.stops
+    }
 }
 
 impl Default for VehicleParams {
@@ -182,6 +236,7 @@ impl Default for VehicleParams {
             mount_damping: 1500.0,
             tire: TireParams::default(),
             engine: EngineParams::default(),
+            limits: LimitParams::default(),
         }
     }
 }
@@ -192,9 +247,10 @@ pub const MAX_ENGINE_FREQUENCY_HZ: f64 = 500.0;
 
 impl VehicleParams {
     /// Every scalar with its interface name and rule.
-    pub fn rules(&self) -> [(&'static str, f64, Rule); 20] {
+    pub fn rules(&self) -> [(&'static str, f64, Rule); 25] {
         let t = &self.tire;
         let e = &self.engine;
+        let l = &self.limits;
         [
             ("body.mass", self.body_mass, Rule::Positive),
             ("body.pitchInertia", self.pitch_inertia, Rule::Positive),
@@ -205,23 +261,68 @@ impl VehicleParams {
             ("geometry.rearAxle", self.rear_axle, Rule::Positive),
             ("geometry.engineMount", self.engine_mount, Rule::Finite),
             ("geometry.seat", self.seat, Rule::Finite),
-            ("suspension.front.stiffness", self.front_stiffness, Rule::Positive),
-            ("suspension.rear.stiffness", self.rear_stiffness, Rule::Positive),
-            ("suspension.front.damping", self.front_damping, Rule::NonNegative),
-            ("suspension.rear.damping", self.rear_damping, Rule::NonNegative),
-            ("engine.mountStiffness", self.mount_stiffness, Rule::Positive),
+            (
+                "suspension.front.stiffness",
+                self.front_stiffness,
+                Rule::Positive,
+            ),
+            (
+                "suspension.rear.stiffness",
+                self.rear_stiffness,
+                Rule::Positive,
+            ),
+            (
+                "suspension.front.damping",
+                self.front_damping,
+                Rule::NonNegative,
+            ),
+            (
+                "suspension.rear.damping",
+                self.rear_damping,
+                Rule::NonNegative,
+            ),
+            (
+                "engine.mountStiffness",
+                self.mount_stiffness,
+                Rule::Positive,
+            ),
             ("engine.mountDamping", self.mount_damping, Rule::NonNegative),
             ("tire.pressure", t.pressure, Rule::Positive),
             ("tire.width", t.width, Rule::Positive),
             ("tire.rimDiameter", t.rim_diameter, Rule::Positive),
             ("tire.damping", t.damping, Rule::NonNegative),
             ("engine.unbalance", e.unbalance, Rule::NonNegative),
+            (
+                "suspension.front.bumpTravel",
+                l.bump_travel[0],
+                Rule::Positive,
+            ),
+            (
+                "suspension.rear.bumpTravel",
+                l.bump_travel[1],
+                Rule::Positive,
+            ),
+            (
+                "suspension.front.reboundTravel",
+                l.rebound_travel[0],
+                Rule::Positive,
+            ),
+            (
+                "suspension.rear.reboundTravel",
+                l.rebound_travel[1],
+                Rule::Positive,
+            ),
+            ("suspension.stopStiffness", l.stop_stiffness, Rule::Positive),
         ]
     }
 
     /// The rule of the parameter called `name` (interface name), if it is one of [`Self::rules`].
     pub fn rule_of(name: &str) -> Option<Rule> {
-        Self::default().rules().into_iter().find(|(n, _, _)| *n == name).map(|(_, _, r)| r)
+        Self::default()
+            .rules()
+            .into_iter()
+            .find(|(n, _, _)| *n == name)
+            .map(|(_, _, r)| r)
     }
 
     /// Check the parameter called `name` alone (after a setter changed it).
@@ -241,7 +342,11 @@ impl VehicleParams {
         let e = &self.engine;
         Rule::NonNegative.check("engine.speed", e.speed)?;
         if e.order == 0 || e.order > 16 {
-            return Err(InvalidParameter::new("engine.order", e.order, "must be an integer from 1 to 16"));
+            return Err(InvalidParameter::new(
+                "engine.order",
+                e.order,
+                "must be an integer from 1 to 16",
+            ));
         }
         let f = e.omega() / (2.0 * std::f64::consts::PI);
         if f > MAX_ENGINE_FREQUENCY_HZ {
@@ -273,8 +378,17 @@ impl VehicleParams {
     pub fn static_axle_masses(&self) -> [f64; 2] {
         let sprung = self.body_mass + self.engine_mass;
         // Moments about the body CG: a·Ff − b·Fr − e·me·g = 0, Ff + Fr = (mb + me)·g.
-        let front = (self.rear_axle * sprung + self.engine_mount * self.engine_mass) / self.wheelbase();
-        [front + self.front_axle_mass, sprung - front + self.rear_axle_mass]
+        let front =
+            (self.rear_axle * sprung + self.engine_mount * self.engine_mass) / self.wheelbase();
+        [
+            front + self.front_axle_mass,
+            sprung - front + self.rear_axle_mass,
+        ]
+    }
+
+    /// Static axle loads [front, rear], N.
+    pub fn static_axle_loads(&self) -> [f64; 2] {
+        self.static_axle_masses().map(|m| m * GRAVITY)
     }
 
     /// Static front-axle share of the total weight, 0…1 (0.6005 for the defaults).

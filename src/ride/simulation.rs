@@ -11,10 +11,15 @@ use serde::{Deserialize, Serialize};
 
 use super::comfort::{overall, Advisories, ComfortReaction, RunningStatistics};
 use super::discretize::DiscreteCache;
+use nalgebra::{SMatrix, SVector};
+
+use super::discretize::Discrete;
 use super::half_car::{
-    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NX, OSC_COS, OSC_SIN,
+    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS,
+    OSC_SIN,
 };
-use super::params::{VehicleParams, GRAVITY};
+use super::mode::{Boundary, Event, EventKind, Mode, StopState, Watch};
+use super::params::VehicleParams;
 use super::ramp::Ramp;
 use super::road::{Generator, Road, RoadParams};
 use super::InvalidParameter;
@@ -43,10 +48,12 @@ pub enum Signal {
     RearTireLoad,
     WeightedSeat,
     WeightedPitch,
+    FrontStopForce,
+    RearStopForce,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 21] = [
+    pub const ALL: [Signal; 23] = [
         Signal::BodyHeave,
         Signal::BodyHeaveVelocity,
         Signal::BodyHeaveAcceleration,
@@ -68,6 +75,8 @@ impl Signal {
         Signal::RearTireLoad,
         Signal::WeightedSeat,
         Signal::WeightedPitch,
+        Signal::FrontStopForce,
+        Signal::RearStopForce,
     ];
 
     pub fn quantity(self) -> Quantity {
@@ -95,6 +104,8 @@ impl Signal {
             Signal::RearTireLoad => Q::RearTireLoad,
             Signal::WeightedSeat => Q::WeightedSeat,
             Signal::WeightedPitch => Q::WeightedPitch,
+            Signal::FrontStopForce => Q::FrontStopForce,
+            Signal::RearStopForce => Q::RearStopForce,
         }
     }
 }
@@ -102,29 +113,297 @@ impl Signal {
 /// Everything derived from the parameters and the internal step; rebuilt, never stored.
 #[derive(Clone, Debug)]
 struct Derived {
-    ss: StateSpace,
-    outputs: Vec<OutputMap>,
-    discrete: DiscreteCache,
+    /// The linear model's tyre loads (the lift-off check of the linear setting).
     front_tire: OutputMap,
     rear_tire: OutputMap,
     /// Static axle loads, N.
     static_loads: [f64; 2],
+    /// The modes visited so far, by [`Mode::index`]: built when first entered (spec §8), kept until a parameter
+    /// changes.
+    modes: Vec<Option<Box<ModeData>>>,
+    limits: Limits,
 }
 
 impl Derived {
     fn new(p: &VehicleParams, h: f64) -> Self {
-        let mats = Matrices::new(p);
-        let ss = StateSpace::new(&mats, p);
-        let outs = Outputs::new(&ss, p);
-        let outputs = Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect();
-        let [mf, mr] = p.static_axle_masses();
+        let base = ModeData::new(p, h, Mode::BASE);
+        let outs = Outputs::new(&base.ss, p);
+        let mut modes: Vec<Option<Box<ModeData>>> = (0..Mode::COUNT).map(|_| None).collect();
+        modes[0] = Some(Box::new(base));
         Self {
-            discrete: DiscreteCache::new(&ss, h),
             front_tire: outs.map(Quantity::FrontTireLoad),
             rear_tire: outs.map(Quantity::RearTireLoad),
+            static_loads: p.static_axle_loads(),
+            modes,
+            limits: Limits::new(p),
+        }
+    }
+
+    fn base(&self) -> &ModeData {
+        self.modes[0]
+            .as_deref()
+            .expect("the linear mode is built with the rest")
+    }
+
+    /// The data of `mode`, built on first use.
+    fn mode(&mut self, p: &VehicleParams, h: f64, mode: Mode) -> &mut ModeData {
+        self.modes[mode.index()].get_or_insert_with(|| Box::new(ModeData::new(p, h, mode)))
+    }
+
+    /// Modes built so far.
+    fn modes_built(&self) -> usize {
+        self.modes.iter().filter(|m| m.is_some()).count()
+    }
+}
+
+/// One linear mode: its state space, exact discretisations, output maps and what the switch search needs.
+#[derive(Clone, Debug)]
+struct ModeData {
+    ss: StateSpace,
+    discrete: DiscreteCache,
+    outputs: Vec<OutputMap>,
+    /// The vehicle and engine-oscillator block (the first 12 states, on which no filter state acts): its Taylor
+    /// series gives the exact solution anywhere inside a step, for locating switches.
+    block: Block,
+    /// Longest piece the switch search takes at once: ρ·T ≤ 1/2 with ρ the largest |eigenvalue| of the block,
+    /// so that no switching function can turn twice unseen between its samples.
+    max_piece: f64,
+    /// Exact steps of `h/2ᵏ`, k = 1 … [`DYADIC_LEVELS`], built on first use: any time inside a step is reached
+    /// by at most that many of them, so a located switch costs mat-vecs, not matrix exponentials.
+    dyadic: Vec<Option<Box<Discrete>>>,
+}
+
+/// Finest dyadic step `h/2³⁶` (1.5e-14 s at 1 ms): switching instants are resolved to it.
+const DYADIC_LEVELS: u32 = 36;
+
+/// The exact step of `h/2^level` (level 0: h).
+fn dyadic_discrete<'a>(
+    ss: &StateSpace,
+    dyadic: &'a mut [Option<Box<Discrete>>],
+    h: f64,
+    level: u32,
+) -> &'a Discrete {
+    dyadic[level as usize]
+        .get_or_insert_with(|| Box::new(Discrete::new(ss, h / (1u64 << level) as f64)))
+}
+
+/// Levels of the dyadic pieces that make up `len` (≤ h), longest first, none longer than `max_piece`; what is left
+/// below the finest level is dropped (< 1.5e-14 h).
+fn dyadic_pieces(len: f64, h: f64, max_piece: f64) -> impl Iterator<Item = u32> {
+    let quantum = h / (1u64 << DYADIC_LEVELS) as f64;
+    let n = ((len / quantum).floor().max(0.0) as u64).min(1u64 << DYADIC_LEVELS);
+    let mut coarsest = 0;
+    while coarsest < DYADIC_LEVELS && h / (1u64 << coarsest) as f64 > max_piece {
+        coarsest += 1;
+    }
+    (0..=DYADIC_LEVELS).flat_map(move |level| {
+        let bit = 1u64 << (DYADIC_LEVELS - level);
+        let pieces = if n & bit != 0 { 1u64 } else { 0 };
+        // A piece longer than max_piece goes as 2^(coarsest − level) pieces of the coarsest level allowed.
+        let (lv, count) = if level < coarsest {
+            (coarsest, pieces << (coarsest - level))
+        } else {
+            (level, pieces)
+        };
+        std::iter::repeat_n(lv, count as usize)
+    })
+}
+
+/// The state after `tau` (rounded up to the finest dyadic level) from `x`, with the input `u0 + w·τ`, by exact
+/// dyadic steps; and the time applied.
+fn dyadic_advance(
+    ss: &StateSpace,
+    dyadic: &mut [Option<Box<Discrete>>],
+    h: f64,
+    x: &State,
+    u0: &Input,
+    w: &Input,
+    tau: f64,
+) -> (State, f64) {
+    let quantum = h / (1u64 << DYADIC_LEVELS) as f64;
+    let tau = (tau / quantum).ceil() * quantum;
+    let mut x = *x;
+    let mut applied = 0.0;
+    for level in dyadic_pieces(tau, h, f64::INFINITY) {
+        let u = u0 + w * applied;
+        x = dyadic_discrete(ss, dyadic, h, level).step(&x, &u, w);
+        applied += h / (1u64 << level) as f64;
+    }
+    (x, applied)
+}
+
+/// States of the vehicle and the engine oscillator.
+const NB: usize = 2 * NQ + 2;
+type BlockMatrix = SMatrix<f64, NB, NB>;
+type BlockVector = SVector<f64, NB>;
+
+#[derive(Clone, Debug)]
+struct Block {
+    a: BlockMatrix,
+    b: SMatrix<f64, NB, NU>,
+    bw: SMatrix<f64, NB, NU>,
+    c0: BlockVector,
+}
+
+/// Terms of the Taylor series of the block's solution; with ρ·T ≤ 1/2 the remainder is below 0.5²¹/21! ≈ 1e-25.
+const SERIES_TERMS: usize = 21;
+
+impl ModeData {
+    fn new(p: &VehicleParams, h: f64, mode: Mode) -> Self {
+        let mats = Matrices::for_mode(p, mode);
+        let ss = StateSpace::new(&mats, p);
+        let outs = Outputs::for_mode(&ss, p, mode);
+        let outputs = Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect();
+        let block = Block {
+            a: ss.a.fixed_view::<NB, NB>(0, 0).into_owned(),
+            b: ss.b.fixed_view::<NB, NU>(0, 0).into_owned(),
+            bw: ss.bw.fixed_view::<NB, NU>(0, 0).into_owned(),
+            c0: ss.c0.fixed_rows::<NB>(0).into_owned(),
+        };
+        let rho = block
+            .a
+            .complex_eigenvalues()
+            .iter()
+            .map(|l| l.norm())
+            .fold(0.0, f64::max);
+        let max_piece = if rho > 0.0 { 0.5 / rho } else { f64::INFINITY };
+        let dyadic = (0..=DYADIC_LEVELS).map(|_| None).collect();
+        Self {
+            discrete: DiscreteCache::new(&ss, h),
             ss,
             outputs,
-            static_loads: [mf * GRAVITY, mr * GRAVITY],
+            block,
+            max_piece,
+            dyadic,
+        }
+    }
+}
+
+impl Block {
+    /// Derivatives `x⁽ᵏ⁾(0)` of the block's exact solution from `x`, with the input `u + w·τ`.
+    fn series(&self, x: &State, u: &Input, w: &Input) -> [BlockVector; SERIES_TERMS + 1] {
+        let b = self;
+        let mut d = [BlockVector::zeros(); SERIES_TERMS + 1];
+        d[0] = x.fixed_rows::<NB>(0).into_owned();
+        d[1] = b.a * d[0] + b.b * u + b.bw * w + b.c0;
+        d[2] = b.a * d[1] + b.b * w;
+        for k in 3..=SERIES_TERMS {
+            d[k] = b.a * d[k - 1];
+        }
+        d
+    }
+}
+
+/// The block state and its rate at `τ` from the series.
+fn series_at(d: &[BlockVector; SERIES_TERMS + 1], tau: f64) -> (BlockVector, BlockVector) {
+    let mut y = d[SERIES_TERMS];
+    let mut dy = d[SERIES_TERMS];
+    for k in (0..SERIES_TERMS).rev() {
+        y = d[k] + y * (tau / (k + 1) as f64);
+    }
+    // ẏ(τ) = Σ d[k+1] τᵏ/k!
+    for k in (0..SERIES_TERMS - 1).rev() {
+        dy = d[k + 1] + dy * (tau / (k + 1) as f64);
+    }
+    (y, dy)
+}
+
+/// The switching quantities of one axle (spec §8) at one instant.
+#[derive(Clone, Copy, Debug)]
+struct AxleSignals {
+    /// Tyre force kt·δ + ct·δ̇ (total, N) and its rate.
+    g: f64,
+    dg: f64,
+    /// kt·δ (N) and its rate.
+    ktd: f64,
+    dktd: f64,
+    /// Suspension travel, compression + (m), and its rate.
+    s: f64,
+    ds: f64,
+}
+
+/// What the switch search needs of the parameters.
+#[derive(Clone, Copy, Debug)]
+struct Limits {
+    contact: bool,
+    stops: bool,
+    kt: f64,
+    ct: f64,
+    static_loads: [f64; 2],
+    bump: [f64; 2],
+    rebound: [f64; 2],
+    a: f64,
+    b: f64,
+}
+
+impl Limits {
+    fn new(p: &VehicleParams) -> Self {
+        Self {
+            contact: p.limits.unilateral_contact,
+            stops: p.limits.stops,
+            kt: 2.0 * p.tire.stiffness(),
+            ct: p.tire.damping,
+            static_loads: p.static_axle_loads(),
+            bump: p.limits.bump_travel,
+            rebound: p.limits.rebound_travel,
+            a: p.front_axle,
+            b: p.rear_axle,
+        }
+    }
+
+    /// From positions/velocities `y` (block state), the axle accelerations `acc` (only used with tyre damping),
+    /// road `u` and its rate `w`.
+    fn axle(&self, axle: usize, y: &[f64], acc: f64, u: &Input, w: &Input) -> AxleSignals {
+        let i = [dof::FRONT, dof::REAR][axle];
+        let (z, zd) = (y[i], y[NQ + i]);
+        let ktd = self.static_loads[axle] + self.kt * (u[axle] - z);
+        let dktd = self.kt * (w[axle] - zd);
+        let (zb, th, zbd, thd) = (
+            y[dof::BODY],
+            y[dof::PITCH],
+            y[NQ + dof::BODY],
+            y[NQ + dof::PITCH],
+        );
+        // travel = −Δ: front −zb − aθ + zf, rear −zb + bθ + zr
+        let arm = if axle == 0 { -self.a } else { self.b };
+        AxleSignals {
+            g: ktd + self.ct * (w[axle] - zd),
+            dg: dktd - self.ct * acc,
+            ktd,
+            dktd,
+            s: -zb + arm * th + z,
+            ds: -zbd + arm * thd + zd,
+        }
+    }
+
+    /// The boundaries `mode` can cross.
+    fn watches(&self, mode: Mode) -> impl Iterator<Item = Watch> + '_ {
+        (0..2).flat_map(move |axle| {
+            let am = mode.axles[axle];
+            let tyre = self.contact.then_some(Boundary::Tyre);
+            let bump = (self.stops && am.stop != StopState::Rebound).then_some(Boundary::Bump);
+            let rebound = (self.stops && am.stop != StopState::Bump).then_some(Boundary::Rebound);
+            [tyre, bump, rebound]
+                .into_iter()
+                .flatten()
+                .map(move |boundary| Watch { axle, boundary })
+        })
+    }
+
+    /// Switching function φ of `watch` in `mode` and its rate: the switch happens where φ falls to 0 or below.
+    fn phi(&self, watch: Watch, mode: Mode, s: &AxleSignals) -> (f64, f64) {
+        let am = mode.axles[watch.axle];
+        let (bump, rebound) = (self.bump[watch.axle], self.rebound[watch.axle]);
+        match watch.boundary {
+            // On the road: the tyre force falls through 0. In the air: back on the road once both δ > 0 and
+            // kt·δ + ct·δ̇ > 0, i.e. when min(kt·δ, kt·δ + ct·δ̇) rises through 0.
+            Boundary::Tyre if !am.airborne => (s.g, s.dg),
+            Boundary::Tyre if s.ktd <= s.g => (-s.ktd, -s.dktd),
+            Boundary::Tyre => (-s.g, -s.dg),
+            Boundary::Bump if am.stop == StopState::Bump => (s.s - bump, s.ds),
+            Boundary::Bump => (bump - s.s, -s.ds),
+            Boundary::Rebound if am.stop == StopState::Rebound => (-rebound - s.s, -s.ds),
+            Boundary::Rebound => (s.s + rebound, s.ds),
         }
     }
 }
@@ -186,7 +465,25 @@ pub struct Simulation {
     speed: Ramp,
     /// Front road height for the External generator, m (input, held or ramped).
     height_input: Ramp,
+    /// A tyre has left the road (with unilateral contact), or its dynamic load has reached minus its static load
+    /// (in the linear setting).
     lift_off: bool,
+    /// The mode of spec §8 (always the linear one with contact and stops off).
+    mode: Mode,
+    /// The boundary crossed at the current time, if any: it is not crossed back before the run has moved on.
+    just_switched: Option<Watch>,
+    /// Time each tyre has spent off the road, s.
+    airborne_time: [f64; 2],
+    /// When each tyre's present flight began, s.
+    flight_start: [f64; 2],
+    lift_off_count: u64,
+    stop_contact_count: u64,
+    /// Events since the last [`Simulation::take_events`].
+    #[serde(skip)]
+    events: Vec<Event>,
+    /// A rate view ([`Simulation::rate_view`]): outputs read without their constant terms.
+    #[serde(skip)]
+    rate_only: bool,
     /// Comfort figures count grid samples from this time on, s.
     comfort_start: f64,
     seat_comfort: RunningStatistics,
@@ -212,12 +509,16 @@ impl Simulation {
         check_speed(speed)?;
         check_height(height_input)?;
         if !t0.is_finite() {
-            return Err(InvalidParameter::new("startTime", t0, "must be a finite number"));
+            return Err(InvalidParameter::new(
+                "startTime",
+                t0,
+                "must be a finite number",
+            ));
         }
         let mut road = Road::new(road, params.wheelbase())?;
         let u0 = Input::from(road.heights(0.0, height_input));
         let derived = Derived::new(params, internal_step);
-        let x = initial_state(params, &derived.ss, &u0, t0);
+        let x = initial_state(params, &derived.base().ss, &u0, t0);
         Ok(Self {
             params: params.clone(),
             road,
@@ -234,11 +535,23 @@ impl Simulation {
             speed: Ramp::new(speed, t0, 0.0),
             height_input: Ramp::new(height_input, t0, f64::NEG_INFINITY),
             lift_off: false,
+            mode: Mode::BASE,
+            just_switched: None,
+            airborne_time: [0.0; 2],
+            flight_start: [t0; 2],
+            lift_off_count: 0,
+            stop_contact_count: 0,
+            events: Vec::new(),
+            rate_only: false,
             comfort_start: t0,
             seat_comfort: RunningStatistics::new(internal_step),
             pitch_comfort: RunningStatistics::new(internal_step),
             advisories_reported: Advisories::default(),
             derived: Some(derived),
+        })
+        .map(|mut sim: Simulation| {
+            sim.settle();
+            sim
         })
     }
 
@@ -251,12 +564,26 @@ impl Simulation {
         check_speed(self.speed.at(self.t))?;
         let finite = [self.t0, self.t, self.distance, self.comfort_start]
             .into_iter()
+            .chain(self.airborne_time)
+            .chain(self.flight_start)
             .chain(self.x.iter().copied())
             .chain(self.u_t.iter().copied())
             .chain(self.w.iter().copied())
             .all(f64::is_finite);
-        if !finite || self.road.wheelbase() != self.params.wheelbase() {
-            return Err(InvalidParameter::new("FMU state", "corrupt", "its run has non-finite values or a road that does not fit the vehicle"));
+        let l = &self.params.limits;
+        let mode_possible = self.mode.axles.iter().all(|a| {
+            (l.unilateral_contact || !a.airborne) && (l.stops || a.stop == StopState::Free)
+        });
+        if !finite
+            || !mode_possible
+            || self.airborne_time.iter().any(|t| *t < 0.0)
+            || self.road.wheelbase() != self.params.wheelbase()
+        {
+            return Err(InvalidParameter::new(
+                "FMU state",
+                "corrupt",
+                "its run has non-finite values or a road that does not fit the vehicle",
+            ));
         }
         self.check_target(self.t)
     }
@@ -266,6 +593,8 @@ impl Simulation {
         if self.derived.is_none() {
             self.derived = Some(Derived::new(&self.params, self.h));
         }
+        let (p, h, mode) = (&self.params, self.h, self.mode);
+        self.derived.as_mut().expect("built above").mode(p, h, mode);
     }
 
     fn derived(&mut self) -> &mut Derived {
@@ -287,6 +616,9 @@ impl Simulation {
             self.params = params.clone();
             self.derived = None;
             self.rebuild();
+            // A new tyre rate moves the static compression, a new stop rate nothing of the modes' boundaries;
+            // either way the mode must fit the state.
+            self.settle();
         }
         Ok(())
     }
@@ -305,7 +637,11 @@ impl Simulation {
     /// The speed changes at `a` m/s² from now on (until it is set again); it stops at 0, it does not reverse.
     pub fn set_speed_rate(&mut self, a: f64) -> Result<(), InvalidParameter> {
         if !a.is_finite() {
-            return Err(InvalidParameter::new("der(vehicle.speed)", a, "must be a finite number"));
+            return Err(InvalidParameter::new(
+                "der(vehicle.speed)",
+                a,
+                "must be a finite number",
+            ));
         }
         self.speed.set_rate(a, self.t);
         self.u_next = None;
@@ -315,7 +651,11 @@ impl Simulation {
     /// The External road height changes at `r` m/s from now on (until it is set again).
     pub fn set_height_rate(&mut self, r: f64) -> Result<(), InvalidParameter> {
         if !r.is_finite() {
-            return Err(InvalidParameter::new("der(road.heightInput)", r, "must be a finite number"));
+            return Err(InvalidParameter::new(
+                "der(road.heightInput)",
+                r,
+                "must be a finite number",
+            ));
         }
         self.height_input.set_rate(r, self.t);
         self.refresh_external_front();
@@ -332,13 +672,22 @@ impl Simulation {
     /// comfort statistics, which change only at grid samples, read 0. The rate of the road input is that of
     /// the cell just integrated (a left derivative at grid points).
     pub fn rate_view(&self) -> Simulation {
-        let derived = self.derived.clone().unwrap_or_else(|| Derived::new(&self.params, self.h));
-        let x_rate = derived.ss.a * self.x + derived.ss.b * self.u_t + derived.ss.bw * self.w;
+        let mut derived = self
+            .derived
+            .clone()
+            .unwrap_or_else(|| Derived::new(&self.params, self.h));
+        let ss = &derived.mode(&self.params, self.h, self.mode).ss;
+        let x_rate = ss.a * self.x + ss.b * self.u_t + ss.bw * self.w + ss.c0;
+        let airborne_rate = self.mode.axles.map(|a| if a.airborne { 1.0 } else { 0.0 });
         // The view reads no road: an empty External record stands in for the generator and its caches.
-        let detached = RoadParams { generator: Generator::External, ..self.road.params().clone() };
+        let detached = RoadParams {
+            generator: Generator::External,
+            ..self.road.params().clone()
+        };
         Simulation {
             params: self.params.clone(),
-            road: Road::new(&detached, self.road.wheelbase()).expect("the road's own parameters are valid"),
+            road: Road::new(&detached, self.road.wheelbase())
+                .expect("the road's own parameters are valid"),
             h: self.h,
             t0: self.t0,
             n: self.n,
@@ -352,6 +701,14 @@ impl Simulation {
             speed: self.speed,
             height_input: self.height_input,
             lift_off: self.lift_off,
+            mode: self.mode,
+            just_switched: self.just_switched,
+            airborne_time: airborne_rate,
+            flight_start: self.flight_start,
+            lift_off_count: self.lift_off_count,
+            stop_contact_count: self.stop_contact_count,
+            events: Vec::new(),
+            rate_only: true,
             comfort_start: self.comfort_start,
             seat_comfort: RunningStatistics::new(self.h),
             pitch_comfort: RunningStatistics::new(self.h),
@@ -383,6 +740,8 @@ impl Simulation {
         } else if self.on_grid {
             self.road.amend_external_front(self.u_t[0]);
         }
+        // The tyre sees the new height at once: it may now be off the road, or on it.
+        self.settle();
     }
 
     pub fn time(&self) -> f64 {
@@ -392,7 +751,11 @@ impl Simulation {
     /// Comfort figures count from `t` on (before the run is advanced; default: the start time).
     pub fn set_comfort_start(&mut self, t: f64) -> Result<(), InvalidParameter> {
         if !t.is_finite() {
-            return Err(InvalidParameter::new("comfort.startTime", t, "must be a finite number"));
+            return Err(InvalidParameter::new(
+                "comfort.startTime",
+                t,
+                "must be a finite number",
+            ));
         }
         self.comfort_start = t;
         Ok(())
@@ -442,24 +805,76 @@ impl Simulation {
     /// The value of `signal` now.
     pub fn output(&self, signal: Signal) -> f64 {
         // `Signal::ALL` lists the signals in declaration order (checked by a test).
-        let i = signal as usize;
-        match &self.derived {
-            Some(d) => d.outputs[i].eval(&self.x, &self.u_t, &self.w),
-            None => Derived::new(&self.params, self.h).outputs[i].eval(&self.x, &self.u_t, &self.w),
-        }
+        self.with_mode_data(|md| self.evaluate(md, signal as usize))
     }
 
     /// All signals now, in [`Signal::ALL`] order.
     pub fn outputs(&self) -> [f64; Signal::ALL.len()] {
-        let fresh;
-        let d = match &self.derived {
-            Some(d) => d,
-            None => {
-                fresh = Derived::new(&self.params, self.h);
-                &fresh
+        self.with_mode_data(|md| std::array::from_fn(|i| self.evaluate(md, i)))
+    }
+
+    fn with_mode_data<T>(&self, f: impl FnOnce(&ModeData) -> T) -> T {
+        match self
+            .derived
+            .as_ref()
+            .and_then(|d| d.modes[self.mode.index()].as_deref())
+        {
+            Some(md) => f(md),
+            None => f(&ModeData::new(&self.params, self.h, self.mode)),
+        }
+    }
+
+    /// Signal `i` of [`Signal::ALL`] in the mode `md`.
+    #[inline]
+    fn evaluate(&self, md: &ModeData, i: usize) -> f64 {
+        let map = &md.outputs[i];
+        if self.rate_only {
+            return map.eval_linear(&self.x, &self.u_t, &self.w);
+        }
+        let y = map.eval(&self.x, &self.u_t, &self.w);
+        if self.params.limits.unilateral_contact {
+            // A tyre never pulls: right at a located switch the contact mode's value can read a hair below.
+            if i == Signal::FrontTireLoad as usize || i == Signal::RearTireLoad as usize {
+                let axle = usize::from(i == Signal::RearTireLoad as usize);
+                return y.max(-self.params.static_axle_loads()[axle]);
             }
-        };
-        std::array::from_fn(|i| d.outputs[i].eval(&self.x, &self.u_t, &self.w))
+        }
+        y
+    }
+
+    /// The mode of spec §8 now.
+    pub fn mode(&self) -> Mode {
+        self.mode
+    }
+
+    /// Whether the front (0) or rear (1) tyre touches the road now.
+    pub fn in_contact(&self, axle: usize) -> bool {
+        !self.mode.axles[axle].airborne
+    }
+
+    /// Time the front (0) or rear (1) tyre has spent off the road since the start, s (in a rate view: its rate).
+    pub fn airborne_time(&self, axle: usize) -> f64 {
+        self.airborne_time[axle]
+    }
+
+    /// Lift-offs of either tyre since the start.
+    pub fn lift_off_count(&self) -> u64 {
+        self.lift_off_count
+    }
+
+    /// Stop engagements (bump or rebound) of either axle since the start.
+    pub fn stop_contact_count(&self) -> u64 {
+        self.stop_contact_count
+    }
+
+    /// The events located since the last call, oldest first.
+    pub fn take_events(&mut self) -> Vec<Event> {
+        std::mem::take(&mut self.events)
+    }
+
+    /// Modes whose discretisation has been built since the parameters last changed.
+    pub fn modes_built(&self) -> usize {
+        self.derived.as_ref().map_or(0, Derived::modes_built)
     }
 
     fn grid_time(&self, n: u64) -> f64 {
@@ -501,27 +916,43 @@ impl Simulation {
                     Some(u) => u,
                     None => {
                         let x_next = self.distance + self.speed.integral(self.t, t_grid);
-                        let u = Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
+                        let u =
+                            Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
                         self.u_next = Some(u);
                         u
                     }
                 };
                 // The input runs on a straight line from its value now to the next grid sample.
                 let w = (u_next - self.u_t) / if full { self.h } else { t_grid - self.t };
-                let (x, u_t) = (self.x, self.u_t);
-                let Derived { ss, discrete, .. } = self.derived();
-                let x_new = if full { discrete.full.step(&x, &u_t, &w) } else { discrete.partial(ss, dt).step(&x, &u_t, &w) };
-                self.x = x_new;
+                if self.params.limits.any() {
+                    self.integrate_switching(dt, full, &w);
+                } else {
+                    let (x, u_t) = (self.x, self.u_t);
+                    let md = self.derived().modes[0]
+                        .as_deref_mut()
+                        .expect("the linear mode is always built");
+                    let (ss, discrete) = (&md.ss, &mut md.discrete);
+                    let x_new = if full {
+                        discrete.full.step(&x, &u_t, &w)
+                    } else {
+                        discrete.partial(ss, dt).step(&x, &u_t, &w)
+                    };
+                    self.x = x_new;
+                }
                 self.w = w;
                 self.distance += self.speed.integral(self.t, end);
-                self.u_t = if reaches_grid { u_next } else { self.u_t + w * dt };
+                self.u_t = if reaches_grid {
+                    u_next
+                } else {
+                    self.u_t + w * dt
+                };
             }
             if reaches_grid {
                 self.n += 1;
                 self.u_next = None;
                 self.on_grid = true;
                 self.t = t_grid;
-                if report.lift_off.is_none() {
+                if report.lift_off.is_none() && !self.params.limits.unilateral_contact {
                     report.lift_off = self.check_lift_off();
                 }
                 if t_grid >= self.comfort_start - snap {
@@ -542,6 +973,218 @@ impl Simulation {
                 return report;
             }
         }
+    }
+
+    /// One step of `dt` (a whole cell if `full`) from the current time with the input `u_t + w·τ`, through the modes
+    /// of spec §8. Each piece is exact in its mode; where a switching function crosses 0 the instant is located on
+    /// the exact solution (the block's Taylor series), the state is taken there by exact steps of dyadic lengths
+    /// `h/2ᵏ` (matrix exponentials cached per mode), and the step is continued in the new mode.
+    fn integrate_switching(&mut self, dt: f64, full: bool, w: &Input) {
+        let (p, h) = (&self.params, self.h);
+        let limits = self
+            .derived
+            .get_or_insert_with(|| Derived::new(p, h))
+            .limits;
+        let (t_start, u_start) = (self.t, self.u_t);
+        let mut x = self.x;
+        let mut done;
+        let mut switches = 0;
+        // Until the first switch the step is the grid's own: cached discretisations, as in the linear model.
+        let first = {
+            let mode = self.mode;
+            let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
+            let ModeData {
+                ss,
+                discrete,
+                block,
+                max_piece,
+                dyadic,
+                ..
+            } = md;
+            let pieces = (dt / *max_piece).ceil().max(1.0);
+            let piece = dt / pieces;
+            let d: &Discrete = if full && pieces == 1.0 {
+                &discrete.full
+            } else {
+                discrete.partial(ss, piece)
+            };
+            let mut hit = None;
+            for k in 0..pieces as usize {
+                let offset = k as f64 * piece;
+                let u0 = u_start + w * offset;
+                let x1 = d.step(&x, &u0, w);
+                match find_switch(
+                    &limits,
+                    mode,
+                    block,
+                    &x,
+                    &x1,
+                    &u0,
+                    w,
+                    piece,
+                    self.just_switched,
+                ) {
+                    None => {
+                        x = x1;
+                        add_airborne(&mut self.airborne_time, mode, piece);
+                        self.just_switched = None;
+                    }
+                    Some((tau, watch)) => {
+                        let (x_at, applied) = dyadic_advance(ss, dyadic, h, &x, &u0, w, tau);
+                        x = x_at;
+                        add_airborne(&mut self.airborne_time, mode, applied);
+                        hit = Some((offset + applied, watch));
+                        break;
+                    }
+                }
+            }
+            hit
+        };
+        if let Some((at, watch)) = first {
+            done = at;
+            switches += 1;
+            self.switch(watch, t_start + at, &limits);
+            // The rest of the step in dyadic pieces, each searched, until no switch is left in it.
+            'rest: loop {
+                let mode = self.mode;
+                let (p, h) = (&self.params, self.h);
+                let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
+                let ModeData {
+                    ss,
+                    block,
+                    max_piece,
+                    dyadic,
+                    ..
+                } = md;
+                let mut hit = None;
+                for level in dyadic_pieces(dt - done, h, *max_piece) {
+                    let len = h / (1u64 << level) as f64;
+                    let u0 = u_start + w * done;
+                    let x1 = dyadic_discrete(ss, dyadic, h, level).step(&x, &u0, w);
+                    let found = if switches < MAX_SWITCHES_PER_STEP {
+                        find_switch(
+                            &limits,
+                            mode,
+                            block,
+                            &x,
+                            &x1,
+                            &u0,
+                            w,
+                            len,
+                            self.just_switched,
+                        )
+                    } else {
+                        None
+                    };
+                    match found {
+                        None => {
+                            x = x1;
+                            done += len;
+                            add_airborne(&mut self.airborne_time, mode, len);
+                            self.just_switched = None;
+                        }
+                        Some((tau, watch)) => {
+                            let (x_at, applied) = dyadic_advance(ss, dyadic, h, &x, &u0, w, tau);
+                            x = x_at;
+                            done += applied;
+                            add_airborne(&mut self.airborne_time, mode, applied);
+                            hit = Some(watch);
+                            break;
+                        }
+                    }
+                }
+                match hit {
+                    Some(watch) => {
+                        switches += 1;
+                        self.switch(watch, t_start + done, &limits);
+                    }
+                    None => break 'rest,
+                }
+            }
+        }
+        self.x = x;
+        let (p, h, mode) = (&self.params, self.h, self.mode);
+        self.derived.as_mut().expect("built above").mode(p, h, mode);
+    }
+
+    /// Cross `watch`'s boundary at time `t`: the new mode, the counters and the event.
+    fn switch(&mut self, watch: Watch, t: f64, limits: &Limits) {
+        let axle = watch.axle;
+        let am = &mut self.mode.axles[axle];
+        let kind = match watch.boundary {
+            Boundary::Tyre if !am.airborne => {
+                am.airborne = true;
+                self.lift_off = true;
+                self.lift_off_count += 1;
+                self.flight_start[axle] = t;
+                EventKind::LiftOff
+            }
+            Boundary::Tyre => {
+                am.airborne = false;
+                EventKind::Landing {
+                    airborne: t - self.flight_start[axle],
+                }
+            }
+            Boundary::Bump if am.stop == StopState::Bump => {
+                am.stop = StopState::Free;
+                EventKind::StopRelease { bump: true }
+            }
+            Boundary::Bump => {
+                am.stop = StopState::Bump;
+                self.stop_contact_count += 1;
+                EventKind::StopContact { bump: true }
+            }
+            Boundary::Rebound if am.stop == StopState::Rebound => {
+                am.stop = StopState::Free;
+                EventKind::StopRelease { bump: false }
+            }
+            Boundary::Rebound => {
+                am.stop = StopState::Rebound;
+                self.stop_contact_count += 1;
+                EventKind::StopContact { bump: false }
+            }
+        };
+        let _ = limits;
+        self.just_switched = Some(watch);
+        self.events.push(Event {
+            time: t,
+            axle,
+            kind,
+        });
+    }
+
+    /// Make the mode fit the state now (at the start, after an input jump or a parameter change): every boundary
+    /// already crossed is switched at the current time.
+    fn settle(&mut self) {
+        if !self.params.limits.any() {
+            return;
+        }
+        let (p, h) = (&self.params, self.h);
+        let limits = self
+            .derived
+            .get_or_insert_with(|| Derived::new(p, h))
+            .limits;
+        for _ in 0..MAX_SWITCHES_PER_STEP {
+            let mode = self.mode;
+            let (p, h) = (&self.params, self.h);
+            let md = self
+                .derived
+                .get_or_insert_with(|| Derived::new(p, h))
+                .mode(p, h, mode);
+            let acc = axle_accelerations(&md.block, &self.x, &self.u_t, &self.w, limits.ct);
+            let crossed = limits.watches(mode).find(|wt| {
+                let sig = limits.axle(wt.axle, self.x.as_slice(), acc[wt.axle], &self.u_t, &self.w);
+                Some(*wt) != self.just_switched && limits.phi(*wt, mode, &sig).0 <= 0.0
+            });
+            match crossed {
+                Some(wt) => self.switch(wt, self.t, &limits),
+                None => break,
+            }
+        }
+        let (p, h, mode) = (&self.params, self.h, self.mode);
+        self.derived
+            .get_or_insert_with(|| Derived::new(p, h))
+            .mode(p, h, mode);
     }
 
     fn new_advisories(&mut self) -> Advisories {
@@ -580,6 +1223,150 @@ impl Simulation {
     }
 }
 
+/// A guard against a run that switches without end inside one step (it never has; the search then rests).
+const MAX_SWITCHES_PER_STEP: usize = 1000;
+
+fn add_airborne(total: &mut [f64; 2], mode: Mode, dt: f64) {
+    for (t, a) in total.iter_mut().zip(mode.axles) {
+        if a.airborne {
+            *t += dt;
+        }
+    }
+}
+
+/// Axle accelerations (needed only with tyre damping, where the tyre force's rate depends on them).
+fn axle_accelerations(b: &Block, x: &State, u: &Input, w: &Input, ct: f64) -> [f64; 2] {
+    if ct == 0.0 {
+        return [0.0; 2];
+    }
+    let y = x.fixed_rows::<NB>(0);
+    [dof::FRONT, dof::REAR].map(|i| {
+        let r = NQ + i;
+        (b.a.row(r) * y)[0] + (b.b.row(r) * u)[0] + (b.bw.row(r) * w)[0] + b.c0[r]
+    })
+}
+
+/// The first switch inside the piece `[0, T]` from `x` (reaching `x1`) in `mode`, as `(τ, boundary)`.
+///
+/// Each boundary's function φ is sampled at both ends with its rate; only if it is across, or near enough that
+/// it could dip across in between (min φ ≤ 2·max|φ'|·T), is the exact solution searched, on its Taylor series.
+#[allow(clippy::too_many_arguments)]
+fn find_switch(
+    limits: &Limits,
+    mode: Mode,
+    block: &Block,
+    x: &State,
+    x1: &State,
+    u0: &Input,
+    w: &Input,
+    t_piece: f64,
+    just_switched: Option<Watch>,
+) -> Option<(f64, Watch)> {
+    let u1 = u0 + w * t_piece;
+    let acc0 = axle_accelerations(block, x, u0, w, limits.ct);
+    let acc1 = axle_accelerations(block, x1, &u1, w, limits.ct);
+    let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), acc0[a], u0, w));
+    let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), acc1[a], &u1, w));
+    let mut series = None;
+    let mut best: Option<(f64, Watch)> = None;
+    for watch in limits.watches(mode) {
+        let (f0, d0) = limits.phi(watch, mode, &sig0[watch.axle]);
+        let (f1, d1) = limits.phi(watch, mode, &sig1[watch.axle]);
+        let entered = just_switched == Some(watch);
+        let near = f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t_piece;
+        if !(entered || near) {
+            continue;
+        }
+        let d = series.get_or_insert_with(|| block.series(x, u0, w));
+        let f = |tau: f64| {
+            let (y, dy) = series_at(d, tau);
+            let u = u0 + w * tau;
+            let acc = [dy[NQ + dof::FRONT], dy[NQ + dof::REAR]];
+            let sig = limits.axle(watch.axle, y.as_slice(), acc[watch.axle], &u, w);
+            limits.phi(watch, mode, &sig)
+        };
+        let limit = best.map_or(t_piece, |b| b.0);
+        if let Some(tau) = first_crossing(&f, limit, entered) {
+            if best.is_none_or(|b| tau < b.0) {
+                best = Some((tau, watch));
+            }
+        }
+    }
+    best
+}
+
+/// Samples per piece in [`first_crossing`].
+const SCAN: usize = 8;
+
+/// The first τ in `[0, T]` where `f` (value, rate) falls to 0 or below from above. `entered`: the run has just
+/// crossed this boundary the other way (f ≈ 0 at 0), so only a crossing after f has been positive counts.
+fn first_crossing(f: &impl Fn(f64) -> (f64, f64), t_end: f64, entered: bool) -> Option<f64> {
+    let (mut a, (mut fa, mut da)) = (0.0, f(0.0));
+    if fa <= 0.0 && !entered {
+        return Some(0.0);
+    }
+    let mut inside = !entered;
+    for i in 1..=SCAN {
+        let b = t_end * i as f64 / SCAN as f64;
+        let (fb, db) = f(b);
+        if !inside {
+            // Just switched: wait for f to be clearly on this side, at a sample or at a maximum in between.
+            if da > 0.0 && db < 0.0 {
+                let m = extremum(f, a, b);
+                if f(m).0 > 0.0 && fb <= 0.0 {
+                    return Some(bisect(f, m, b));
+                }
+            }
+            inside = fb > 0.0;
+        } else if fb <= 0.0 {
+            return Some(bisect(f, a, b));
+        } else if da < 0.0 && db > 0.0 {
+            let m = extremum(f, a, b);
+            if f(m).0 <= 0.0 {
+                return Some(bisect(f, a, m));
+            }
+        }
+        (a, fa, da) = (b, fb, db);
+    }
+    let _ = fa;
+    None
+}
+
+/// Where the rate of `f` changes sign in `[a, b]` (its sign differs at the ends), by bisection.
+fn extremum(f: &impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64) -> f64 {
+    let sa = f(a).1 > 0.0;
+    // Only where the minimum is (for the sign of f there), not to the last bit.
+    for _ in 0..24 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        if (f(m).1 > 0.0) == sa {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    0.5 * (a + b)
+}
+
+/// The crossing in `[a, b]` with f(a) > 0 ≥ f(b), by bisection to the last representable time: the returned τ
+/// has f(τ) ≤ 0, so the new mode starts on its own side.
+fn bisect(f: &impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64) -> f64 {
+    for _ in 0..200 {
+        let m = 0.5 * (a + b);
+        if m <= a || m >= b {
+            break;
+        }
+        if f(m).0 > 0.0 {
+            a = m;
+        } else {
+            b = m;
+        }
+    }
+    b
+}
+
 /// Grid indices stay exact (and t0 + n·h advances) far below 2^53.
 pub const MAX_GRID_STEPS: f64 = (1u64 << 50) as f64;
 
@@ -589,7 +1376,11 @@ pub fn check_internal_step(h: f64) -> Result<(), InvalidParameter> {
     if h.is_finite() && h > 0.0 && h <= 0.1 {
         Ok(())
     } else {
-        Err(InvalidParameter::new("solver.internalStep", h, "must be greater than 0 and at most 0.1 s"))
+        Err(InvalidParameter::new(
+            "solver.internalStep",
+            h,
+            "must be greater than 0 and at most 0.1 s",
+        ))
     }
 }
 
@@ -598,7 +1389,11 @@ pub fn check_speed(v: f64) -> Result<(), InvalidParameter> {
     if v.is_finite() && (0.0..=150.0).contains(&v) {
         Ok(())
     } else {
-        Err(InvalidParameter::new("vehicle.speed", v, "must be a finite number from 0 to 150 m/s (the vehicle does not reverse)"))
+        Err(InvalidParameter::new(
+            "vehicle.speed",
+            v,
+            "must be a finite number from 0 to 150 m/s (the vehicle does not reverse)",
+        ))
     }
 }
 
@@ -607,7 +1402,11 @@ pub fn check_height(h: f64) -> Result<(), InvalidParameter> {
     if h.is_finite() && h.abs() <= 10.0 {
         Ok(())
     } else {
-        Err(InvalidParameter::new("road.heightInput", h, "must be a finite number between -10 and 10 m"))
+        Err(InvalidParameter::new(
+            "road.heightInput",
+            h,
+            "must be a finite number between -10 and 10 m",
+        ))
     }
 }
 
@@ -647,18 +1446,31 @@ pub fn engine_steady_state(ss: &StateSpace) -> Option<Vec<(usize, [f64; 2])>> {
         for bj in 0..2 {
             for r in 0..n {
                 for c in 0..n {
-                    let kron_a = if bi == bj { ss.a[(rest[r], rest[c])] } else { 0.0 };
+                    let kron_a = if bi == bj {
+                        ss.a[(rest[r], rest[c])]
+                    } else {
+                        0.0
+                    };
                     let kron_o = if r == c { omega_t[bi][bj] } else { 0.0 };
                     big[(bi * n + r, bj * n + c)] = kron_a - kron_o;
                 }
             }
         }
     }
-    let rhs = DVector::from_iterator(2 * n, (0..2).flat_map(|k| (0..n).map(move |r| (r, k))).map(|(r, k)| -e(r, k)));
+    let rhs = DVector::from_iterator(
+        2 * n,
+        (0..2)
+            .flat_map(|k| (0..n).map(move |r| (r, k)))
+            .map(|(r, k)| -e(r, k)),
+    );
     let sol = big.lu().solve(&rhs)?;
     if sol.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    Some(rest.iter().enumerate().map(|(r, i)| (*i, [sol[r], sol[n + r]])).collect())
+    Some(
+        rest.iter()
+            .enumerate()
+            .map(|(r, i)| (*i, [sol[r], sol[n + r]]))
+            .collect(),
+    )
 }
-
