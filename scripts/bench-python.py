@@ -54,6 +54,10 @@ COMPARED = ["body.heave", "body.pitch", "seat.acceleration", "tire.front.load", 
 ROAD = ["road.front.height", "road.rear.height"]
 
 
+# Tyre contact and stops off: the linear model of spec §1, which lsim and solve_ivp integrate here.
+LINEAR = {"tire.unilateralContact": False, "suspension.stops": False}
+
+
 def start_values(md):
     return {v.name: float(v.start) for v in md.modelVariables if v.start is not None and v.type in ("Real", "Integer")}
 
@@ -150,8 +154,9 @@ def main():
     # 1. fmpy
     unzipped = fmpy.extract(fmu)
     outputs = ROAD + COMPARED
+    # The user's model below is the linear one (spec §1), so the FMU runs with tyre contact and stops off.
     res, t_fmpy = timed(fmpy.simulate_fmu, unzipped, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
-                        output=outputs)
+                        output=outputs, start_values=LINEAR)
     T = np.ascontiguousarray(res["time"], float)  # a field of fmpy's record array is strided: np.interp would copy it
     U = np.column_stack([res[n] for n in ROAD]).astype(float)
     Y_fmu = np.column_stack([res[n] for n in COMPARED]).astype(float)
@@ -191,7 +196,7 @@ def main():
     prof = cProfile.Profile()
     prof.enable()
     _, t_prof = timed(fmpy.simulate_fmu, unzipped, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
-                      output=outputs)
+                      output=outputs, start_values=LINEAR)
     prof.disable()
     st = pstats.Stats(prof, stream=io.StringIO())
     in_wrappers = {}

@@ -359,7 +359,7 @@ impl Model for RideModel {
             log.advisory(
                 "logStatusWarning",
                 &format!(
-                    "Tyre lift-off advisory at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
+                    "Tyre lift-off at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
                      axle load ({static_load:.1} N); with tire.unilateralContact = false the linear tyre pulls the road \
                      down from here on (tire.liftOff is now true)."
                 ),

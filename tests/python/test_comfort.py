@@ -162,8 +162,10 @@ def test_engine_sine(unzipdir, model_description, f):
 # 2. + 7. Reference case (spec §7), 600 s
 # --------------------------------------------------------------------------------------------------------------------
 
+# The exact answers are for the linear model (spec §7): tyre contact and stops off.
 REF_BASE = {"engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "road.minFrequency": 0.011,
-            "road.maxFrequency": 2.83, "solver.internalStep": H}
+            "road.maxFrequency": 2.83, "solver.internalStep": H, "tire.unilateralContact": False,
+            "suspension.stops": False}
 REF_CASES = {
     "band": ({**REF_BASE, "road.generator": 1}, an.Road(kind="band", v=V, n_min=0.011, n_max=2.83)),
     "cutoff": ({**REF_BASE, "road.generator": 3, "road.cutoffFrequency": 0.011},

@@ -239,24 +239,71 @@ def test_bad_parameter_gives_error(case, unzipdir):
     assert out["after"] == "ok", out["after"]
 
 
+def test_default_experiment_returns_ok_from_every_step(unzipdir, model_description):
+    """Issue 9's status policy: the default experiment (60 s at 1 ms, the default road that throws the rear wheel)
+    returns fmi2OK from every fmi2DoStep, so importers that stop at the first other status (fmusim, OMSimulator)
+    run it to the end; the lift-offs are logged under logEvents, advisories as warning messages."""
+    from slave import Slave
+
+    s = Slave(unzipdir, model_description, name="default", logging=True)
+    try:
+        s.initialize({})
+        de = model_description.defaultExperiment
+        h = float(de.stepSize)
+        n = int(round(float(de.stopTime) / h))
+        statuses = {}
+        for k in range(n):
+            st = s.fmu.fmi2DoStep(s.fmu.component, k * h, h, 1)
+            statuses[int(st)] = statuses.get(int(st), 0) + 1
+        assert statuses == {0: n}, f"fmi2DoStep statuses (0 = fmi2OK): {statuses}"
+        assert s.get("tire.liftOff") is True and s.get("tire.liftOffCount") > 0
+        events = [m for st, c, m in s.messages if c == "logEvents" and "left the road" in m]
+        assert len(events) == s.get("tire.liftOffCount"), (len(events), s.get("tire.liftOffCount"))
+        assert all(st == 0 for st, c, _ in s.messages if c == "logEvents")
+        print(f"\ndefault experiment: {n} steps, all fmi2OK; {len(events)} lift-offs, rear airborne "
+              f"{s.get('tire.rear.airborneTime'):.4f} s")
+    finally:
+        s.free()
+
+
 def test_tyre_lift_off_flagged(slave):
-    """Spec §1: when a dynamic tyre load reaches minus the static axle load the linear model no longer holds; the FMU
-    says so (a warning through the logger and the tire.liftOff flag). Class A (RMS rear tyre load ≈ 0.4 kN against a
-    5.2 kN static load): no lift-off; class H at 30 m/s: lift-off. (The default class C at 60 km/h has RMS ≈ 1.6 kN,
-    i.e. lift-off at 3.2σ: a 600 s run sees it some 45 times, so the default case is no "calm" reference.)"""
+    """A tyre that leaves the road: tire.liftOff, the count, the event in logEvents (fmi2OK), the load never below
+    minus the static axle load and the contact flags agreeing with it. Class A (RMS rear tyre load ≈ 0.4 kN against
+    a 5.2 kN static load): no lift-off and nothing logged; class H at 30 m/s: lift-offs. With the linear tyre
+    (tire.unilateralContact = false) the same road makes the tyre pull, which is reported once as a warning
+    message while the step still returns fmi2OK."""
+    front, rear = an.Vehicle().static_axle_loads()
+    statics = {"front": front * an.G0, "rear": rear * an.G0}
     calm = slave({"road.class": 1, "engine.unbalance": 0.0}, name="calm")
     for _ in range(3000):
         calm.step(0.01)
-    assert calm.get("tire.liftOff") is False
-    assert not [m for st, _, m in calm.messages if st >= 1]
-    rough = slave({"road.class": 8, "engine.unbalance": 0.0}, name="rough", initialize=False)
-    rough.initialize({"road.class": 8, "engine.unbalance": 0.0}, inputs={"vehicle.speed": 30.0})
-    peak = 0.0
-    for _ in range(1000):
-        rough.step(0.01)
-        peak = min(peak, rough.get("tire.front.load"), rough.get("tire.rear.load"))
-    front, rear = an.Vehicle().static_axle_loads()
-    assert peak < -rear * an.G0, f"test premise: the rough road should unload a tyre fully (min load {peak:.0f} N)"
-    assert rough.get("tire.liftOff") is True
-    warnings = [m for st, _, m in rough.messages if st == 1]
-    assert any("lift" in m.lower() for m in warnings), f"no lift-off warning logged; warnings: {warnings[:5]}"
+    assert calm.get("tire.liftOff") is False and calm.get("tire.liftOffCount") == 0
+    assert not [m for st, _, m in calm.messages if st >= 1 or "left the road" in m]
+    for contact in (True, False):
+        start = {"road.class": 8, "engine.unbalance": 0.0, "tire.unilateralContact": contact,
+                 "suspension.stops": contact}
+        rough = slave(start, name=f"rough{contact}", initialize=False)
+        rough.initialize(start, inputs={"vehicle.speed": 30.0})
+        peak = 0.0
+        for _ in range(1000):
+            st = rough.fmu.fmi2DoStep(rough.fmu.component, rough.time, 0.01, 1)
+            rough.time += 0.01
+            assert st == 0, f"fmi2DoStep returned {st}"
+            for axle in ("front", "rear"):
+                load = rough.get(f"tire.{axle}.load")
+                peak = min(peak, load)
+                if contact:
+                    assert load >= -statics[axle] * (1 + 1e-12), f"{axle} load {load} below −{statics[axle]}"
+                    if not rough.get(f"tire.{axle}.inContact"):
+                        assert load == pytest.approx(-statics[axle], rel=1e-12)
+        assert rough.get("tire.liftOff") is True
+        warnings = [m for st, _, m in rough.messages if st == 1]
+        if contact:
+            assert rough.get("tire.liftOffCount") > 0
+            assert rough.get("tire.front.airborneTime") + rough.get("tire.rear.airborneTime") > 0
+            assert not [m for m in warnings if "lift" in m.lower()], warnings[:3]
+        else:
+            assert peak < -rear * an.G0, f"test premise: the linear tyre pulls on this road (min load {peak:.0f} N)"
+            assert rough.get("tire.liftOffCount") == 0 and rough.get("tire.front.inContact") is True
+            lift = [m for m in warnings if "lift-off" in m.lower()]
+            assert len(lift) == 1, f"one lift-off advisory expected; warnings: {warnings[:5]}"

@@ -35,7 +35,9 @@ SPEC_BAND = {"seat.acceleration": 1.2665, "body.heaveAcceleration": 1.2726, "axl
 SPEC_CUTOFF = {"seat.acceleration": 1.2640, "body.heaveAcceleration": 1.2702, "axle.front.acceleration": 16.92,
                "suspension.front.travel": 9.866e-3, "suspension.rear.travel": 9.372e-3}
 
-BASE = {"engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "solver.internalStep": 0.001,
+# The exact answers are for the linear model (spec §7): tyre contact and stops off.
+BASE = {"tire.unilateralContact": False, "suspension.stops": False,
+        "engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "solver.internalStep": 0.001,
         "road.minFrequency": 0.011, "road.maxFrequency": 2.83}
 
 
