@@ -2,6 +2,9 @@
 //!
 //! * `step/capi_10ms`: `fmi2DoStep` with 10 ms communication steps (10 internal steps of 1 ms), default road,
 //!   engine and comfort filters on; reported per internal step (throughput 10 elements).
+//! * `step/capi_10ms_linear`: the same with tyre contact and stops off (the model as before issue 9), and
+//!   `step/calm_contact`, `step/calm_linear`: both on a class-A road, where no tyre lifts and no stop is reached, so
+//!   the two must cost the same (issue 9: a run with no events must not get slower).
 //! * `step/simulation_10ms`: the same through `Simulation::advance_to` directly (no FMI layer).
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
 //! * `floor/nalgebra`: the bare update `x = Φx + Γu u + Γw w` (SMatrix 26×26, 26×2, 26×2), the real Φ.
@@ -31,7 +34,7 @@ use vehicle_ride::ride_fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
 
 #[path = "support/capi.rs"]
 mod capi;
-use capi::{real_output_vrs, stop_time_for, vr, Fmu};
+use capi::{real_output_vrs, stop_time_for, vr, Fmu, Setting};
 
 /// Internal steps per communication step in `step/*`.
 const STEPS_PER_COMM: u64 = 10;
@@ -57,8 +60,14 @@ fn median(id: &str) -> Option<f64> {
 fn bench_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
     g.throughput(Throughput::Elements(STEPS_PER_COMM));
-    {
-        let fmu = Fmu::running(None);
+    let calm = Setting { road_class: 1, ..Setting::DEFAULT };
+    for (id, setting) in [
+        ("step/capi_10ms", Setting::DEFAULT),
+        ("step/capi_10ms_linear", Setting { linear: true, ..Setting::DEFAULT }),
+        ("step/calm_contact", calm),
+        ("step/calm_linear", Setting { linear: true, ..calm }),
+    ] {
+        let fmu = Fmu::running_with(None, &setting);
         // Communication points k·COMM, as fmpy passes them: a host that accumulates t += COMM drifts off the
         // internal grid on long runs and pays a matrix exponential per step (examples/hour_drive.rs --accumulate).
         let mut k = 0u64;
@@ -67,14 +76,14 @@ fn bench_step(c: &mut Criterion) {
             fmu.step(k as f64 * COMM, COMM);
             k += 1;
         }
-        g.bench_function("capi_10ms", |b| {
+        g.bench_function(&id[5..], |b| {
             b.iter_custom(|iters| {
                 let start = Instant::now();
                 for _ in 0..iters {
                     fmu.step(k as f64 * COMM, COMM);
                     k += 1;
                 }
-                record("step/capi_10ms", iters, STEPS_PER_COMM, start.elapsed())
+                record(id, iters, STEPS_PER_COMM, start.elapsed())
             })
         });
     }
@@ -364,7 +373,13 @@ fn summary(test_mode: bool) {
         println!("   (criterion test mode: each benchmark ran once, nothing was measured; run `cargo bench --bench fmu`)");
         return;
     }
-    println!("per internal step through the C API (10 ms comm steps): {step:8.1} ns");
+    println!("per internal step through the C API (10 ms comm steps): {step:8.1} ns  (class C, contact and stops on)");
+    println!("   same, linear model (contact and stops off, as before):  {:8.1} ns", m("step/capi_10ms_linear"));
+    println!(
+        "   class A, no events: contact and stops on {:8.1} ns, linear {:8.1} ns",
+        m("step/calm_contact"),
+        m("step/calm_linear")
+    );
     println!("   Simulation::advance_to, no FMI layer:                   {sim:8.1} ns");
     println!("   Road::heights alone:                                    {road:8.1} ns");
     println!("   floor, nalgebra x = Φx + Γu u + Γw w:                    {floor:8.1} ns");

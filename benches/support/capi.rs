@@ -32,6 +32,28 @@ pub fn stop_time_for(metres: f64) -> f64 {
     metres / DEFAULT_SPEED
 }
 
+/// What a benchmark drives: road class (1 = A … 8 = H), speed, and the linear model (contact and stops off,
+/// the model as it was before issue 9) or the default one.
+#[derive(Clone, Copy, Debug)]
+pub struct Setting {
+    pub road_class: i32,
+    pub speed: f64,
+    pub linear: bool,
+}
+
+impl Setting {
+    pub const DEFAULT: Setting = Setting { road_class: 3, speed: DEFAULT_SPEED, linear: false };
+
+    pub fn label(&self) -> String {
+        let class = ["A", "B", "C", "D", "E", "F", "G", "H"].get(self.road_class as usize - 1).copied().unwrap_or("?");
+        format!(
+            "class {class}, {:.0} km/h, {}",
+            self.speed * 3.6,
+            if self.linear { "linear (contact and stops off)" } else { "contact and stops on" }
+        )
+    }
+}
+
 /// One instance, freed on drop.
 pub struct Fmu(pub fmi2Component);
 
@@ -62,14 +84,37 @@ impl Fmu {
         assert_eq!(unsafe { fmi2ExitInitializationMode(self.0) }, OK);
     }
 
-    /// `fmi2DoStep(t, h)`; warnings (tyre lift-off, ISO 2631 advisories) are fine.
+    /// Initialising, with the setting's parameters set; then initialised, ready to step.
+    pub fn running_with(stop: Option<f64>, setting: &Setting) -> Self {
+        let f = Self::initializing(stop);
+        f.apply(setting);
+        f.exit_init();
+        f
+    }
+
+    /// Set the parameters of `setting` (in initialisation mode).
+    pub fn apply(&self, setting: &Setting) {
+        let flags = [vr("tire.unilateralContact"), vr("suspension.stops")];
+        let on = if setting.linear { [0, 0] } else { [1, 1] };
+        assert_eq!(unsafe { fmi2SetBoolean(self.0, flags.as_ptr(), 2, on.as_ptr()) }, OK);
+        let class = setting.road_class;
+        assert_eq!(unsafe { fmi2SetInteger(self.0, &vr("road.class"), 1, &class) }, OK);
+        self.set_real(vr("vehicle.speed"), setting.speed);
+    }
+
+    /// `fmi2DoStep(t, h)`: it must return fmi2OK (issue 9: physical events and advisories are not warnings).
     #[inline]
     pub fn step(&self, t: f64, h: f64) {
         let s = unsafe { fmi2DoStep(self.0, t, h, 1) };
-        debug_assert!(s == OK || s == fmi2Status::fmi2Warning, "{s:?}");
-        if !(s == OK || s == fmi2Status::fmi2Warning) {
+        if s != OK {
             panic!("fmi2DoStep({t}, {h}): {s:?}");
         }
+    }
+
+    pub fn get_integer(&self, vr: u32) -> i32 {
+        let mut v = 0;
+        assert_eq!(unsafe { fmi2GetInteger(self.0, &vr, 1, &mut v) }, OK);
+        v
     }
 
     #[inline]
