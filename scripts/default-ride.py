@@ -29,9 +29,12 @@ def main():
     signals = ["seat.acceleration", "body.heaveAcceleration", "axle.front.acceleration", "axle.rear.acceleration",
                "tire.front.load", "tire.rear.load", "suspension.front.travel", "suspension.rear.travel"]
     have_aw = any(v.name == "comfort.seat.aw" for v in md.modelVariables)
+    names = {v.name for v in md.modelVariables}
+    contact = [n for n in ("tire.front.airborneTime", "tire.rear.airborneTime", "tire.liftOffCount",
+                           "suspension.stopContactCount") if n in names]
     t0 = time.perf_counter()
     res = fmpy.simulate_fmu(str(fmu), fmi_type="CoSimulation", stop_time=stop, output_interval=step,
-                            output=signals + (["comfort.seat.aw"] if have_aw else []))
+                            output=signals + (["comfort.seat.aw"] if have_aw else []) + contact)
     wall = time.perf_counter() - t0
     r = {n: float(np.sqrt(np.mean(np.asarray(res[n], float) ** 2))) for n in signals}
 
@@ -49,6 +52,10 @@ def main():
     print(f"  tyre load                {r['tire.front.load']:8.1f} / {r['tire.rear.load']:.1f} N")
     print(f"  suspension travel        {r['suspension.front.travel'] * 1e3:8.3f} / "
           f"{r['suspension.rear.travel'] * 1e3:.3f} mm")
+    if len(contact) == 4:
+        print(f"  tyre contact             {int(res['tire.liftOffCount'][-1])} lift-offs, airborne "
+              f"{float(res['tire.front.airborneTime'][-1]):.4f} / {float(res['tire.rear.airborneTime'][-1]):.4f} s"
+              f" (front / rear); {int(res['suspension.stopContactCount'][-1])} stop contacts")
     labels = ["front-end bounce", "rear-end / pitch", "engine", "front hop", "rear hop"]
     print("Natural frequencies (undamped; damped |λ|/2π, ζ):")
     for lab, fu, (fd, z) in zip(labels, undamped, damped):
