@@ -2,7 +2,7 @@
 //! directory, the right extension for each, reproducible bytes, and clear refusals.
 
 use vehicle_ride::description::cli;
-use vehicle_ride::ride_fmu::RideModel;
+use vehicle_ride::fmu::RideModel;
 
 const LINUX: &[u8] = b"\x7fELF linux64 stand-in";
 const WINDOWS: &[u8] = b"MZ win64 stand-in";

@@ -6,7 +6,7 @@ mod ride_model;
 pub mod variables;
 
 pub use ride_model::*;
-use ride_model::model_error;
+use ride_model::{describe_event, model_error};
 
 use std::sync::OnceLock;
 
@@ -41,6 +41,15 @@ impl Model for RideModel {
         let target = sim.time() + step;
         sim.check_target(target).map_err(model_error)?;
         let report = sim.advance_to(target);
+        // Status policy: physical events and ISO 2631 advisories are facts about the ride, not failures of the
+        // call, so they leave fmi2DoStep at fmi2OK. Events go to logEvents; each advisory is logged once, as a
+        // warning message.
+        let events = sim.take_events();
+        if log.enabled("logEvents") {
+            for e in &events {
+                log.info("logEvents", &describe_event(e));
+            }
+        }
         let a = report.new_advisories;
         for (flag, what) in [
             (a.crest_factor_above_9, "the seat's crest factor exceeds 9"),
@@ -48,7 +57,7 @@ impl Model for RideModel {
             (a.vdv_ratio_above_1_75, "VDV/(a_w T^(1/4)) exceeds 1.75"),
         ] {
             if flag {
-                log.warning(
+                log.advisory(
                     "logStatusWarning",
                     &format!(
                         "ISO 2631-1 advisory at t = {} s: {what}, so the basic evaluation method (a_w) may underestimate \
@@ -60,11 +69,12 @@ impl Model for RideModel {
         }
         if let Some((t, axle, load, static_load)) = report.lift_off {
             let which = ["front", "rear"][axle];
-            log.warning(
+            log.advisory(
                 "logStatusWarning",
                 &format!(
                     "Tyre lift-off at t = {t} s: the {which} dynamic tyre load {load:.1} N reached minus the static \
-                     axle load ({static_load:.1} N); the linear model no longer holds (tire.liftOff is now true)."
+                     axle load ({static_load:.1} N); with tire.unilateralContact = false the linear tyre pulls the road \
+                     down from here on (tire.liftOff is now true)."
                 ),
             );
         }

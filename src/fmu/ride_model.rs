@@ -4,8 +4,8 @@ use serde::{Deserialize, Serialize};
 
 use crate::fmi2::{ModelError, ModelResult};
 use crate::ride::{
-    check_height, check_internal_step, check_speed, Generator, InvalidParameter, RoadClass, RoadParams,
-    ComfortFigures, Signal, Simulation, VehicleParams,
+    check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator, InvalidParameter,
+    RoadClass, RoadParams, Signal, Simulation, VehicleParams,
 };
 use crate::ride::comfort::ComfortReaction;
 
@@ -46,6 +46,11 @@ impl Default for RideModel {
             sim: None,
         }
     }
+}
+
+/// An FMI Integer output of a count (saturates instead of wrapping).
+fn clamp_count(n: u64) -> i32 {
+    i32::try_from(n).unwrap_or(i32::MAX)
 }
 
 pub(super) fn model_error(e: InvalidParameter) -> ModelError {
@@ -157,6 +162,36 @@ impl RideModel {
         self.sim.as_ref().is_some_and(Simulation::lift_off)
     }
 
+    /// Whether the front (0) or rear (1) tyre touches the road now (true before the run).
+    pub fn in_contact(&self, axle: usize) -> bool {
+        self.with_sim(|sim| sim.in_contact(axle), true)
+    }
+
+    pub fn airborne_time(&self, axle: usize) -> f64 {
+        self.sim.as_ref().map_or(0.0, |sim| sim.airborne_time(axle))
+    }
+
+    pub fn lift_off_count(&self) -> i32 {
+        self.sim
+            .as_ref()
+            .map_or(0, |sim| clamp_count(sim.lift_off_count()))
+    }
+
+    pub fn stop_contact_count(&self) -> i32 {
+        self.sim
+            .as_ref()
+            .map_or(0, |sim| clamp_count(sim.stop_contact_count()))
+    }
+
+    /// A fixed Boolean of the vehicle (contact or stops on or off).
+    pub fn set_limit_flag(
+        &mut self,
+        name: &str,
+        apply: impl FnOnce(&mut VehicleParams),
+    ) -> ModelResult {
+        self.set_vehicle(name, apply)
+    }
+
     pub fn simulation(&self) -> Option<&Simulation> {
         self.sim.as_ref()
     }
@@ -199,5 +234,33 @@ impl RideModel {
             return Err(ModelError::invalid("engine.order", v, "must be an integer from 1 to 16"));
         }
         self.set_vehicle("engine.order", |p| p.engine.order = v as u32)
+    }
+}
+
+/// One sentence for the event log.
+pub(super) fn describe_event(e: &Event) -> String {
+    let which = ["front", "rear"][e.axle];
+    match e.kind {
+        EventKind::LiftOff => format!("t = {} s: the {which} tyre left the road.", e.time),
+        EventKind::Landing { airborne } => {
+            format!(
+                "t = {} s: the {which} tyre landed after {airborne:.6} s in the air.",
+                e.time
+            )
+        }
+        EventKind::StopContact { bump } => {
+            format!(
+                "t = {} s: the {which} suspension reached its {} stop.",
+                e.time,
+                if bump { "bump" } else { "rebound" }
+            )
+        }
+        EventKind::StopRelease { bump } => {
+            format!(
+                "t = {} s: the {which} suspension left its {} stop.",
+                e.time,
+                if bump { "bump" } else { "rebound" }
+            )
+        }
     }
 }
