@@ -24,8 +24,8 @@ Road inputs are functions of time (`PiecewiseLinearRoad` for a sampled road as t
 between grid samples, `FlatRoad`); integration also restarts at the road's kinks so no step straddles one.
 
 Also here: the affine matrices of any mode (`mode_matrices`), the closed-form solution of a mode by the matrix
-exponential (`closed_form`), energy (`energy`) and the running integrals of road work and damper dissipation
-(three extra states).
+exponential (`closed_form`), energy (`energy`) and the running integrals of road and engine work and of damper
+dissipation (extra states).
 """
 
 from __future__ import annotations
@@ -46,7 +46,7 @@ FREE, BUMP, REBOUND = 0, 1, -1
 COMP_LOW, COMP_HIGH, REB_LOW, REB_HIGH = 1, 2, -1, -2
 
 N_STATE = 10
-N_EXTRA = 4  # ∫ road power on the tyres, ∫ F·v of the front and of the rear damper, ∫ mount damper power
+N_EXTRA = 5  # ∫ road power on the tyres, ∫ F·v of the front and the rear damper, ∫ mount damper power, ∫ P że
 
 
 @dataclass(frozen=True)
@@ -343,6 +343,7 @@ class PiecewiseModel:
         dy[10] = float(f["contact"] @ ud)  # road power on the tyres: contact force × road velocity
         dy[11:13] = f["damper"] * f["sd"]
         dy[13] = self.veh.cm * f["mount_rate"] ** 2
+        dy[14] = f["P"] * y[7]
         return dy
 
     # --- modes and events --------------------------------------------------------------------------------------------
@@ -559,7 +560,8 @@ class PiecewiseModel:
         from static) + Σ_axles [U_t(δ) + W_static zu] + ½ kstop (travel beyond a stop)², with the tyre's elastic
         energy U_t = ½ kt max(δ, 0)² (a tyre off the road stores none). W_static zu is the work of gravity and of
         the static suspension preload on the axle (−∂/∂zu gives the tyre's dynamic force F − W_static). Its rate is
-        the road's power on the tyres Σ F q̇_road minus what the dampers dissipate (ct = 0 assumed)."""
+        the road's power on the tyres Σ F q̇_road plus the engine force's power P że minus what the dampers
+        dissipate (ct = 0 assumed): the running integrals `work.road`, `work.engine`, `work.damper.*`, `work.mount`."""
         veh = self.veh
         q, qd = y[:5], y[5:10]
         kin = 0.5 * qd @ veh.M() @ qd
@@ -620,6 +622,7 @@ class Trajectory:
                 "road.front.height": u[0], "road.rear.height": u[1],
                 "energy": m.energy(y, u), "work.road": y[10],
                 "work.damper.front": y[11], "work.damper.rear": y[12], "work.mount": y[13],
+                "work.engine": y[14],
             }
             for n, v in row.items():
                 if names is None or n in names:

@@ -70,6 +70,26 @@ def test_reference_energy_closes_over_a_bump():
     assert err.max() <= 1e-11 * np.abs(o["work.road"]).max() + 1e-7, f"energy mismatch {err.max():.3e} J"
 
 
+def test_reference_energy_closes_with_damper_curves_and_engine():
+    """Digressive, asymmetric dampers (§9: r = 2.5, vk = 0.1, h = 0.4) and the engine force on a bump: stored
+    energy change = road work + engine work − dissipation, each damper's dissipation never decreasing."""
+    m = pr.PiecewiseModel(rebound_ratio=(2.5, 2.5), knee_velocity=(0.1, 0.1), high_speed_ratio=(0.4, 0.4),
+                          unbalance=0.00645)
+    road = pr.external_road(pr.cosine_bump(0.05, 0.5, 2.0), SPEED, H, 0.8, m.veh.L)
+    tr = m.simulate(road, np.arange(801) * H)
+    kinds = {k for _, k, _ in tr.events}
+    assert {"damper knee", "damper v=0"} <= kinds
+    o = tr.outputs()
+    lost = o["work.damper.front"] + o["work.damper.rear"] + o["work.mount"]
+    err = np.abs(o["energy"] - o["energy"][0] - (o["work.road"] + o["work.engine"] - lost))
+    assert err.max() <= 1e-11 * np.abs(o["work.road"]).max() + 1e-7, f"energy mismatch {err.max():.3e} J"
+    for a in ("front", "rear"):
+        assert np.all(np.diff(o[f"work.damper.{a}"]) >= -1e-12)
+        # the damper force is the §9 curve of the velocity at every sample (the mode's piece is the right one)
+        curve = [m.damper_force(("front", "rear").index(a), v) for v in o[f"suspension.{a}.velocity"]]
+        assert np.allclose(o[f"suspension.{a}.damperForce"], curve, rtol=0, atol=1e-6)
+
+
 def test_reference_tolerance_estimate():
     """The reference's own error, estimated from a run at 100× looser tolerance: below 1e-9 of each signal."""
     road = pr.external_road(BUMP, SPEED_ODD, H, T_END, an.Vehicle().L)
@@ -117,3 +137,27 @@ def test_linear_reference_matches_fmu_over_external_bump(slave, variables, model
     n_acc = "axle.front.acceleration"
     hold_effect = np.max(np.abs(smooth[n_acc] - ref[n_acc])) / np.max(np.abs(ref[n_acc]))
     assert hold_effect > 1e-4, f"sampled vs smooth bump differ by only {hold_effect:.2e}"
+
+
+def test_reference_free_flight_is_the_closed_form():
+    """The reference's own wheel hop (flat road, engine at 10.4 Hz, 3 kg·m): between lift-off and touch-down the
+    integrated flight equals the closed form of the airborne mode (matrix exponential of the mode with the engine
+    as an oscillator), and the located touch-down equals the closed form's root."""
+    m = pr.PiecewiseModel(unbalance=3.0, engine_speed=312.0, engine_order=2)
+    first = m.simulate(pr.FlatRoad(), [0.0, 0.3])
+    t_lift = first.event_times("lift-off", "front")[0]
+    t_land = first.event_times("touch-down", "front")[0]
+    assert first.events[0][1:] == ("lift-off", "front")
+    at_lift = m.simulate(pr.FlatRoad(), [0.0, t_lift])
+    x0 = at_lift.y[-1, :10]
+    times = np.linspace(t_lift, t_land, 12)[1:-1]
+    flight = m.simulate(pr.FlatRoad(), times, y0=at_lift.y[-1], t0=t_lift, mode=pr.Mode(contact=(False, True)))
+    closed = m.closed_form(pr.Mode(contact=(False, True)), x0, t_lift, times)
+    scale = np.max(np.abs(closed), axis=0)
+    assert np.all(np.abs(flight.y[:, :10] - closed) <= 1e-9 * scale)
+    from scipy.optimize import brentq
+
+    delta_s = m.static_loads[0] / m.kt[0]
+    root = brentq(lambda t: delta_s - m.closed_form(pr.Mode(contact=(False, True)), x0, t_lift, [t])[0, 3],
+                  times[-1], t_land + 1e-3, xtol=1e-15)
+    assert root == pytest.approx(t_land, abs=1e-9)
