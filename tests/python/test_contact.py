@@ -390,22 +390,18 @@ def test_energy_balance_over_bump(slave, model_description):
     start = external_start(NO_DAMPING)
     s = slave(start, initialize=False)
     s.initialize(start, inputs={"vehicle.speed": BUMP_SPEED, "road.heightInput": 0.0})
-    states, loads, rear_h = [], [], []
-
-    def grab(sl):
-        states.append(fr.state_from_outputs(sl))
-        loads.append([sl.get("tire.front.load"), sl.get("tire.rear.load")])
-        rear_h.append(sl.get("road.rear.height"))
-
-    t, _ = fr.run_external(s, BUMP, BUMP_SPEED, H, int(round(t_end / H)), ["tire.liftOffCount"], sub, grab)
+    states = []
+    names = ["tire.front.load", "tire.rear.load", "road.front.height", "road.rear.height"]
+    t, y = fr.run_external(s, BUMP, BUMP_SPEED, H, int(round(t_end / H)), names, sub,
+                           lambda sl: states.append(fr.state_from_outputs(sl)))
+    loads, road_f, rear_h = y[:, :2], y[:, 2], y[:, 3]
     assert s.get("tire.liftOffCount") >= 1, "test premise: a tyre leaves the road"
     model = pr.PiecewiseModel(an.Vehicle(cf=0.0, cr=0.0, cm=0.0), stops=False)
     grid = np.arange(int(round(t_end / H)) + 1) * H
     front_slope = np.diff([BUMP(BUMP_SPEED * tk) for tk in grid]) / H
-    rear_slope = np.diff(np.array(rear_h)[::sub]) / H
-    F = np.array(loads) + model.static_loads
+    rear_slope = np.diff(rear_h[::sub]) / H
+    F = loads + model.static_loads
     W = _road_work(t, F[:, 0], front_slope, sub) + _road_work(t, F[:, 1], rear_slope, sub)
-    road_f = np.array([BUMP(BUMP_SPEED * tk) for tk in t])
     E = np.array([model.energy(x, np.array([qf, qr])) for x, qf, qr in zip(states, road_f, rear_h)])[::sub]
     # the quadrature's own error, on the reference sampled alike
     ref = model.simulate(pr.external_road(BUMP, BUMP_SPEED, H, t_end, model.veh.L), t).outputs()
