@@ -416,9 +416,12 @@ class PiecewiseModel:
 
             reg = mode.damper[i]
             setr = (lambda r, i=i: (lambda m, t, y: m.with_axle(i, damper=r)))
+            # At v = 0 the two pieces give the same force (0), so the switch there may be made a hair away from 0:
+            # a vehicle at rest (v ≡ 0) then does not sit on its switching surface.
+            eps = 1e-15  # m/s
             if reg == COMP_LOW:
                 if bend0:
-                    fns.append((vel, -1, setr(REB_LOW), ("damper v=0", i)))
+                    fns.append((lambda t, y, i=i: vel(t, y, i, -eps), -1, setr(REB_LOW), ("damper v=0", i)))
                 if bendk:
                     fns.append((lambda t, y, i=i: vel(t, y, i, vk), +1, setr(COMP_HIGH), ("damper knee", i)))
                     if not bend0:
@@ -426,7 +429,7 @@ class PiecewiseModel:
             elif reg == COMP_HIGH:
                 fns.append((lambda t, y, i=i: vel(t, y, i, vk), -1, setr(COMP_LOW), ("damper knee", i)))
             elif reg == REB_LOW:
-                fns.append((vel, +1, setr(COMP_LOW), ("damper v=0", i)))
+                fns.append((lambda t, y, i=i: vel(t, y, i, eps), +1, setr(COMP_LOW), ("damper v=0", i)))
                 if bendk:
                     fns.append((lambda t, y, i=i: vel(t, y, i, -vk), -1, setr(REB_HIGH), ("damper knee", i)))
             else:  # REB_HIGH
@@ -457,7 +460,7 @@ class PiecewiseModel:
         filled = np.zeros(len(t_out), bool)
         for j in np.flatnonzero(t_out == t0):
             Y[j], modes[j], filled[j] = y, mode, True
-        t, ta = t0, t0
+        t, ta, stuck = t0, t0, 0
         atol = self.atol()
         for tb in cuts:
             seg = road.piece(ta, tb)
@@ -483,8 +486,9 @@ class PiecewiseModel:
                 if sol.status == 1:
                     i = next(i for i, te in enumerate(sol.t_events) if len(te))
                     te, ye = float(sol.t_events[i][0]), sol.y_events[i][0]
-                    if te <= t:
-                        raise RuntimeError(f"switch at the start point t = {t} ({fns[i][3]}): no progress")
+                    stuck = stuck + 1 if te <= t else 0
+                    if stuck > 4:
+                        raise RuntimeError(f"switches at t = {t} without progress ({fns[i][3]})")
                     new = fns[i][2](mode, te, ye)
                     if new is not None:
                         events.append((te, fns[i][3][0], AXLES[fns[i][3][1]]))
