@@ -161,3 +161,14 @@ def test_reference_free_flight_is_the_closed_form():
     root = brentq(lambda t: delta_s - m.closed_form(pr.Mode(contact=(False, True)), x0, t_lift, [t])[0, 3],
                   times[-1], t_land + 1e-3, xtol=1e-15)
     assert root == pytest.approx(t_land, abs=1e-9)
+
+
+def test_reference_switch_times_converged():
+    """The located switches of the contact bump (lift-offs, landings, stops) move by < 1e-8 s when the tolerance
+    is loosened 100×: the reference's switch times are good to far better than the 1e-4 s the FMU is held to."""
+    road = pr.external_road(pr.cosine_bump(0.12, 0.8, 2.0), SPEED, H, 1.0, an.Vehicle().L)
+    t = [0.0, 1.0]
+    tight = pr.PiecewiseModel().simulate(road, t).events
+    loose = pr.PiecewiseModel(rtol=1e-9, atol_pos=1e-11, atol_vel=1e-9).simulate(road, t).events
+    assert [e[1:] for e in tight] == [e[1:] for e in loose] and len(tight) >= 8
+    assert max(abs(a[0] - b[0]) for a, b in zip(tight, loose)) < 1e-8
