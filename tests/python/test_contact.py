@@ -18,12 +18,15 @@ H = 0.001
 CONTACT_VARS = ("tire.unilateralContact", "suspension.stops", "tire.front.inContact", "tire.rear.inContact",
                 "tire.front.airborneTime", "tire.rear.airborneTime", "tire.liftOffCount",
                 "suspension.front.stopForce", "suspension.rear.stopForce", "suspension.stopContactCount")
-# Event times: the issue's contract. Measured differences are far smaller and printed by the tests' messages.
+# Event times: the issue's contract. Measured against the contact branch at 98cde07: ≤ 3.8e-9 s for the 10
+# switches of the bump and the 20 of the hop (the bisection's own half-width is 5e-9 s); the landing time from
+# tire.*.airborneTime equals the closed form's root to 1.4e-14 s.
 EVENT_TOL = 1e-4
 # Trajectories, FMU vs reference, relative to each signal's peak. The reference's own error is ~1e-10 (rtol
 # 1e-11, test_piecewise_reference.py) and a switch located to 1e-9 s moves the state by far less (forces are
 # continuous across every §8 switch with ct = 0): 1e-7 leaves room for both and still sees a mislocated switch
-# (a 10 µs late lift-off changes the axle acceleration by ~1e-3 of its peak).
+# (a 10 µs late lift-off changes the axle acceleration by ~1e-3 of its peak). Measured at 98cde07: 1.4e-10 (bump),
+# 2.3e-10 (hop), 5.2e-11 (class E, first 2 s).
 TRAJ_TOL = 1e-7
 
 # The speed bump: 120 mm × 0.8 m at 30 km/h, fed through road.heightInput. The reference sees, in 1.2 s, both
