@@ -29,8 +29,10 @@ use std::time::{Duration, Instant};
 
 use criterion::{Criterion, Throughput};
 
-use vehicle_ride::ride::{Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX};
 use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
+use vehicle_ride::ride::{
+    Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX,
+};
 
 #[path = "support/capi.rs"]
 mod capi;
@@ -88,7 +90,8 @@ fn bench_step(c: &mut Criterion) {
         });
     }
     {
-        let mut sim = Simulation::new(&VehicleParams::default(), &RoadParams::default(), H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut sim =
+            Simulation::new(&VehicleParams::default(), &RoadParams::default(), H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
         let mut k = 0u64;
         for _ in 0..200 {
             k += 1;
@@ -275,7 +278,11 @@ fn bench_param(c: &mut Criterion) {
     // Alternate two values, so every set really changes the parameter (an unchanged value rebuilds nothing).
     let mut next_k = move || {
         flip = !flip;
-        if flip { k0 * 1.01 } else { k0 }
+        if flip {
+            k0 * 1.01
+        } else {
+            k0
+        }
     };
     g.bench_function("set_stiffness", |b| {
         b.iter_custom(|iters| {
@@ -335,7 +342,12 @@ fn bench_io(c: &mut Criterion) {
             let start = Instant::now();
             for _ in 0..iters {
                 let s = unsafe {
-                    vehicle_ride::exports::fmi2SetReal(fmu.0, in_vrs.as_ptr(), in_vrs.len(), black_box(in_vals.as_ptr()))
+                    vehicle_ride::exports::fmi2SetReal(
+                        fmu.0,
+                        in_vrs.as_ptr(),
+                        in_vrs.len(),
+                        black_box(in_vals.as_ptr()),
+                    )
                 };
                 assert_eq!(s, capi::OK);
             }
@@ -346,9 +358,12 @@ fn bench_io(c: &mut Criterion) {
     println!("io/get_all_outputs reads {} Real outputs per call", vrs.len());
 }
 
-
 fn verdict(ok: bool) -> &'static str {
-    if ok { "met" } else { "MISSED" }
+    if ok {
+        "met"
+    } else {
+        "MISSED"
+    }
 }
 
 fn summary(test_mode: bool) {
@@ -370,7 +385,9 @@ fn summary(test_mode: bool) {
     println!();
     println!("== targets (issue #6), medians of the samples above; printed, never asserted ==");
     if test_mode {
-        println!("   (criterion test mode: each benchmark ran once, nothing was measured; run `cargo bench --bench fmu`)");
+        println!(
+            "   (criterion test mode: each benchmark ran once, nothing was measured; run `cargo bench --bench fmu`)"
+        );
         return;
     }
     println!("per internal step through the C API (10 ms comm steps): {step:8.1} ns  (class C, contact and stops on)");
@@ -391,7 +408,10 @@ fn summary(test_mode: bool) {
     let ratio = step / floor;
     println!("   ratio C API / nalgebra floor = {ratio:.2} (target ≤ 2): {}", verdict(ratio <= 2.0));
     println!("   ratio C API / hand-loop floor = {:.2}", step / hand);
-    println!("one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]", verdict(hour < 0.5));
+    println!(
+        "one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]",
+        verdict(hour < 0.5)
+    );
     println!("fmi2ExitInitializationMode, 60 km drive: {init:.3} ms (60 m: {init60m:.3} ms; whole lifecycle {whole:.3} ms) (target < 50 ms): {}", verdict(init < 50.0));
     println!("parameter change (fmi2SetReal stiffness → rebuild): {set:.2} µs; with one 1 ms step {set_step:.2} µs (step alone {step1:.0} ns)");
     println!("fmi2GetReal of all {n_out} Real outputs: {get:.0} ns ({:.1} ns per value)", get / n_out as f64);

@@ -75,7 +75,11 @@ fn main() {
                 extra,
                 100.0 * extra / base.0,
                 if switches > 0.0 {
-                    format!(", {:.1} µs per switch ({} switches: lift-offs, landings, stop contacts and releases)", extra / switches * 1e6, run.1)
+                    format!(
+                        ", {:.1} µs per switch ({} switches: lift-offs, landings, stop contacts and releases)",
+                        extra / switches * 1e6,
+                        run.1
+                    )
                 } else {
                     ", no switch in the drive".into()
                 }
@@ -133,7 +137,10 @@ fn drive(hours: f64, comm: f64, outputs: bool, accumulate: bool, setting: &Setti
         if accumulate { ", communication points accumulated (t += step)" } else { ", communication points k·step" },
     );
     println!("  initialisation        {:.2} ms", init.as_secs_f64() * 1e3);
-    println!("  stepping wall time    {run:.3} s   (target < 0.5 s per simulated hour: {})", if run / hours < 0.5 { "met" } else { "MISSED" });
+    println!(
+        "  stepping wall time    {run:.3} s   (target < 0.5 s per simulated hour: {})",
+        if run / hours < 0.5 { "met" } else { "MISSED" }
+    );
     println!("  internal steps/s      {:.3e}   ({:.1} ns per internal step)", steps / run, run / steps * 1e9);
     println!("  real-time factor      {:.0}×", stop / run);
     println!(
@@ -142,7 +149,10 @@ fn drive(hours: f64, comm: f64, outputs: bool, accumulate: bool, setting: &Setti
         rss_start as f64 / 1024.0,
         if (rss as f64 / 1024.0) < 50.0 { "met" } else { "MISSED" }
     );
-    println!("  comfort.seat.aw       {aw:.4} m/s²{}", if outputs { format!("  (checksum {checksum:.3e})") } else { String::new() });
+    println!(
+        "  comfort.seat.aw       {aw:.4} m/s²{}",
+        if outputs { format!("  (checksum {checksum:.3e})") } else { String::new() }
+    );
     if !setting.linear {
         println!(
             "  events                {lift_offs} lift-offs ({:.1} per simulated hour), airborne {:.3} / {:.3} s front / rear ({:.3} / {:.3} % of the time), {stops} stop contacts",

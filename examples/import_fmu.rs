@@ -56,15 +56,9 @@ fn parse_args() -> Result<Args, String> {
         engine_speed: 1500.0,
         stop: 20.0,
         step: 0.01,
-        signals: [
-            "seat.acceleration",
-            "body.heave",
-            "axle.front.acceleration",
-            "tire.rear.load",
-            "vehicle.distance",
-        ]
-        .map(String::from)
-        .to_vec(),
+        signals: ["seat.acceleration", "body.heave", "axle.front.acceleration", "tire.rear.load", "vehicle.distance"]
+            .map(String::from)
+            .to_vec(),
         accumulate: false,
     };
     let mut it = std::env::args().skip(1);
@@ -73,9 +67,7 @@ fn parse_args() -> Result<Args, String> {
         match arg.as_str() {
             "--seed" => a.seed = value("--seed")?.parse().map_err(|e| format!("--seed: {e}"))?,
             "--engine-speed" => {
-                a.engine_speed = value("--engine-speed")?
-                    .parse()
-                    .map_err(|e| format!("--engine-speed: {e}"))?
+                a.engine_speed = value("--engine-speed")?.parse().map_err(|e| format!("--engine-speed: {e}"))?
             }
             "--stop" => a.stop = value("--stop")?.parse().map_err(|e| format!("--stop: {e}"))?,
             "--step" => a.step = value("--step")?.parse().map_err(|e| format!("--step: {e}"))?,
@@ -97,11 +89,9 @@ fn parse_args() -> Result<Args, String> {
             a.out = out;
         }
         Err(_) => {
-            return Err(
-                "usage: import_fmu <fmu> <out.csv> [--seed N] [--engine-speed X] [--stop T] [--step H] \
+            return Err("usage: import_fmu <fmu> <out.csv> [--seed N] [--engine-speed X] [--stop T] [--step H] \
                         [--signals a,b] [--time product|accumulate]"
-                    .into(),
-            )
+                .into())
         }
     }
     if !(a.step > 0.0 && a.stop > 0.0) {
@@ -116,24 +106,15 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
         .load(fmi2Type::fmi2CoSimulation)
         .map_err(|e| format!("loading the FMU's library: {e} ({e:?})"))?;
     let vars = lib.variables();
-    let var = |name: &str| {
-        vars.get(name)
-            .ok_or_else(|| format!("no variable {name} in the model description"))
-    };
+    let var = |name: &str| vars.get(name).ok_or_else(|| format!("no variable {name} in the model description"));
     let outputs = a.signals.iter().map(|n| var(n)).collect::<Result<Vec<_>, _>>()?;
     let (seed, speed) = (var("road.seed")?, var("engine.speed")?);
 
     let cs = FmuInstance::instantiate(&lib, true).map_err(|e| format!("fmi2Instantiate: {e}"))?;
     let call = |what: &str, r: Result<(), FmuError>| r.map_err(|e| format!("{what}: {e}"));
     call("fmi2SetupExperiment", cs.setup_experiment(0.0, Some(a.stop), None))?;
-    call(
-        "fmi2SetInteger(road.seed)",
-        cs.set_integers(&HashMap::from([(seed, a.seed)])),
-    )?;
-    call(
-        "fmi2SetReal(engine.speed)",
-        cs.set_reals(&HashMap::from([(speed, a.engine_speed)])),
-    )?;
+    call("fmi2SetInteger(road.seed)", cs.set_integers(&HashMap::from([(seed, a.seed)])))?;
+    call("fmi2SetReal(engine.speed)", cs.set_reals(&HashMap::from([(speed, a.engine_speed)])))?;
     call("fmi2EnterInitializationMode", cs.enter_initialization_mode())?;
     call("fmi2ExitInitializationMode", cs.exit_initialization_mode())?;
 
@@ -142,9 +123,7 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
     let io = |e: std::io::Error| format!("{}: {e}", a.out);
     writeln!(w, "time,{}", a.signals.join(",")).map_err(io)?;
     let mut record = |t: f64| -> Result<(), String> {
-        let v = cs
-            .get_reals(&outputs)
-            .map_err(|e| format!("fmi2GetReal at t = {t}: {e}"))?;
+        let v = cs.get_reals(&outputs).map_err(|e| format!("fmi2GetReal at t = {t}: {e}"))?;
         let row: Vec<String> = outputs.iter().map(|s| format!("{:e}", v[s])).collect();
         writeln!(w, "{t:e},{}", row.join(",")).map_err(io)
     };
@@ -161,11 +140,7 @@ fn run(a: &Args) -> Result<(usize, usize), String> {
             Err(e) => return Err(format!("fmi2DoStep({t}, {}): {e}", a.step)),
         }
         steps += 1;
-        t = if a.accumulate {
-            t + a.step
-        } else {
-            steps as f64 * a.step
-        };
+        t = if a.accumulate { t + a.step } else { steps as f64 * a.step };
         record(t)?;
     }
     w.flush().map_err(io)?;

@@ -6,8 +6,8 @@
 #![deny(unsafe_op_in_unsafe_fn)]
 
 pub use fmi2_cs::{description, export_fmi2, fmi2};
-pub mod ride;
 pub mod fmu;
+pub mod ride;
 
 /// The FMI 2.0 C API of `VehicleRide`, exported from the cdylib.
 pub mod exports {

@@ -43,7 +43,11 @@ fn engine_sine_gives_the_closed_form_comfort_figures() {
         assert!((c.vdv / vdv - 1.0).abs() < 1e-3, "{f} Hz: VDV {} vs {vdv}", c.vdv);
         // Sampled peak of a sine: at 1 kHz within 1 − cos(π f/1000) of the amplitude.
         let slack = 1.0 - (std::f64::consts::PI * f / 1000.0).cos();
-        assert!(c.crest_factor <= 2f64.sqrt() * (1.0 + 1e-3) && c.crest_factor >= 2f64.sqrt() * (1.0 - slack) - 1e-3, "{f} Hz: crest {}", c.crest_factor);
+        assert!(
+            c.crest_factor <= 2f64.sqrt() * (1.0 + 1e-3) && c.crest_factor >= 2f64.sqrt() * (1.0 - slack) - 1e-3,
+            "{f} Hz: crest {}",
+            c.crest_factor
+        );
         assert!((c.running_rms / aw - 1.0).abs() < 1e-3 && (c.mtvv / aw - 1.0).abs() < 2e-3, "{f} Hz: {c:?}");
     }
 }

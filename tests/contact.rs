@@ -5,38 +5,28 @@
 use nalgebra::{DMatrix, DVector};
 use vehicle_ride::fmi2::fmu_state::{deserialize, serialize, Snapshot};
 use vehicle_ride::fmi2::{Experiment, Model, NoLog, State as FmiState};
-use vehicle_ride::ride::{
-    Discrete, EventKind, Generator, Input, LimitParams, Matrices, Road, RoadClass, RoadParams,
-    Signal, Simulation, StateSpace, VehicleParams, NQ,
-};
 use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::{
+    Discrete, EventKind, Generator, Input, LimitParams, Matrices, Road, RoadClass, RoadParams, Signal, Simulation,
+    StateSpace, VehicleParams, NQ,
+};
 
 const H: f64 = 0.001;
 const G: f64 = 9.80665;
 
 fn external() -> RoadParams {
-    RoadParams {
-        generator: Generator::External,
-        ..RoadParams::default()
-    }
+    RoadParams { generator: Generator::External, ..RoadParams::default() }
 }
 
 fn linear() -> VehicleParams {
-    VehicleParams {
-        limits: LimitParams::linear(),
-        ..VehicleParams::default()
-    }
+    VehicleParams { limits: LimitParams::linear(), ..VehicleParams::default() }
 }
 
 /// Static axle loads from the moments about the body CG, written out here (spec §2: 800.5 / 532.5 kg).
 fn static_loads(p: &VehicleParams) -> [f64; 2] {
     let sprung = p.body_mass + p.engine_mass;
-    let front =
-        (p.rear_axle * sprung + p.engine_mount * p.engine_mass) / (p.front_axle + p.rear_axle);
-    [
-        (front + p.front_axle_mass) * G,
-        (sprung - front + p.rear_axle_mass) * G,
-    ]
+    let front = (p.rear_axle * sprung + p.engine_mount * p.engine_mass) / (p.front_axle + p.rear_axle);
+    [(front + p.front_axle_mass) * G, (sprung - front + p.rear_axle_mass) * G]
 }
 
 /// With contact and stops off the run is the linear model stepped as before they existed: one cached Φ, Γu, Γw
@@ -63,17 +53,10 @@ fn linear_setting_steps_bit_for_bit_like_the_linear_model() {
         x = d.step(&x, &u, &w);
         u = u_next;
         sim.advance_to(n as f64 * H);
-        let same = sim
-            .state()
-            .iter()
-            .zip(x.iter())
-            .all(|(a, b)| a.to_bits() == b.to_bits());
+        let same = sim.state().iter().zip(x.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
         assert!(same, "state differs at step {n}");
     }
-    assert!(
-        sim.lift_off(),
-        "the linear model's tyre pulls on this road (spec §1), which sets tire.liftOff"
-    );
+    assert!(sim.lift_off(), "the linear model's tyre pulls on this road (spec §1), which sets tire.liftOff");
     assert_eq!(sim.lift_off_count(), 0);
 }
 
@@ -81,10 +64,7 @@ fn linear_setting_steps_bit_for_bit_like_the_linear_model() {
 /// comes near lifting, no suspension near a stop).
 #[test]
 fn a_run_without_switches_is_the_linear_run() {
-    let road = RoadParams {
-        class: RoadClass::A,
-        ..RoadParams::default()
-    };
+    let road = RoadParams { class: RoadClass::A, ..RoadParams::default() };
     let run = |p: &VehicleParams| {
         let mut sim = Simulation::new(p, &road, H, 0.0, 60.0 / 3.6, 0.0).unwrap();
         let mut out = Vec::new();
@@ -106,11 +86,7 @@ fn front_airborne_system(p: &VehicleParams) -> (DMatrix<f64>, DVector<f64>) {
     let elements: [([f64; 5], f64, f64); 4] = [
         ([1.0, a, 0.0, -1.0, 0.0], p.front_stiffness, p.front_damping),
         ([1.0, -b, 0.0, 0.0, -1.0], p.rear_stiffness, p.rear_damping),
-        (
-            [-1.0, -e, 1.0, 0.0, 0.0],
-            p.mount_stiffness,
-            p.mount_damping,
-        ),
+        ([-1.0, -e, 1.0, 0.0, 0.0], p.mount_stiffness, p.mount_damping),
         ([0.0, 0.0, 0.0, 0.0, 1.0], kt, p.tire.damping),
     ];
     let mut k = DMatrix::<f64>::zeros(5, 5);
@@ -120,13 +96,7 @@ fn front_airborne_system(p: &VehicleParams) -> (DMatrix<f64>, DVector<f64>) {
         k += &d * d.transpose() * kk;
         c += &d * d.transpose() * cc;
     }
-    let m = [
-        p.body_mass,
-        p.pitch_inertia,
-        p.engine_mass,
-        p.front_axle_mass,
-        p.rear_axle_mass,
-    ];
+    let m = [p.body_mass, p.pitch_inertia, p.engine_mass, p.front_axle_mass, p.rear_axle_mass];
     let mut sys = DMatrix::<f64>::zeros(10, 10);
     let mut force = DVector::<f64>::zeros(10);
     for i in 0..5 {
@@ -179,18 +149,12 @@ fn a_lifted_wheel_follows_its_closed_form_free_flight_and_lands_at_its_root() {
     let v = 5.0;
     let mut sim = Simulation::new(&p, &external(), H, 0.0, v, 0.0).unwrap();
     sim.advance_to(0.1);
-    assert!(
-        sim.state().iter().take(2 * NQ).all(|x| *x == 0.0),
-        "at rest on the flat road"
-    );
+    assert!(sim.state().iter().take(2 * NQ).all(|x| *x == 0.0), "at rest on the flat road");
     let drop = -0.06;
     sim.set_height_input(drop).unwrap();
     let events = sim.take_events();
     assert_eq!(events.len(), 1, "{events:?}");
-    assert_eq!(
-        (events[0].time, events[0].axle, events[0].kind),
-        (0.1, 0, EventKind::LiftOff)
-    );
+    assert_eq!((events[0].time, events[0].axle, events[0].kind), (0.1, 0, EventKind::LiftOff));
     assert!(!sim.in_contact(0) && sim.in_contact(1));
 
     let (sys, force) = front_airborne_system(&p);
@@ -232,16 +196,12 @@ fn a_lifted_wheel_follows_its_closed_form_free_flight_and_lands_at_its_root() {
         }
     }
     let e = landed.unwrap();
-    println!("free flight: landing at {:.12} s (closed form {:.12} s), trajectory within {worst:.1e} of its scale", e.time, landing);
-    assert!(
-        worst < 1e-9,
-        "trajectory differs from the closed form by {worst:e}"
+    println!(
+        "free flight: landing at {:.12} s (closed form {:.12} s), trajectory within {worst:.1e} of its scale",
+        e.time, landing
     );
-    assert!(
-        (e.time - landing).abs() < 1e-9,
-        "landing at {} s, closed-form root {landing} s",
-        e.time
-    );
+    assert!(worst < 1e-9, "trajectory differs from the closed form by {worst:e}");
+    assert!((e.time - landing).abs() < 1e-9, "landing at {} s, closed-form root {landing} s", e.time);
     match e.kind {
         EventKind::Landing { airborne } => assert!((airborne - (landing - 0.1)).abs() < 1e-9),
         other => panic!("{other:?}"),
@@ -255,10 +215,7 @@ fn a_lifted_wheel_follows_its_closed_form_free_flight_and_lands_at_its_root() {
 #[test]
 fn rough_road_loads_flags_counts_and_step_independence() {
     let p = VehicleParams::default();
-    let road = RoadParams {
-        class: RoadClass::E,
-        ..RoadParams::default()
-    };
+    let road = RoadParams { class: RoadClass::E, ..RoadParams::default() };
     let statics = static_loads(&p);
     let v = 80.0 / 3.6;
     let run = |steps: &[f64], t_end: f64| {
@@ -292,52 +249,26 @@ fn rough_road_loads_flags_counts_and_step_independence() {
                 statics[axle]
             );
             if !contact[axle] {
-                assert_eq!(
-                    load, -statics[axle],
-                    "t = {t}: axle {axle} in the air carries nothing"
-                );
+                assert_eq!(load, -statics[axle], "t = {t}: axle {axle} in the air carries nothing");
             }
         }
     }
-    let lift_offs: Vec<_> = events
-        .iter()
-        .filter(|e| e.kind == EventKind::LiftOff)
-        .collect();
-    let landings: Vec<_> = events
-        .iter()
-        .filter(|e| matches!(e.kind, EventKind::Landing { .. }))
-        .collect();
+    let lift_offs: Vec<_> = events.iter().filter(|e| e.kind == EventKind::LiftOff).collect();
+    let landings: Vec<_> = events.iter().filter(|e| matches!(e.kind, EventKind::Landing { .. })).collect();
     assert_eq!(lift_offs.len() as u64, sim.lift_off_count());
-    let stop_contacts = events
-        .iter()
-        .filter(|e| matches!(e.kind, EventKind::StopContact { .. }))
-        .count();
+    let stop_contacts = events.iter().filter(|e| matches!(e.kind, EventKind::StopContact { .. })).count();
     assert_eq!(stop_contacts as u64, sim.stop_contact_count());
-    assert!(
-        sim.lift_off_count() > 10 && sim.lift_off() && stop_contacts > 0,
-        "class E at 80 km/h throws wheels"
-    );
+    assert!(sim.lift_off_count() > 10 && sim.lift_off() && stop_contacts > 0, "class E at 80 km/h throws wheels");
     for axle in 0..2 {
         let flights: f64 = landings
             .iter()
             .filter(|e| e.axle == axle)
-            .map(|e| {
-                if let EventKind::Landing { airborne } = e.kind {
-                    airborne
-                } else {
-                    0.0
-                }
-            })
+            .map(|e| if let EventKind::Landing { airborne } = e.kind { airborne } else { 0.0 })
             .sum();
         let still_up = if sim.in_contact(axle) {
             0.0
         } else {
-            60.0 - lift_offs
-                .iter()
-                .rev()
-                .find(|e| e.axle == axle)
-                .unwrap()
-                .time
+            60.0 - lift_offs.iter().rev().find(|e| e.axle == axle).unwrap().time
         };
         assert!(
             (flights + still_up - sim.airborne_time(axle)).abs() < 1e-9,
@@ -352,27 +283,15 @@ fn rough_road_loads_flags_counts_and_step_independence() {
             statics[axle]
         );
     }
-    println!(
-        "  {} stop engagements, {} modes visited",
-        sim.stop_contact_count(),
-        sim.modes_built()
-    );
+    println!("  {} stop engagements, {} modes visited", sim.stop_contact_count(), sim.modes_built());
 
     // Step-size independence over the first 8 s (every kind of event in it).
     let fine = &rows[..8000];
     let rms: Vec<f64> = (0..Signal::ALL.len())
-        .map(|j| {
-            (fine.iter().map(|r| r.1[j] * r.1[j]).sum::<f64>() / fine.len() as f64)
-                .sqrt()
-                .max(1e-300)
-        })
+        .map(|j| (fine.iter().map(|r| r.1[j] * r.1[j]).sum::<f64>() / fine.len() as f64).sqrt().max(1e-300))
         .collect();
     let fine_events: Vec<_> = events.iter().filter(|e| e.time <= 8.0).collect();
-    for steps in [
-        &[0.01][..],
-        &[0.0073],
-        &[0.0011, 0.0037, 0.0004, 0.01, 0.0022],
-    ] {
+    for steps in [&[0.01][..], &[0.0073], &[0.0011, 0.0037, 0.0004, 0.01, 0.0022]] {
         let (other, other_events, _) = run(steps, 8.0);
         let mut compared = 0;
         for (t, out, contact, airborne) in &other {
@@ -398,10 +317,7 @@ fn rough_road_loads_flags_counts_and_step_independence() {
         let other_events: Vec<_> = other_events.iter().filter(|e| e.time <= 8.0).collect();
         assert_eq!(other_events.len(), fine_events.len(), "{steps:?}");
         for (a, b) in other_events.iter().zip(&fine_events) {
-            assert!(
-                a.kind_matches(b) && (a.time - b.time).abs() < 1e-12,
-                "{steps:?}: {a:?} vs {b:?}"
-            );
+            assert!(a.kind_matches(b) && (a.time - b.time).abs() < 1e-12, "{steps:?}: {a:?} vs {b:?}");
         }
     }
 }
@@ -412,8 +328,7 @@ trait SameEvent {
 
 impl SameEvent for vehicle_ride::ride::Event {
     fn kind_matches(&self, other: &Self) -> bool {
-        self.axle == other.axle
-            && std::mem::discriminant(&self.kind) == std::mem::discriminant(&other.kind)
+        self.axle == other.axle && std::mem::discriminant(&self.kind) == std::mem::discriminant(&other.kind)
     }
 }
 
@@ -440,13 +355,7 @@ fn energy_balance_over_a_bump() {
     let mut sim = Simulation::new(&p, &external(), H, 0.0, v, 0.0).unwrap();
     let kt = 2.0 * p.tire.stiffness();
     let statics = static_loads(&p);
-    let m = [
-        p.body_mass,
-        p.pitch_inertia,
-        p.engine_mass,
-        p.front_axle_mass,
-        p.rear_axle_mass,
-    ];
+    let m = [p.body_mass, p.pitch_inertia, p.engine_mass, p.front_axle_mass, p.rear_axle_mass];
     let energy = |sim: &Simulation| {
         let x = sim.state();
         let q = &x.as_slice()[..NQ];
@@ -456,10 +365,7 @@ fn energy_balance_over_a_bump() {
         let df = q[0] + a * q[1] - q[3];
         let dr = q[0] - b * q[1] - q[4];
         let dm = q[2] - q[0] - e * q[1];
-        let springs = 0.5
-            * (p.front_stiffness * df * df
-                + p.rear_stiffness * dr * dr
-                + p.mount_stiffness * dm * dm);
+        let springs = 0.5 * (p.front_stiffness * df * df + p.rear_stiffness * dr * dr + p.mount_stiffness * dm * dm);
         // Tyre and gravity about the static equilibrium: ½kt(δ − δs)² on the road, −Ws·δ + ½kt·δs² off it (δ the
         // total compression), plus Ws·q, which makes the road's power F·q̇ with F the total tyre force.
         let road = sim.road_heights();
@@ -480,13 +386,7 @@ fn energy_balance_over_a_bump() {
     let e0 = energy(&sim);
     let mut work = 0.0;
     let mut t = 0.0;
-    let mut prev = (
-        sim.road_heights(),
-        [
-            sim.output(Signal::FrontTireLoad),
-            sim.output(Signal::RearTireLoad),
-        ],
-    );
+    let mut prev = (sim.road_heights(), [sim.output(Signal::FrontTireLoad), sim.output(Signal::RearTireLoad)]);
     let mut peak = 0.0f64;
     let mut lifted = false;
     while t < 0.5 {
@@ -501,30 +401,23 @@ fn energy_balance_over_a_bump() {
         t += dt;
         sim.advance_to(t);
         lifted |= !sim.in_contact(0);
-        let now = (
-            sim.road_heights(),
-            [
-                sim.output(Signal::FrontTireLoad),
-                sim.output(Signal::RearTireLoad),
-            ],
-        );
-        for axle in 0..2 {
+        let now = (sim.road_heights(), [sim.output(Signal::FrontTireLoad), sim.output(Signal::RearTireLoad)]);
+        for (axle, static_load) in statics.iter().enumerate() {
             // Road velocity is constant between samples; the total force is Ws + dynamic load (trapezoid).
-            let force = statics[axle] + 0.5 * (prev.1[axle] + now.1[axle]);
+            let force = static_load + 0.5 * (prev.1[axle] + now.1[axle]);
             work += force * (now.0[axle] - prev.0[axle]);
         }
         prev = now;
         peak = peak.max((energy(&sim) - e0).abs());
     }
     let change = energy(&sim) - e0;
-    println!("energy over the bump: work of the road {work:.6} J, change of energy {change:.6} J, peak |ΔE| {peak:.3} J");
+    println!(
+        "energy over the bump: work of the road {work:.6} J, change of energy {change:.6} J, peak |ΔE| {peak:.3} J"
+    );
     assert!(lifted, "test premise: the bump throws the front wheel");
     // The work by the trapezoid on 25 µs points: its error goes as dt² (measured: 1.8e-5 of the peak at 100 µs,
     // 1.4e-6 at 25 µs), so the bound is the quadrature's, not the FMU's.
-    assert!(
-        (work - change).abs() < 1e-5 * peak,
-        "work {work} J vs energy change {change} J (peak {peak} J)"
-    );
+    assert!((work - change).abs() < 1e-5 * peak, "work {work} J vs energy change {change} J (peak {peak} J)");
 }
 
 /// A state saved with a wheel in the air restores exactly: through the FMU's serialized state into a fresh
@@ -534,11 +427,7 @@ fn a_state_saved_in_the_air_restores_exactly() {
     let mut m = RideModel::default();
     m.road.class = RoadClass::E;
     m.speed = 80.0 / 3.6;
-    let exp = Experiment {
-        start_time: 0.0,
-        stop_time: None,
-        tolerance: None,
-    };
+    let exp = Experiment { start_time: 0.0, stop_time: None, tolerance: None };
     m.exit_initialization(&exp, &mut NoLog).unwrap();
     let mut t = 0.0;
     while m.in_contact(0) && m.in_contact(1) {
@@ -546,18 +435,11 @@ fn a_state_saved_in_the_air_restores_exactly() {
         t += 0.001;
         assert!(t < 30.0);
     }
-    let snap = Snapshot {
-        state: FmiState::StepComplete,
-        experiment: Some(exp),
-        model: m.clone(),
-    };
+    let snap = Snapshot { state: FmiState::StepComplete, experiment: Some(exp), model: m.clone() };
     let bytes = serialize(&snap).unwrap();
     let mut restored = deserialize::<RideModel>(&bytes).unwrap().model;
     restored.after_deserialize().unwrap();
-    assert_eq!(
-        (restored.in_contact(0), restored.in_contact(1)),
-        (m.in_contact(0), m.in_contact(1))
-    );
+    assert_eq!((restored.in_contact(0), restored.in_contact(1)), (m.in_contact(0), m.in_contact(1)));
     assert_eq!(restored.lift_off_count(), m.lift_off_count());
     let outputs = |m: &RideModel| {
         let s = m.simulation().unwrap();
@@ -571,13 +453,8 @@ fn a_state_saved_in_the_air_restores_exactly() {
     };
     for _ in 0..2000 {
         m.do_step(m.time(), 0.001, &mut NoLog).unwrap();
-        restored
-            .do_step(restored.time(), 0.001, &mut NoLog)
-            .unwrap();
+        restored.do_step(restored.time(), 0.001, &mut NoLog).unwrap();
         assert_eq!(outputs(&m), outputs(&restored));
     }
-    assert!(
-        m.lift_off_count() > restored.simulation().map_or(0, |_| 0),
-        "the continuation saw more events"
-    );
+    assert!(m.lift_off_count() > restored.simulation().map_or(0, |_| 0), "the continuation saw more events");
 }

@@ -7,8 +7,8 @@ use std::ptr::{null, null_mut};
 use vehicle_ride::exports::*;
 use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
 use vehicle_ride::fmi2::Model;
-use vehicle_ride::ride::{Generator, VehicleParams};
 use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::{Generator, VehicleParams};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 
@@ -21,7 +21,8 @@ struct Fmu(fmi2Component);
 impl Fmu {
     fn new(external: bool) -> Self {
         let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"d".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
+        let c =
+            unsafe { fmi2Instantiate(c"d".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
         assert!(!c.is_null());
         let f = Fmu(c);
         assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
@@ -62,8 +63,22 @@ impl Fmu {
         let u: Vec<u32> = unknowns.iter().map(|n| vr(n)).collect();
         let k: Vec<u32> = knowns.iter().map(|n| vr(n)).collect();
         let mut out = vec![f64::NAN; u.len()];
-        let s = unsafe { fmi2GetDirectionalDerivative(self.0, u.as_ptr(), u.len(), k.as_ptr(), k.len(), seed.as_ptr(), out.as_mut_ptr()) };
-        if s == OK { Ok(out) } else { Err(s) }
+        let s = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.0,
+                u.as_ptr(),
+                u.len(),
+                k.as_ptr(),
+                k.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        if s == OK {
+            Ok(out)
+        } else {
+            Err(s)
+        }
     }
 }
 

@@ -17,11 +17,11 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
 fn stiffness_from_energy(front: f64, rear: f64, mount: f64, tire: f64, p: &VehicleParams) -> Mat5 {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);
     let rows: [([f64; 5], f64); 5] = [
-        ([1.0, a, 0.0, -1.0, 0.0], front), // Δf = zb + aθ − zf
-        ([1.0, -b, 0.0, 0.0, -1.0], rear), // Δr = zb − bθ − zr
+        ([1.0, a, 0.0, -1.0, 0.0], front),  // Δf = zb + aθ − zf
+        ([1.0, -b, 0.0, 0.0, -1.0], rear),  // Δr = zb − bθ − zr
         ([-1.0, -e, 1.0, 0.0, 0.0], mount), // Δm = ze − zb − eθ
-        ([0.0, 0.0, 0.0, 1.0, 0.0], tire), // front tyre zf − qf
-        ([0.0, 0.0, 0.0, 0.0, 1.0], tire), // rear tyre zr − qr
+        ([0.0, 0.0, 0.0, 1.0, 0.0], tire),  // front tyre zf − qf
+        ([0.0, 0.0, 0.0, 0.0, 1.0], tire),  // rear tyre zr − qr
     ];
     let mut k = Mat5::zeros();
     for (d, kk) in rows {
@@ -233,7 +233,9 @@ fn a_raised_road_starts_and_stays_in_static_equilibrium() {
         for s in [Signal::BodyHeave, Signal::EngineHeave, Signal::FrontAxleHeave, Signal::RearAxleHeave] {
             assert!((sim.output(s) - h).abs() < 1e-14, "{s:?} {}", sim.output(s));
         }
-        for s in [Signal::Pitch, Signal::SeatAcceleration, Signal::FrontTireLoad, Signal::RearTireLoad, Signal::FrontTravel] {
+        for s in
+            [Signal::Pitch, Signal::SeatAcceleration, Signal::FrontTireLoad, Signal::RearTireLoad, Signal::FrontTravel]
+        {
             assert!(sim.output(s).abs() < 1e-9, "{s:?} {}", sim.output(s));
         }
     }
@@ -258,9 +260,8 @@ fn engine_response_starts_in_its_periodic_steady_state() {
     assert!(drift < 1e-9, "state after one period differs by {drift}");
     // Frequency response.
     let m = Matrices::new(&p);
-    let dyn_stiff = DMatrix::from_fn(5, 5, |i, j| {
-        Complex::new(m.k[(i, j)] - omega * omega * m.m[(i, j)], omega * m.c[(i, j)])
-    });
+    let dyn_stiff =
+        DMatrix::from_fn(5, 5, |i, j| Complex::new(m.k[(i, j)] - omega * omega * m.m[(i, j)], omega * m.c[(i, j)]));
     let mut f = nalgebra::DVector::from_element(5, Complex::new(0.0, 0.0));
     f[dof::ENGINE] = Complex::new(p.engine.amplitude(), 0.0);
     let q = dyn_stiff.lu().solve(&f).unwrap();
@@ -312,8 +313,7 @@ fn results_do_not_depend_on_the_communication_step() {
 
 #[test]
 fn invalid_parameters_are_named() {
-    let mut p = VehicleParams::default();
-    p.body_mass = -1.0;
+    let p = VehicleParams { body_mass: -1.0, ..VehicleParams::default() };
     let e = p.validate().unwrap_err();
     assert_eq!(e.name, "body.mass");
     assert!(e.to_string().contains("-1"), "{e}");

@@ -210,7 +210,7 @@ fn wiener_cutoff_psd_and_variance() {
     let road = Road::new(&p, WHEELBASE).unwrap();
     let sigma = road.wiener_sigma().unwrap();
     assert!((sigma - 0.01912).abs() < 5e-5, "σ = {sigma}"); // class C, n_c = 0.011: 19.1 mm
-    // Every (DS/Δx)-th grid point is exactly AR(1) with φ_s = φ^(DS/Δx), variance σ²; its one-sided PSD:
+                                                            // Every (DS/Δx)-th grid point is exactly AR(1) with φ_s = φ^(DS/Δx), variance σ²; its one-sided PSD:
     let m = (DS / WIENER_DX).round() as i32;
     let phi = (-std::f64::consts::TAU * p.cutoff_frequency * WIENER_DX).exp().powi(m);
     let s2 = sigma * sigma;
@@ -340,7 +340,7 @@ fn external_replays_front_one_wheelbase_later() {
     let wb = 2.5;
     let f = |x: f64| 0.01 * (0.7 * x).sin() + 0.004 * (3.1 * x).cos();
     let f2max = 0.01 * 0.49 + 0.004 * 3.1 * 3.1; // max |f''|
-    // Constant speed, L a multiple of the step: exact replay.
+                                                 // Constant speed, L a multiple of the step: exact replay.
     let mut r = Road::new(&p, wb).unwrap();
     let h: Vec<[f64; 2]> = (0..4000).map(|i| r.heights(i as f64 * 0.125, f(i as f64 * 0.125))).collect();
     for (i, hi) in h.iter().enumerate() {
@@ -383,10 +383,9 @@ fn increment_variance(p: &RoadParams, delta: f64) -> f64 {
 fn no_seam_at_segment_boundaries() {
     let delta = 0.1;
     // Short segments (36 m) for many boundaries; then the default layout.
-    for (p, count) in [
-        (RoadParams { min_frequency: 0.5, ..RoadParams::default() }, 2000usize),
-        (RoadParams::default(), 60),
-    ] {
+    for (p, count) in
+        [(RoadParams { min_frequency: 0.5, ..RoadParams::default() }, 2000usize), (RoadParams::default(), 60)]
+    {
         let mut road = Road::new(&p, WHEELBASE).unwrap();
         let lay = road.segment_layout();
         assert_eq!(lay.len(), 1);

@@ -118,5 +118,8 @@ fn eight_threads_match_sequential_runs_bit_for_bit() {
     for k in 1..THREADS {
         assert_ne!(sequential[0], sequential[k], "instances 0 and {k} ran identically");
     }
-    println!("threads: {THREADS} instances x {STEPS} steps x {} outputs, parallel == sequential bit for bit", outputs.len());
+    println!(
+        "threads: {THREADS} instances x {STEPS} steps x {} outputs, parallel == sequential bit for bit",
+        outputs.len()
+    );
 }

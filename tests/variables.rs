@@ -2,8 +2,8 @@
 //! limits the model enforces.
 
 use vehicle_ride::fmi2::{Kind, Model};
-use vehicle_ride::ride::VehicleParams;
 use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::VehicleParams;
 
 #[test]
 fn advertised_minimum_is_the_physics_rule_for_every_vehicle_parameter() {
@@ -40,5 +40,8 @@ fn readme_variable_table_is_current() {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
     let text = std::fs::read_to_string(path).expect("README.md");
     let spliced = markdown::splice(&text, &variables_markdown::<RideModel>()).expect("README.md has the table marks");
-    assert!(spliced == text, "README.md's variable table is stale: run `cargo run --bin model-description -- --readme`");
+    assert!(
+        spliced == text,
+        "README.md's variable table is stale: run `cargo run --bin model-description -- --readme`"
+    );
 }

@@ -15,11 +15,7 @@ fn committed() -> String {
 fn header_attribute(xml: &str, name: &str) -> String {
     let header = &xml[xml.find("<fmiModelDescription").expect("root element")..];
     let header = &header[..header.find('>').expect("end of the root tag")];
-    let start = header
-        .find(&format!(" {name}=\""))
-        .unwrap_or_else(|| panic!("no {name} attribute"))
-        + name.len()
-        + 3;
+    let start = header.find(&format!(" {name}=\"")).unwrap_or_else(|| panic!("no {name} attribute")) + name.len() + 3;
     header[start..start + header[start..].find('"').expect("closing quote")].to_owned()
 }
 
@@ -35,8 +31,5 @@ fn committed_model_description_is_current() {
 fn the_guid_checked_at_instantiation_is_the_committed_one() {
     let xml = committed();
     assert_eq!(RideModel::guid(), header_attribute(&xml, "guid"));
-    assert_eq!(
-        header_attribute(&xml, "generationTool"),
-        format!("vehicle-ride {}", env!("CARGO_PKG_VERSION"))
-    );
+    assert_eq!(header_attribute(&xml, "generationTool"), format!("vehicle-ride {}", env!("CARGO_PKG_VERSION")));
 }

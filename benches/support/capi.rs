@@ -15,7 +15,11 @@ pub const OK: fmi2Status = fmi2Status::fmi2OK;
 
 /// Value reference of a variable by name.
 pub fn vr(name: &str) -> u32 {
-    RideModel::variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+    RideModel::variables()
+        .iter()
+        .find(|v| v.name == name)
+        .unwrap_or_else(|| panic!("no variable {name}"))
+        .value_reference
 }
 
 /// Value references of every Real output, in table order.
@@ -61,7 +65,9 @@ impl Fmu {
     /// Instantiated, experiment set up from t = 0 (to `stop` if given), in initialisation mode.
     pub fn initializing(stop: Option<f64>) -> Self {
         let guid = CString::new(RideModel::guid()).unwrap();
-        let c = unsafe { fmi2Instantiate(c"bench".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
+        let c = unsafe {
+            fmi2Instantiate(c"bench".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0)
+        };
         assert!(!c.is_null(), "fmi2Instantiate failed");
         let f = Fmu(c);
         let (defined, stop) = match stop {

@@ -88,9 +88,15 @@ impl Model for RideModel {
     fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {
         match (name, &mut self.sim) {
             ("vehicle.speed", Some(sim)) => sim.set_speed_rate(rate).map_err(model_error),
-            ("vehicle.speed", None) => Ok(self.speed_rate = rate),
+            ("vehicle.speed", None) => {
+                self.speed_rate = rate;
+                Ok(())
+            }
             ("road.heightInput", Some(sim)) => sim.set_height_rate(rate).map_err(model_error),
-            ("road.heightInput", None) => Ok(self.height_rate = rate),
+            ("road.heightInput", None) => {
+                self.height_rate = rate;
+                Ok(())
+            }
             _ => Err(ModelError::new(format!("{name} cannot be interpolated"))),
         }
     }
@@ -123,7 +129,11 @@ impl Model for RideModel {
         check_internal_step(self.internal_step).map_err(model_error)?;
         check_speed(self.speed).map_err(model_error)?;
         check_height(self.height_input).map_err(model_error)?;
-        if !(self.comfort_start.is_finite() && self.start_time.is_finite() && self.speed_rate.is_finite() && self.height_rate.is_finite()) {
+        if !(self.comfort_start.is_finite()
+            && self.start_time.is_finite()
+            && self.speed_rate.is_finite()
+            && self.height_rate.is_finite())
+        {
             return Err(ModelError::new("the FMU state is corrupt: a time or input rate is not a finite number."));
         }
         if let Some(sim) = &mut self.sim {

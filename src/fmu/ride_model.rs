@@ -3,11 +3,11 @@
 use serde::{Deserialize, Serialize};
 
 use crate::fmi2::{ModelError, ModelResult};
+use crate::ride::comfort::ComfortReaction;
 use crate::ride::{
     check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator, InvalidParameter,
     RoadClass, RoadParams, Signal, Simulation, VehicleParams,
 };
-use crate::ride::comfort::ComfortReaction;
 
 /// Default internal step, s.
 pub const DEFAULT_INTERNAL_STEP: f64 = 0.001;
@@ -112,7 +112,8 @@ impl RideModel {
     }
 
     pub(super) fn start(&self, t0: f64) -> Result<Simulation, InvalidParameter> {
-        let mut sim = Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)?;
+        let mut sim =
+            Simulation::new(&self.vehicle, &self.road, self.internal_step, t0, self.speed, self.height_input)?;
         sim.set_comfort_start(self.comfort_start)?;
         if self.speed_rate != 0.0 {
             sim.set_speed_rate(self.speed_rate)?;
@@ -172,23 +173,15 @@ impl RideModel {
     }
 
     pub fn lift_off_count(&self) -> i32 {
-        self.sim
-            .as_ref()
-            .map_or(0, |sim| clamp_count(sim.lift_off_count()))
+        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.lift_off_count()))
     }
 
     pub fn stop_contact_count(&self) -> i32 {
-        self.sim
-            .as_ref()
-            .map_or(0, |sim| clamp_count(sim.stop_contact_count()))
+        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.stop_contact_count()))
     }
 
     /// A fixed Boolean of the vehicle (contact or stops on or off).
-    pub fn set_limit_flag(
-        &mut self,
-        name: &str,
-        apply: impl FnOnce(&mut VehicleParams),
-    ) -> ModelResult {
+    pub fn set_limit_flag(&mut self, name: &str, apply: impl FnOnce(&mut VehicleParams)) -> ModelResult {
         self.set_vehicle(name, apply)
     }
 
@@ -243,10 +236,7 @@ pub(super) fn describe_event(e: &Event) -> String {
     match e.kind {
         EventKind::LiftOff => format!("t = {} s: the {which} tyre left the road.", e.time),
         EventKind::Landing { airborne } => {
-            format!(
-                "t = {} s: the {which} tyre landed after {airborne:.6} s in the air.",
-                e.time
-            )
+            format!("t = {} s: the {which} tyre landed after {airborne:.6} s in the air.", e.time)
         }
         EventKind::StopContact { bump } => {
             format!(
@@ -256,11 +246,7 @@ pub(super) fn describe_event(e: &Event) -> String {
             )
         }
         EventKind::StopRelease { bump } => {
-            format!(
-                "t = {} s: the {which} suspension left its {} stop.",
-                e.time,
-                if bump { "bump" } else { "rebound" }
-            )
+            format!("t = {} s: the {which} suspension left its {} stop.", e.time, if bump { "bump" } else { "rebound" })
         }
     }
 }

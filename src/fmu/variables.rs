@@ -3,12 +3,12 @@
 //! layer's get/set and the description writer both read this table. Start values are the physics
 //! defaults, read through the getters from `RideModel::default()`.
 
+use super::RideModel;
 use crate::fmi2::{
-    Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Initial, Kind, ModelInfo,
-    Unit, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Initial, Kind, ModelInfo, Unit,
+    Variability, Variable,
 };
 use crate::ride::Signal;
-use super::RideModel;
 
 /// A parameter (initial exact) of type Real.
 macro_rules! real_parameter {
@@ -381,12 +381,23 @@ const NO_DISPLAY: &[DisplayUnit] = &[];
 static UNITS: &[Unit] = &[
     Unit { name: "1", base: base(0, 0, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
     Unit { name: "1/m", base: base(0, -1, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
-    Unit { name: "N", base: base(1, 1, -2, 0), factor: 1.0, display_units: &[DisplayUnit { name: "kN", factor: 1e-3, offset: 0.0 }] },
+    Unit {
+        name: "N",
+        base: base(1, 1, -2, 0),
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "kN", factor: 1e-3, offset: 0.0 }],
+    },
     Unit { name: "N.s/m", base: base(1, 0, -1, 0), factor: 1.0, display_units: NO_DISPLAY },
-    Unit { name: "N/m", base: base(1, 0, -2, 0), factor: 1.0, display_units: &[DisplayUnit { name: "kN/m", factor: 1e-3, offset: 0.0 }] },
+    Unit {
+        name: "N/m",
+        base: base(1, 0, -2, 0),
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "kN/m", factor: 1e-3, offset: 0.0 }],
+    },
     Unit {
         name: "Pa",
-        base: base(1, -1, -2, 0), factor: 1.0,
+        base: base(1, -1, -2, 0),
+        factor: 1.0,
         display_units: &[
             DisplayUnit { name: "MPa", factor: 1e-6, offset: 0.0 },
             DisplayUnit { name: "bar", factor: 1e-5, offset: 0.0 },
@@ -395,11 +406,26 @@ static UNITS: &[Unit] = &[
     Unit { name: "kg", base: base(1, 0, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
     Unit { name: "kg.m", base: base(1, 1, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
     Unit { name: "kg.m2", base: base(1, 2, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
-    Unit { name: "m", base: base(0, 1, 0, 0), factor: 1.0, display_units: &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }] },
-    Unit { name: "m/s", base: base(0, 1, -1, 0), factor: 1.0, display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }] },
+    Unit {
+        name: "m",
+        base: base(0, 1, 0, 0),
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "mm", factor: 1e3, offset: 0.0 }],
+    },
+    Unit {
+        name: "m/s",
+        base: base(0, 1, -1, 0),
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }],
+    },
     Unit { name: "m/s2", base: base(0, 1, -2, 0), factor: 1.0, display_units: NO_DISPLAY },
     Unit { name: "m3", base: base(0, 3, 0, 0), factor: 1.0, display_units: NO_DISPLAY },
-    Unit { name: "rad", base: base(0, 0, 0, 1), factor: 1.0, display_units: &[DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }] },
+    Unit {
+        name: "rad",
+        base: base(0, 0, 0, 1),
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "deg", factor: 57.29577951308232, offset: 0.0 }],
+    },
     Unit { name: "rad/s", base: base(0, 0, -1, 1), factor: 1.0, display_units: NO_DISPLAY },
     Unit { name: "rad/s2", base: base(0, 0, -2, 1), factor: 1.0, display_units: NO_DISPLAY },
     // Revolutions per minute: 1 rpm = 1/60 s⁻¹ (revolutions are dimensionless).
@@ -441,8 +467,16 @@ static ENUM_TYPES: &[EnumType] = &[
         items: &[
             EnumItem { name: "Spectral", value: 1, description: "Random-phase cosine sum (inverse FFT) on the band" },
             EnumItem { name: "Harmonic", value: 2, description: "One sine per 1/3-octave band (third source paper)" },
-            EnumItem { name: "Wiener", value: 3, description: "Wiener process, optionally with a cut-off (first source paper)" },
-            EnumItem { name: "External", value: 4, description: "Front height from road.heightInput; rear replays it one wheelbase later" },
+            EnumItem {
+                name: "Wiener",
+                value: 3,
+                description: "Wiener process, optionally with a cut-off (first source paper)",
+            },
+            EnumItem {
+                name: "External",
+                value: 4,
+                description: "Front height from road.heightInput; rear replays it one wheelbase later",
+            },
         ],
     },
 ];

@@ -1,8 +1,8 @@
 //! Exact discretisation of `ẋ = A x + B u + Bw u̇` for an input that is linear in time over the step
 //! (first-order hold), by the matrix exponential of the Van Loan block matrix (spec §5).
 
-use nalgebra::SMatrix;
 use super::half_car::{Input, InputMatrix, State, StateMatrix, StateSpace, NU, NX};
+use nalgebra::SMatrix;
 
 /// Size of the Van Loan block matrix `[[A, B, Bw], [0, 0, I], [0, 0, 0]]` acting on `[x; u; u̇]`.
 pub const NA: usize = NX + 2 * NU;
@@ -111,4 +111,3 @@ impl DiscreteCache {
         &self.partial[i]
     }
 }
-

@@ -70,25 +70,12 @@ pub fn suspension_row(axle: usize, p: &VehicleParams) -> Vec5 {
 }
 
 /// Assemble `K` (or `C`) from the element values: the same pattern for stiffness and damping (spec §1).
-fn assemble(
-    front: f64,
-    rear: f64,
-    mount: f64,
-    tire_front: f64,
-    tire_rear: f64,
-    p: &VehicleParams,
-) -> Mat5 {
+fn assemble(front: f64, rear: f64, mount: f64, tire_front: f64, tire_rear: f64, p: &VehicleParams) -> Mat5 {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);
     let (f, r, m) = (front, rear, mount);
     let upper = [
         [f + r + m, f * a - r * b + m * e, -m, -f, -r],
-        [
-            0.0,
-            f * a * a + r * b * b + m * e * e,
-            -m * e,
-            -f * a,
-            r * b,
-        ],
+        [0.0, f * a * a + r * b * b + m * e * e, -m * e, -f * a, r * b],
         [0.0, 0.0, m, 0.0, 0.0],
         [0.0, 0.0, 0.0, f + tire_front, 0.0],
         [0.0, 0.0, 0.0, 0.0, r + tire_rear],
@@ -125,22 +112,8 @@ impl Matrices {
             p.front_axle_mass,
             p.rear_axle_mass,
         ]));
-        let k = assemble(
-            spring(0, p.front_stiffness),
-            spring(1, p.rear_stiffness),
-            p.mount_stiffness,
-            ktf,
-            ktr,
-            p,
-        );
-        let c = assemble(
-            p.front_damping,
-            p.rear_damping,
-            p.mount_damping,
-            ctf,
-            ctr,
-            p,
-        );
+        let k = assemble(spring(0, p.front_stiffness), spring(1, p.rear_stiffness), p.mount_stiffness, ktf, ktr, p);
+        let c = assemble(p.front_damping, p.rear_damping, p.mount_damping, ctf, ctr, p);
         let mut kq = Mat5x2::zeros();
         kq[(dof::FRONT, 0)] = ktf;
         kq[(dof::REAR, 1)] = ktr;
@@ -162,23 +135,13 @@ impl Matrices {
                 StopState::Rebound => f0 += d * (kstop * p.limits.rebound_travel[axle]),
             }
         }
-        Self {
-            m,
-            c,
-            k,
-            kq,
-            cq,
-            f0,
-        }
+        Self { m, c, k, kq, cq, f0 }
     }
 
     /// Static deflection under a constant road height: `q = K⁻¹ Kq u`.
     pub fn static_position(&self, u: &Input) -> SVector<f64, NQ> {
         // K is symmetric positive definite for valid parameters (every element spring > 0).
-        let chol = self
-            .k
-            .cholesky()
-            .expect("K is positive definite for validated parameters");
+        let chol = self.k.cholesky().expect("K is positive definite for validated parameters");
         chol.solve(&(self.kq * u))
     }
 }
@@ -197,22 +160,17 @@ impl StateSpace {
     pub fn new(mats: &Matrices, p: &VehicleParams) -> Self {
         let minv = Mat5::from_diagonal(&mats.m.diagonal().map(|v| 1.0 / v));
         let mut a = StateMatrix::zeros();
-        a.fixed_view_mut::<NQ, NQ>(0, NQ)
-            .copy_from(&Mat5::identity());
-        a.fixed_view_mut::<NQ, NQ>(NQ, 0)
-            .copy_from(&(-minv * mats.k));
-        a.fixed_view_mut::<NQ, NQ>(NQ, NQ)
-            .copy_from(&(-minv * mats.c));
+        a.fixed_view_mut::<NQ, NQ>(0, NQ).copy_from(&Mat5::identity());
+        a.fixed_view_mut::<NQ, NQ>(NQ, 0).copy_from(&(-minv * mats.k));
+        a.fixed_view_mut::<NQ, NQ>(NQ, NQ).copy_from(&(-minv * mats.c));
         let omega = p.engine.omega();
         a[(NQ + dof::ENGINE, OSC_COS)] = p.engine.amplitude() / p.engine_mass;
         a[(OSC_COS, OSC_SIN)] = -omega;
         a[(OSC_SIN, OSC_COS)] = omega;
         let mut b = InputMatrix::zeros();
-        b.fixed_view_mut::<NQ, NU>(NQ, 0)
-            .copy_from(&(minv * mats.kq));
+        b.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.kq));
         let mut bw = InputMatrix::zeros();
-        bw.fixed_view_mut::<NQ, NU>(NQ, 0)
-            .copy_from(&(minv * mats.cq));
+        bw.fixed_view_mut::<NQ, NU>(NQ, 0).copy_from(&(minv * mats.cq));
         // Body accelerations depend on the state only (the road acts on the axles), so the filters' inputs
         // are rows of A.
         let seat = seat_row(&a, p.seat);
@@ -225,10 +183,9 @@ impl StateSpace {
             c0.fixed_rows_mut::<NQ>(NQ).copy_from(&acc);
             // The filters see the constant part of the accelerations they weight.
             let seat_c = acc[dof::BODY] + p.seat * acc[dof::PITCH];
-            for (f, first, input) in [
-                (Weighting::Wk.state_space(), WK0, seat_c),
-                (Weighting::We.state_space(), WE0, acc[dof::PITCH]),
-            ] {
+            for (f, first, input) in
+                [(Weighting::Wk.state_space(), WK0, seat_c), (Weighting::We.state_space(), WE0, acc[dof::PITCH])]
+            {
                 for i in 0..f.order() {
                     c0[first + i] += f.b[i] * input;
                 }
@@ -280,21 +237,11 @@ pub struct OutputMap {
 
 impl OutputMap {
     fn from_row(cx: OutputRow) -> Self {
-        Self {
-            cx,
-            du: SMatrix::zeros(),
-            dw: SMatrix::zeros(),
-            d0: 0.0,
-        }
+        Self { cx, du: SMatrix::zeros(), dw: SMatrix::zeros(), d0: 0.0 }
     }
 
     fn constant(d0: f64) -> Self {
-        Self {
-            cx: OutputRow::zeros(),
-            du: SMatrix::zeros(),
-            dw: SMatrix::zeros(),
-            d0,
-        }
+        Self { cx: OutputRow::zeros(), du: SMatrix::zeros(), dw: SMatrix::zeros(), d0 }
     }
 
     fn state(i: usize) -> Self {
@@ -390,11 +337,8 @@ impl Outputs {
             d0: ss.c0[NQ + i],
         });
         let seat_c = ss.c0[NQ + dof::BODY] + p.seat * ss.c0[NQ + dof::PITCH];
-        let mut weighted_seat = OutputMap::from_row(filter_output(
-            &Weighting::Wk.state_space(),
-            WK0,
-            &seat_row(&ss.a, p.seat),
-        ));
+        let mut weighted_seat =
+            OutputMap::from_row(filter_output(&Weighting::Wk.state_space(), WK0, &seat_row(&ss.a, p.seat)));
         weighted_seat.d0 = Weighting::Wk.state_space().d * seat_c;
         let mut weighted_pitch = OutputMap::from_row(filter_output(
             &Weighting::We.state_space(),
@@ -432,23 +376,15 @@ impl Outputs {
             Quantity::SeatAcceleration => {
                 OutputMap::combine(&[(1.0, &self.accel[BODY]), (self.seat, &self.accel[PITCH])])
             }
-            Quantity::EngineForce => {
-                OutputMap::combine(&[(self.force, &OutputMap::state(OSC_COS))])
-            }
+            Quantity::EngineForce => OutputMap::combine(&[(self.force, &OutputMap::state(OSC_COS))]),
             // travel = −Δ, Δf = zb + aθ − zf, Δr = zb − bθ − zr, Δm = ze − zb − eθ
-            Quantity::FrontTravel => OutputMap::combine(&[
-                (-1.0, &pos(BODY)),
-                (-self.a, &pos(PITCH)),
-                (1.0, &pos(FRONT)),
-            ]),
-            Quantity::RearTravel => {
-                OutputMap::combine(&[(-1.0, &pos(BODY)), (self.b, &pos(PITCH)), (1.0, &pos(REAR))])
+            Quantity::FrontTravel => {
+                OutputMap::combine(&[(-1.0, &pos(BODY)), (-self.a, &pos(PITCH)), (1.0, &pos(FRONT))])
             }
-            Quantity::MountTravel => OutputMap::combine(&[
-                (-1.0, &pos(ENGINE)),
-                (1.0, &pos(BODY)),
-                (self.e, &pos(PITCH)),
-            ]),
+            Quantity::RearTravel => OutputMap::combine(&[(-1.0, &pos(BODY)), (self.b, &pos(PITCH)), (1.0, &pos(REAR))]),
+            Quantity::MountTravel => {
+                OutputMap::combine(&[(-1.0, &pos(ENGINE)), (1.0, &pos(BODY)), (self.e, &pos(PITCH))])
+            }
             Quantity::FrontTireLoad => self.tire_load(FRONT, 0),
             Quantity::RearTireLoad => self.tire_load(REAR, 1),
             Quantity::WeightedSeat => self.weighted_seat.clone(),
@@ -463,14 +399,12 @@ impl Outputs {
         let k = self.stop_stiffness;
         match self.mode.axles[axle].stop {
             StopState::Free => OutputMap::constant(0.0),
-            StopState::Bump => OutputMap::combine(&[
-                (k, &travel),
-                (-k * self.bump_travel[axle], &OutputMap::constant(1.0)),
-            ]),
-            StopState::Rebound => OutputMap::combine(&[
-                (k, &travel),
-                (k * self.rebound_travel[axle], &OutputMap::constant(1.0)),
-            ]),
+            StopState::Bump => {
+                OutputMap::combine(&[(k, &travel), (-k * self.bump_travel[axle], &OutputMap::constant(1.0))])
+            }
+            StopState::Rebound => {
+                OutputMap::combine(&[(k, &travel), (k * self.rebound_travel[axle], &OutputMap::constant(1.0))])
+            }
         }
     }
 

@@ -1,8 +1,8 @@
 //! The physics: a 5-DOF half vehicle on a random road. Plain Rust, SI units, no FMI types.
-pub mod road;
 pub mod comfort;
-pub mod spectrum;
 mod error;
+pub mod road;
+pub mod spectrum;
 pub use error::InvalidParameter;
 mod discretize;
 mod half_car;
@@ -12,8 +12,8 @@ mod params;
 
 pub use discretize::{augmented, augmented_affine, Augmented, AugmentedAffine, Discrete, DiscreteCache, NA, NA1};
 pub use half_car::{
-    dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace, NQ, NU, NX,
-    N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
+    dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace,
+    NQ, NU, NX, N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
 };
 pub use params::{EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ};
 mod ramp;

@@ -31,12 +31,7 @@ pub struct Mode {
 
 impl Mode {
     /// Both tyres on the road, both suspensions free: the linear model of spec §1.
-    pub const BASE: Mode = Mode {
-        axles: [AxleMode {
-            airborne: false,
-            stop: StopState::Free,
-        }; 2],
-    };
+    pub const BASE: Mode = Mode { axles: [AxleMode { airborne: false, stop: StopState::Free }; 2] };
     /// Number of modes: (2 tyre × 3 stop states)² = 36.
     pub const COUNT: usize = 36;
 
@@ -102,9 +97,7 @@ mod tests {
                     airborne: k % 2 == 1,
                     stop: [StopState::Free, StopState::Bump, StopState::Rebound][k / 2],
                 };
-                let m = Mode {
-                    axles: [axle(f), axle(r)],
-                };
+                let m = Mode { axles: [axle(f), axle(r)] };
                 assert!(!seen[m.index()]);
                 seen[m.index()] = true;
             }

@@ -81,12 +81,7 @@ pub struct TireParams {
 
 impl Default for TireParams {
     fn default() -> Self {
-        Self {
-            pressure: 250_000.0,
-            width: 0.195,
-            rim_diameter: 0.381,
-            damping: 0.0,
-        }
+        Self { pressure: 250_000.0, width: 0.195, rim_diameter: 0.381, damping: 0.0 }
     }
 }
 
@@ -114,11 +109,7 @@ pub struct EngineParams {
 
 impl Default for EngineParams {
     fn default() -> Self {
-        Self {
-            speed: 750.0,
-            order: 2,
-            unbalance: 0.00645,
-        }
+        Self { speed: 750.0, order: 2, unbalance: 0.00645 }
     }
 }
 
@@ -203,11 +194,7 @@ impl Default for LimitParams {
 impl LimitParams {
     /// Neither contact nor stops: the linear model of spec §1.
     pub fn linear() -> Self {
-        Self {
-            unilateral_contact: false,
-            stops: false,
-            ..Self::default()
-        }
+        Self { unilateral_contact: false, stops: false, ..Self::default() }
     }
 
     /// Whether any switch between linear modes can happen.
@@ -261,68 +248,28 @@ impl VehicleParams {
             ("geometry.rearAxle", self.rear_axle, Rule::Positive),
             ("geometry.engineMount", self.engine_mount, Rule::Finite),
             ("geometry.seat", self.seat, Rule::Finite),
-            (
-                "suspension.front.stiffness",
-                self.front_stiffness,
-                Rule::Positive,
-            ),
-            (
-                "suspension.rear.stiffness",
-                self.rear_stiffness,
-                Rule::Positive,
-            ),
-            (
-                "suspension.front.damping",
-                self.front_damping,
-                Rule::NonNegative,
-            ),
-            (
-                "suspension.rear.damping",
-                self.rear_damping,
-                Rule::NonNegative,
-            ),
-            (
-                "engine.mountStiffness",
-                self.mount_stiffness,
-                Rule::Positive,
-            ),
+            ("suspension.front.stiffness", self.front_stiffness, Rule::Positive),
+            ("suspension.rear.stiffness", self.rear_stiffness, Rule::Positive),
+            ("suspension.front.damping", self.front_damping, Rule::NonNegative),
+            ("suspension.rear.damping", self.rear_damping, Rule::NonNegative),
+            ("engine.mountStiffness", self.mount_stiffness, Rule::Positive),
             ("engine.mountDamping", self.mount_damping, Rule::NonNegative),
             ("tire.pressure", t.pressure, Rule::Positive),
             ("tire.width", t.width, Rule::Positive),
             ("tire.rimDiameter", t.rim_diameter, Rule::Positive),
             ("tire.damping", t.damping, Rule::NonNegative),
             ("engine.unbalance", e.unbalance, Rule::NonNegative),
-            (
-                "suspension.front.bumpTravel",
-                l.bump_travel[0],
-                Rule::Positive,
-            ),
-            (
-                "suspension.rear.bumpTravel",
-                l.bump_travel[1],
-                Rule::Positive,
-            ),
-            (
-                "suspension.front.reboundTravel",
-                l.rebound_travel[0],
-                Rule::Positive,
-            ),
-            (
-                "suspension.rear.reboundTravel",
-                l.rebound_travel[1],
-                Rule::Positive,
-            ),
+            ("suspension.front.bumpTravel", l.bump_travel[0], Rule::Positive),
+            ("suspension.rear.bumpTravel", l.bump_travel[1], Rule::Positive),
+            ("suspension.front.reboundTravel", l.rebound_travel[0], Rule::Positive),
+            ("suspension.rear.reboundTravel", l.rebound_travel[1], Rule::Positive),
             ("suspension.stopStiffness", l.stop_stiffness, Rule::Positive),
         ]
     }
 
     /// The rule of the parameter called `name` (interface name), if it is one of [`Self::rules`].
     pub fn rule_of(name: &str) -> Option<Rule> {
-        Self::default()
-            .rules()
-            .into_iter()
-            .find(|(n, _, _)| *n == name)
-            .map(|(_, _, r)| r)
+        Self::default().rules().into_iter().find(|(n, _, _)| *n == name).map(|(_, _, r)| r)
     }
 
     /// Check the parameter called `name` alone (after a setter changed it).
@@ -342,20 +289,14 @@ impl VehicleParams {
         let e = &self.engine;
         Rule::NonNegative.check("engine.speed", e.speed)?;
         if e.order == 0 || e.order > 16 {
-            return Err(InvalidParameter::new(
-                "engine.order",
-                e.order,
-                "must be an integer from 1 to 16",
-            ));
+            return Err(InvalidParameter::new("engine.order", e.order, "must be an integer from 1 to 16"));
         }
         let f = e.omega() / (2.0 * std::f64::consts::PI);
         if f > MAX_ENGINE_FREQUENCY_HZ {
             return Err(InvalidParameter::new(
                 "engine.speed",
                 e.speed,
-                format!(
-                    "engine.order × engine.speed / 60 must not exceed {MAX_ENGINE_FREQUENCY_HZ} Hz (it is {f} Hz)"
-                ),
+                format!("engine.order × engine.speed / 60 must not exceed {MAX_ENGINE_FREQUENCY_HZ} Hz (it is {f} Hz)"),
             ));
         }
         Ok(())
@@ -378,12 +319,8 @@ impl VehicleParams {
     pub fn static_axle_masses(&self) -> [f64; 2] {
         let sprung = self.body_mass + self.engine_mass;
         // Moments about the body CG: a·Ff − b·Fr − e·me·g = 0, Ff + Fr = (mb + me)·g.
-        let front =
-            (self.rear_axle * sprung + self.engine_mount * self.engine_mass) / self.wheelbase();
-        [
-            front + self.front_axle_mass,
-            sprung - front + self.rear_axle_mass,
-        ]
+        let front = (self.rear_axle * sprung + self.engine_mount * self.engine_mass) / self.wheelbase();
+        [front + self.front_axle_mass, sprung - front + self.rear_axle_mass]
     }
 
     /// Static axle loads [front, rear], N.

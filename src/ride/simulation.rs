@@ -15,8 +15,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::discretize::Discrete;
 use super::half_car::{
-    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS,
-    OSC_SIN,
+    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
 };
 use super::mode::{Boundary, Event, EventKind, Mode, StopState, Watch};
 use super::params::VehicleParams;
@@ -140,9 +139,7 @@ impl Derived {
     }
 
     fn base(&self) -> &ModeData {
-        self.modes[0]
-            .as_deref()
-            .expect("the linear mode is built with the rest")
+        self.modes[0].as_deref().expect("the linear mode is built with the rest")
     }
 
     /// The data of `mode`, built on first use.
@@ -177,14 +174,8 @@ struct ModeData {
 const DYADIC_LEVELS: u32 = 36;
 
 /// The exact step of `h/2^level` (level 0: h).
-fn dyadic_discrete<'a>(
-    ss: &StateSpace,
-    dyadic: &'a mut [Option<Box<Discrete>>],
-    h: f64,
-    level: u32,
-) -> &'a Discrete {
-    dyadic[level as usize]
-        .get_or_insert_with(|| Box::new(Discrete::new(ss, h / (1u64 << level) as f64)))
+fn dyadic_discrete<'a>(ss: &StateSpace, dyadic: &'a mut [Option<Box<Discrete>>], h: f64, level: u32) -> &'a Discrete {
+    dyadic[level as usize].get_or_insert_with(|| Box::new(Discrete::new(ss, h / (1u64 << level) as f64)))
 }
 
 /// Levels of the dyadic pieces that make up `len` (≤ h), longest first, none longer than `max_piece`; what is left
@@ -200,11 +191,7 @@ fn dyadic_pieces(len: f64, h: f64, max_piece: f64) -> impl Iterator<Item = u32> 
         let bit = 1u64 << (DYADIC_LEVELS - level);
         let pieces = if n & bit != 0 { 1u64 } else { 0 };
         // A piece longer than max_piece goes as 2^(coarsest − level) pieces of the coarsest level allowed.
-        let (lv, count) = if level < coarsest {
-            (coarsest, pieces << (coarsest - level))
-        } else {
-            (level, pieces)
-        };
+        let (lv, count) = if level < coarsest { (coarsest, pieces << (coarsest - level)) } else { (level, pieces) };
         std::iter::repeat_n(lv, count as usize)
     })
 }
@@ -260,22 +247,10 @@ impl ModeData {
             bw: ss.bw.fixed_view::<NB, NU>(0, 0).into_owned(),
             c0: ss.c0.fixed_rows::<NB>(0).into_owned(),
         };
-        let rho = block
-            .a
-            .complex_eigenvalues()
-            .iter()
-            .map(|l| l.norm())
-            .fold(0.0, f64::max);
+        let rho = block.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max);
         let max_piece = if rho > 0.0 { 0.5 / rho } else { f64::INFINITY };
         let dyadic = (0..=DYADIC_LEVELS).map(|_| None).collect();
-        Self {
-            discrete: DiscreteCache::new(&ss, h),
-            ss,
-            outputs,
-            block,
-            max_piece,
-            dyadic,
-        }
+        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, block, max_piece, dyadic }
     }
 }
 
@@ -358,12 +333,7 @@ impl Limits {
         let (z, zd) = (y[i], y[NQ + i]);
         let ktd = self.static_loads[axle] + self.kt * (u[axle] - z);
         let dktd = self.kt * (w[axle] - zd);
-        let (zb, th, zbd, thd) = (
-            y[dof::BODY],
-            y[dof::PITCH],
-            y[NQ + dof::BODY],
-            y[NQ + dof::PITCH],
-        );
+        let (zb, th, zbd, thd) = (y[dof::BODY], y[dof::PITCH], y[NQ + dof::BODY], y[NQ + dof::PITCH]);
         // travel = −Δ: front −zb − aθ + zf, rear −zb + bθ + zr
         let arm = if axle == 0 { -self.a } else { self.b };
         AxleSignals {
@@ -383,10 +353,7 @@ impl Limits {
             let tyre = self.contact.then_some(Boundary::Tyre);
             let bump = (self.stops && am.stop != StopState::Rebound).then_some(Boundary::Bump);
             let rebound = (self.stops && am.stop != StopState::Bump).then_some(Boundary::Rebound);
-            [tyre, bump, rebound]
-                .into_iter()
-                .flatten()
-                .map(move |boundary| Watch { axle, boundary })
+            [tyre, bump, rebound].into_iter().flatten().map(move |boundary| Watch { axle, boundary })
         })
     }
 
@@ -509,11 +476,7 @@ impl Simulation {
         check_speed(speed)?;
         check_height(height_input)?;
         if !t0.is_finite() {
-            return Err(InvalidParameter::new(
-                "startTime",
-                t0,
-                "must be a finite number",
-            ));
+            return Err(InvalidParameter::new("startTime", t0, "must be a finite number"));
         }
         let mut road = Road::new(road, params.wheelbase())?;
         let u0 = Input::from(road.heights(0.0, height_input));
@@ -571,9 +534,11 @@ impl Simulation {
             .chain(self.w.iter().copied())
             .all(f64::is_finite);
         let l = &self.params.limits;
-        let mode_possible = self.mode.axles.iter().all(|a| {
-            (l.unilateral_contact || !a.airborne) && (l.stops || a.stop == StopState::Free)
-        });
+        let mode_possible = self
+            .mode
+            .axles
+            .iter()
+            .all(|a| (l.unilateral_contact || !a.airborne) && (l.stops || a.stop == StopState::Free));
         if !finite
             || !mode_possible
             || self.airborne_time.iter().any(|t| *t < 0.0)
@@ -637,11 +602,7 @@ impl Simulation {
     /// The speed changes at `a` m/s² from now on (until it is set again); it stops at 0, it does not reverse.
     pub fn set_speed_rate(&mut self, a: f64) -> Result<(), InvalidParameter> {
         if !a.is_finite() {
-            return Err(InvalidParameter::new(
-                "der(vehicle.speed)",
-                a,
-                "must be a finite number",
-            ));
+            return Err(InvalidParameter::new("der(vehicle.speed)", a, "must be a finite number"));
         }
         self.speed.set_rate(a, self.t);
         self.u_next = None;
@@ -651,11 +612,7 @@ impl Simulation {
     /// The External road height changes at `r` m/s from now on (until it is set again).
     pub fn set_height_rate(&mut self, r: f64) -> Result<(), InvalidParameter> {
         if !r.is_finite() {
-            return Err(InvalidParameter::new(
-                "der(road.heightInput)",
-                r,
-                "must be a finite number",
-            ));
+            return Err(InvalidParameter::new("der(road.heightInput)", r, "must be a finite number"));
         }
         self.height_input.set_rate(r, self.t);
         self.refresh_external_front();
@@ -672,22 +629,15 @@ impl Simulation {
     /// comfort statistics, which change only at grid samples, read 0. The rate of the road input is that of
     /// the cell just integrated (a left derivative at grid points).
     pub fn rate_view(&self) -> Simulation {
-        let mut derived = self
-            .derived
-            .clone()
-            .unwrap_or_else(|| Derived::new(&self.params, self.h));
+        let mut derived = self.derived.clone().unwrap_or_else(|| Derived::new(&self.params, self.h));
         let ss = &derived.mode(&self.params, self.h, self.mode).ss;
         let x_rate = ss.a * self.x + ss.b * self.u_t + ss.bw * self.w + ss.c0;
         let airborne_rate = self.mode.axles.map(|a| if a.airborne { 1.0 } else { 0.0 });
         // The view reads no road: an empty External record stands in for the generator and its caches.
-        let detached = RoadParams {
-            generator: Generator::External,
-            ..self.road.params().clone()
-        };
+        let detached = RoadParams { generator: Generator::External, ..self.road.params().clone() };
         Simulation {
             params: self.params.clone(),
-            road: Road::new(&detached, self.road.wheelbase())
-                .expect("the road's own parameters are valid"),
+            road: Road::new(&detached, self.road.wheelbase()).expect("the road's own parameters are valid"),
             h: self.h,
             t0: self.t0,
             n: self.n,
@@ -751,11 +701,7 @@ impl Simulation {
     /// Comfort figures count from `t` on (before the run is advanced; default: the start time).
     pub fn set_comfort_start(&mut self, t: f64) -> Result<(), InvalidParameter> {
         if !t.is_finite() {
-            return Err(InvalidParameter::new(
-                "comfort.startTime",
-                t,
-                "must be a finite number",
-            ));
+            return Err(InvalidParameter::new("comfort.startTime", t, "must be a finite number"));
         }
         self.comfort_start = t;
         Ok(())
@@ -814,11 +760,7 @@ impl Simulation {
     }
 
     fn with_mode_data<T>(&self, f: impl FnOnce(&ModeData) -> T) -> T {
-        match self
-            .derived
-            .as_ref()
-            .and_then(|d| d.modes[self.mode.index()].as_deref())
-        {
+        match self.derived.as_ref().and_then(|d| d.modes[self.mode.index()].as_deref()) {
             Some(md) => f(md),
             None => f(&ModeData::new(&self.params, self.h, self.mode)),
         }
@@ -916,8 +858,7 @@ impl Simulation {
                     Some(u) => u,
                     None => {
                         let x_next = self.distance + self.speed.integral(self.t, t_grid);
-                        let u =
-                            Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
+                        let u = Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
                         self.u_next = Some(u);
                         u
                     }
@@ -928,9 +869,7 @@ impl Simulation {
                     self.integrate_switching(dt, full, &w);
                 } else {
                     let (x, u_t) = (self.x, self.u_t);
-                    let md = self.derived().modes[0]
-                        .as_deref_mut()
-                        .expect("the linear mode is always built");
+                    let md = self.derived().modes[0].as_deref_mut().expect("the linear mode is always built");
                     let (ss, discrete) = (&md.ss, &mut md.discrete);
                     let x_new = if full {
                         discrete.full.step(&x, &u_t, &w)
@@ -941,11 +880,7 @@ impl Simulation {
                 }
                 self.w = w;
                 self.distance += self.speed.integral(self.t, end);
-                self.u_t = if reaches_grid {
-                    u_next
-                } else {
-                    self.u_t + w * dt
-                };
+                self.u_t = if reaches_grid { u_next } else { self.u_t + w * dt };
             }
             if reaches_grid {
                 self.n += 1;
@@ -981,10 +916,7 @@ impl Simulation {
     /// `h/2ᵏ` (matrix exponentials cached per mode), and the step is continued in the new mode.
     fn integrate_switching(&mut self, dt: f64, full: bool, w: &Input) {
         let (p, h) = (&self.params, self.h);
-        let limits = self
-            .derived
-            .get_or_insert_with(|| Derived::new(p, h))
-            .limits;
+        let limits = self.derived.get_or_insert_with(|| Derived::new(p, h)).limits;
         let (t_start, u_start) = (self.t, self.u_t);
         let mut x = self.x;
         let mut done;
@@ -993,37 +925,16 @@ impl Simulation {
         let first = {
             let mode = self.mode;
             let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-            let ModeData {
-                ss,
-                discrete,
-                block,
-                max_piece,
-                dyadic,
-                ..
-            } = md;
+            let ModeData { ss, discrete, block, max_piece, dyadic, .. } = md;
             let pieces = (dt / *max_piece).ceil().max(1.0);
             let piece = dt / pieces;
-            let d: &Discrete = if full && pieces == 1.0 {
-                &discrete.full
-            } else {
-                discrete.partial(ss, piece)
-            };
+            let d: &Discrete = if full && pieces == 1.0 { &discrete.full } else { discrete.partial(ss, piece) };
             let mut hit = None;
             for k in 0..pieces as usize {
                 let offset = k as f64 * piece;
                 let u0 = u_start + w * offset;
                 let x1 = d.step(&x, &u0, w);
-                match find_switch(
-                    &limits,
-                    mode,
-                    block,
-                    &x,
-                    &x1,
-                    &u0,
-                    w,
-                    piece,
-                    self.just_switched,
-                ) {
+                match find_switch(&limits, mode, block, &x, &x1, &u0, w, piece, self.just_switched) {
                     None => {
                         x = x1;
                         add_airborne(&mut self.airborne_time, mode, piece);
@@ -1049,30 +960,14 @@ impl Simulation {
                 let mode = self.mode;
                 let (p, h) = (&self.params, self.h);
                 let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-                let ModeData {
-                    ss,
-                    block,
-                    max_piece,
-                    dyadic,
-                    ..
-                } = md;
+                let ModeData { ss, block, max_piece, dyadic, .. } = md;
                 let mut hit = None;
                 for level in dyadic_pieces(dt - done, h, *max_piece) {
                     let len = h / (1u64 << level) as f64;
                     let u0 = u_start + w * done;
                     let x1 = dyadic_discrete(ss, dyadic, h, level).step(&x, &u0, w);
                     let found = if switches < MAX_SWITCHES_PER_STEP {
-                        find_switch(
-                            &limits,
-                            mode,
-                            block,
-                            &x,
-                            &x1,
-                            &u0,
-                            w,
-                            len,
-                            self.just_switched,
-                        )
+                        find_switch(&limits, mode, block, &x, &x1, &u0, w, len, self.just_switched)
                     } else {
                         None
                     };
@@ -1121,9 +1016,7 @@ impl Simulation {
             }
             Boundary::Tyre => {
                 am.airborne = false;
-                EventKind::Landing {
-                    airborne: t - self.flight_start[axle],
-                }
+                EventKind::Landing { airborne: t - self.flight_start[axle] }
             }
             Boundary::Bump if am.stop == StopState::Bump => {
                 am.stop = StopState::Free;
@@ -1146,11 +1039,7 @@ impl Simulation {
         };
         let _ = limits;
         self.just_switched = Some(watch);
-        self.events.push(Event {
-            time: t,
-            axle,
-            kind,
-        });
+        self.events.push(Event { time: t, axle, kind });
     }
 
     /// Make the mode fit the state now (at the start, after an input jump or a parameter change): every boundary
@@ -1160,17 +1049,11 @@ impl Simulation {
             return;
         }
         let (p, h) = (&self.params, self.h);
-        let limits = self
-            .derived
-            .get_or_insert_with(|| Derived::new(p, h))
-            .limits;
+        let limits = self.derived.get_or_insert_with(|| Derived::new(p, h)).limits;
         for _ in 0..MAX_SWITCHES_PER_STEP {
             let mode = self.mode;
             let (p, h) = (&self.params, self.h);
-            let md = self
-                .derived
-                .get_or_insert_with(|| Derived::new(p, h))
-                .mode(p, h, mode);
+            let md = self.derived.get_or_insert_with(|| Derived::new(p, h)).mode(p, h, mode);
             let acc = axle_accelerations(&md.block, &self.x, &self.u_t, &self.w, limits.ct);
             let crossed = limits.watches(mode).find(|wt| {
                 let sig = limits.axle(wt.axle, self.x.as_slice(), acc[wt.axle], &self.u_t, &self.w);
@@ -1182,9 +1065,7 @@ impl Simulation {
             }
         }
         let (p, h, mode) = (&self.params, self.h, self.mode);
-        self.derived
-            .get_or_insert_with(|| Derived::new(p, h))
-            .mode(p, h, mode);
+        self.derived.get_or_insert_with(|| Derived::new(p, h)).mode(p, h, mode);
     }
 
     fn new_advisories(&mut self) -> Advisories {
@@ -1376,11 +1257,7 @@ pub fn check_internal_step(h: f64) -> Result<(), InvalidParameter> {
     if h.is_finite() && h > 0.0 && h <= 0.1 {
         Ok(())
     } else {
-        Err(InvalidParameter::new(
-            "solver.internalStep",
-            h,
-            "must be greater than 0 and at most 0.1 s",
-        ))
+        Err(InvalidParameter::new("solver.internalStep", h, "must be greater than 0 and at most 0.1 s"))
     }
 }
 
@@ -1402,11 +1279,7 @@ pub fn check_height(h: f64) -> Result<(), InvalidParameter> {
     if h.is_finite() && h.abs() <= 10.0 {
         Ok(())
     } else {
-        Err(InvalidParameter::new(
-            "road.heightInput",
-            h,
-            "must be a finite number between -10 and 10 m",
-        ))
+        Err(InvalidParameter::new("road.heightInput", h, "must be a finite number between -10 and 10 m"))
     }
 }
 
@@ -1446,31 +1319,17 @@ pub fn engine_steady_state(ss: &StateSpace) -> Option<Vec<(usize, [f64; 2])>> {
         for bj in 0..2 {
             for r in 0..n {
                 for c in 0..n {
-                    let kron_a = if bi == bj {
-                        ss.a[(rest[r], rest[c])]
-                    } else {
-                        0.0
-                    };
+                    let kron_a = if bi == bj { ss.a[(rest[r], rest[c])] } else { 0.0 };
                     let kron_o = if r == c { omega_t[bi][bj] } else { 0.0 };
                     big[(bi * n + r, bj * n + c)] = kron_a - kron_o;
                 }
             }
         }
     }
-    let rhs = DVector::from_iterator(
-        2 * n,
-        (0..2)
-            .flat_map(|k| (0..n).map(move |r| (r, k)))
-            .map(|(r, k)| -e(r, k)),
-    );
+    let rhs = DVector::from_iterator(2 * n, (0..2).flat_map(|k| (0..n).map(move |r| (r, k))).map(|(r, k)| -e(r, k)));
     let sol = big.lu().solve(&rhs)?;
     if sol.iter().any(|v| !v.is_finite()) {
         return None;
     }
-    Some(
-        rest.iter()
-            .enumerate()
-            .map(|(r, i)| (*i, [sol[r], sol[n + r]]))
-            .collect(),
-    )
+    Some(rest.iter().enumerate().map(|(r, i)| (*i, [sol[r], sol[n + r]])).collect())
 }

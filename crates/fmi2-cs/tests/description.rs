@@ -2,13 +2,13 @@
 //! (every kind of variable, an enumeration, units). The committed descriptions of the workspace's FMUs are
 //! checked by their own crates' tests.
 
-use serde::{Deserialize, Serialize};
-use std::collections::{BTreeMap, BTreeSet};
 use fmi2_cs::description::{self, cli};
 use fmi2_cs::fmi2::{
-    Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Experiment, Initial, Kind, Log,
-    Model, ModelInfo, ModelResult, Unit, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Experiment, Initial, Kind, Log, Model,
+    ModelInfo, ModelResult, Unit, Variability, Variable,
 };
+use serde::{Deserialize, Serialize};
+use std::collections::{BTreeMap, BTreeSet};
 
 // ---------------------------------------------------------------------------------------------------------
 // Toy models
@@ -55,14 +55,25 @@ impl Default for ToyState {
 const UNITS: &[Unit] = &[
     Unit { name: "1", base: [0; 8], factor: 1.0, display_units: &[] },
     Unit { name: "kg", base: [1, 0, 0, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[] },
-    Unit { name: "m", base: [0, 1, 0, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[DisplayUnit { name: "mm", factor: 1000.0, offset: 0.0 }] },
+    Unit {
+        name: "m",
+        base: [0, 1, 0, 0, 0, 0, 0, 0],
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "mm", factor: 1000.0, offset: 0.0 }],
+    },
     Unit { name: "N/m", base: [1, 0, -2, 0, 0, 0, 0, 0], factor: 1.0, display_units: &[] },
     Unit {
         name: "m/s",
-        base: [0, 1, -1, 0, 0, 0, 0, 0], factor: 1.0,
+        base: [0, 1, -1, 0, 0, 0, 0, 0],
+        factor: 1.0,
         display_units: &[DisplayUnit { name: "km/h", factor: 3.6, offset: 0.0 }],
     },
-    Unit { name: "K", base: [0, 0, 0, 0, 1, 0, 0, 0], factor: 1.0, display_units: &[DisplayUnit { name: "degC", factor: 1.0, offset: -273.15 }] },
+    Unit {
+        name: "K",
+        base: [0, 0, 0, 0, 1, 0, 0, 0],
+        factor: 1.0,
+        display_units: &[DisplayUnit { name: "degC", factor: 1.0, offset: -273.15 }],
+    },
 ];
 
 const ENUMS: &[EnumType] = &[EnumType {
@@ -155,7 +166,17 @@ macro_rules! toy_model {
                     causality: Causality::Parameter,
                     variability: Variability::Fixed,
                     initial: None,
-                    kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get: |m| m.0.tiny, set: Some(|m, v| { m.0.tiny = v; Ok(()) }) },
+                    kind: Kind::Real {
+                        unit: None,
+                        display_unit: None,
+                        min: None,
+                        max: None,
+                        get: |m| m.0.tiny,
+                        set: Some(|m, v| {
+                            m.0.tiny = v;
+                            Ok(())
+                        }),
+                    },
                     initial_dependencies: None,
                     dependencies: &[],
                 },
@@ -166,7 +187,17 @@ macro_rules! toy_model {
                     causality: Causality::Parameter,
                     variability: Variability::Fixed,
                     initial: None,
-                    kind: Kind::Real { unit: Some("1"), display_unit: None, min: Some(-1e-5), max: Some(1e20), get: |m| m.0.third, set: Some(|m, v| { m.0.third = v; Ok(()) }) },
+                    kind: Kind::Real {
+                        unit: Some("1"),
+                        display_unit: None,
+                        min: Some(-1e-5),
+                        max: Some(1e20),
+                        get: |m| m.0.third,
+                        set: Some(|m, v| {
+                            m.0.third = v;
+                            Ok(())
+                        }),
+                    },
                     initial_dependencies: None,
                     dependencies: &[],
                 },
@@ -177,7 +208,17 @@ macro_rules! toy_model {
                     causality: Causality::Parameter,
                     variability: Variability::Fixed,
                     initial: None,
-                    kind: Kind::Real { unit: Some("K"), display_unit: Some("degC"), min: None, max: None, get: |m| m.0.huge, set: Some(|m, v| { m.0.huge = v; Ok(()) }) },
+                    kind: Kind::Real {
+                        unit: Some("K"),
+                        display_unit: Some("degC"),
+                        min: None,
+                        max: None,
+                        get: |m| m.0.huge,
+                        set: Some(|m, v| {
+                            m.0.huge = v;
+                            Ok(())
+                        }),
+                    },
                     initial_dependencies: None,
                     dependencies: &[],
                 },
@@ -292,7 +333,14 @@ macro_rules! toy_model {
                     causality: Causality::CalculatedParameter,
                     variability: Variability::Fixed,
                     initial: None,
-                    kind: Kind::Real { unit: Some("1"), display_unit: None, min: Some(0.0), max: Some(1.0), get: |m| m.0.load_share, set: None },
+                    kind: Kind::Real {
+                        unit: Some("1"),
+                        display_unit: None,
+                        min: Some(0.0),
+                        max: Some(1.0),
+                        get: |m| m.0.load_share,
+                        set: None,
+                    },
                     initial_dependencies: Some(&["body.mass"]),
                     dependencies: &[],
                 },
@@ -535,7 +583,15 @@ fn xml_is_deterministic_and_formatted() {
     assert!(a.contains("\n    <ScalarVariable "), "{a}");
     assert!(a.contains("\n      <Real "), "{a}");
     // Schema order of the top-level elements.
-    let order = ["<CoSimulation", "<UnitDefinitions", "<TypeDefinitions", "<LogCategories", "<DefaultExperiment", "<ModelVariables", "<ModelStructure"];
+    let order = [
+        "<CoSimulation",
+        "<UnitDefinitions",
+        "<TypeDefinitions",
+        "<LogCategories",
+        "<DefaultExperiment",
+        "<ModelVariables",
+        "<ModelStructure",
+    ];
     let positions: Vec<usize> = order.iter().map(|e| a.find(e).unwrap_or_else(|| panic!("{e} missing"))).collect();
     assert!(positions.windows(2).all(|w| w[0] < w[1]), "elements out of schema order");
 }
@@ -750,7 +806,15 @@ fn html_is_escaped_and_self_contained() {
     for name in Toy::variables().iter().map(|v| v.name) {
         assert!(html.contains(&format!("<code>{name}</code>")), "{name} missing");
     }
-    for section in ["Parameters", "Calculated parameters", "Inputs", "Outputs", "Enumeration types", "Default experiment", "canGetAndSetFMUstate"] {
+    for section in [
+        "Parameters",
+        "Calculated parameters",
+        "Inputs",
+        "Outputs",
+        "Enumeration types",
+        "Default experiment",
+        "canGetAndSetFMUstate",
+    ] {
         assert!(html.contains(section), "{section} missing");
     }
     assert!(html.contains("16.666666666666668"));
@@ -771,8 +835,11 @@ fn fmu_is_reproducible_and_well_formed() {
     sorted.sort();
     assert_eq!(names.len(), 3);
     let (platform, ext) = cli::platform().unwrap();
-    let mut expected =
-        vec![format!("binaries/{platform}/Toy.{ext}"), "documentation/index.html".into(), "modelDescription.xml".into()];
+    let mut expected = vec![
+        format!("binaries/{platform}/Toy.{ext}"),
+        "documentation/index.html".into(),
+        "modelDescription.xml".into(),
+    ];
     expected.sort();
     assert_eq!(sorted, expected);
     for (i, expected_name) in expected.iter().enumerate() {
@@ -802,7 +869,14 @@ impl Broken {
             causality: Causality::Input,
             variability: Variability::Continuous,
             initial: Some(Initial::Exact),
-            kind: Kind::Real { unit: Some("furlong"), display_unit: None, min: Some(20.0), max: None, get: |m| m.0.speed, set: None },
+            kind: Kind::Real {
+                unit: Some("furlong"),
+                display_unit: None,
+                min: Some(20.0),
+                max: None,
+                get: |m| m.0.speed,
+                set: None,
+            },
             initial_dependencies: None,
             dependencies: &[],
         },
@@ -813,7 +887,14 @@ impl Broken {
             causality: Causality::Parameter,
             variability: Variability::Continuous,
             initial: None,
-            kind: Kind::Real { unit: Some("m"), display_unit: Some("km/h"), min: None, max: None, get: |m| m.0.mass, set: None },
+            kind: Kind::Real {
+                unit: Some("m"),
+                display_unit: Some("km/h"),
+                min: None,
+                max: None,
+                get: |m| m.0.mass,
+                set: None,
+            },
             initial_dependencies: None,
             dependencies: &[],
         },

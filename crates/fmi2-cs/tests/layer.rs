@@ -17,11 +17,11 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-use serde::{Deserialize, Serialize};
 use fmi2_cs::fmi2::boundary::instance_mut;
 use fmi2_cs::fmi2::fmu_state::{self, Snapshot, FORMAT_VERSION};
 use fmi2_cs::fmi2::types::*;
 use fmi2_cs::fmi2::*;
+use serde::{Deserialize, Serialize};
 
 // -------------------------------------------------------------------------------------------------------------
 // The toy model

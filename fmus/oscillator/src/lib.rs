@@ -10,8 +10,8 @@
 use std::sync::OnceLock;
 
 use fmi2_cs::fmi2::{
-    Capabilities, Causality, DefaultExperiment, Experiment, Initial, Kind, Log, Model, ModelError,
-    ModelInfo, ModelResult, Unit, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, Experiment, Initial, Kind, Log, Model, ModelError, ModelInfo,
+    ModelResult, Unit, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -37,17 +37,7 @@ pub struct Oscillator {
 
 impl Default for Oscillator {
     fn default() -> Self {
-        Self {
-            mass: 1.0,
-            stiffness: 100.0,
-            damping: 2.0,
-            x0: 0.1,
-            v0: 0.0,
-            force: 0.0,
-            x: 0.1,
-            v: 0.0,
-            t: 0.0,
-        }
+        Self { mass: 1.0, stiffness: 100.0, damping: 2.0, x0: 0.1, v0: 0.0, force: 0.0, x: 0.1, v: 0.0, t: 0.0 }
     }
 }
 
@@ -140,14 +130,7 @@ const fn real(
         causality,
         variability,
         initial,
-        kind: Kind::Real {
-            unit: Some(unit),
-            display_unit: None,
-            min: None,
-            max: None,
-            get,
-            set,
-        },
+        kind: Kind::Real { unit: Some(unit), display_unit: None, min: None, max: None, get, set },
         initial_dependencies: None,
         dependencies,
     }
@@ -215,54 +198,21 @@ pub static VARIABLES: &[Variable<Oscillator>] = &[
         Some(|m, v| assign(&mut m.force, checked("force", v, f64::MIN, true))),
         &[],
     ),
-    real(
-        "x",
-        6,
-        "Position",
-        Causality::Output,
-        "m",
-        |m| m.x,
-        None,
-        &[],
-    ),
-    real(
-        "v",
-        7,
-        "Velocity",
-        Causality::Output,
-        "m/s",
-        |m| m.v,
-        None,
-        &[],
-    ),
-    real(
-        "a",
-        8,
-        "Acceleration",
-        Causality::Output,
-        "m/s2",
-        Oscillator::acceleration,
-        None,
-        &["force"],
-    ),
+    real("x", 6, "Position", Causality::Output, "m", |m| m.x, None, &[]),
+    real("v", 7, "Velocity", Causality::Output, "m/s", |m| m.v, None, &[]),
+    real("a", 8, "Acceleration", Causality::Output, "m/s2", Oscillator::acceleration, None, &["force"]),
 ];
 
 const NO_DISPLAY: &[fmi2_cs::fmi2::DisplayUnit] = &[];
 /// Exponents of kg, m, s, A, K, mol, cd, rad.
 const fn unit(name: &'static str, kg: i8, m: i8, s: i8) -> Unit {
-    Unit {
-        name,
-        base: [kg, m, s, 0, 0, 0, 0, 0],
-        factor: 1.0,
-        display_units: NO_DISPLAY,
-    }
+    Unit { name, base: [kg, m, s, 0, 0, 0, 0, 0], factor: 1.0, display_units: NO_DISPLAY }
 }
 
 pub static INFO: ModelInfo = ModelInfo {
     model_name: "Oscillator",
     model_identifier: "Oscillator",
-    description:
-        "Damped mass-spring oscillator m x'' + c x' + k x = F, stepped by its exact solution",
+    description: "Damped mass-spring oscillator m x'' + c x' + k x = F, stepped by its exact solution",
     author: "VehicleRide developers",
     version: env!("CARGO_PKG_VERSION"),
     license: "MIT OR Apache-2.0",
@@ -275,11 +225,7 @@ pub static INFO: ModelInfo = ModelInfo {
         can_serialize_fmu_state: true,
         provides_directional_derivative: false,
     },
-    default_experiment: DefaultExperiment {
-        start_time: 0.0,
-        stop_time: 5.0,
-        step_size: 0.01,
-    },
+    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01 },
     units: &[
         unit("N", 1, 1, -2),
         unit("N.s/m", 1, 0, -1),

@@ -50,9 +50,6 @@ impl Harmonic {
     }
 
     pub fn profile(&self, x: f64) -> f64 {
-        self.components
-            .iter()
-            .map(|c| c.amplitude * (std::f64::consts::TAU * c.frequency * x + c.phase).sin())
-            .sum()
+        self.components.iter().map(|c| c.amplitude * (std::f64::consts::TAU * c.frequency * x + c.phase).sin()).sum()
     }
 }

@@ -34,14 +34,12 @@ use serde::{Deserialize, Serialize};
 
 use crate::ride::InvalidParameter;
 
+pub use external::MERGE_DISTANCE;
 pub use harmonic::HarmonicComponent;
-pub use params::{
-    Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0,
-};
+pub use params::{Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0};
 pub use rng::seed_uniforms;
 pub use spectral::{SegmentLayout, CACHE_SEGMENTS, MAX_SEGMENT, MIN_WAVES, SAMPLE_FRACTION};
 pub use wiener::WIENER_DX;
-pub use external::MERGE_DISTANCE;
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
 enum Source {

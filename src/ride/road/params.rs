@@ -169,18 +169,34 @@ impl RoadParams {
         }
         let w = self.waviness;
         if !w.is_finite() || w <= 0.0 || w > MAX_WAVINESS {
-            return Err(InvalidParameter::new("road.waviness", w, format!("must be finite, greater than 0 and at most {MAX_WAVINESS}")));
+            return Err(InvalidParameter::new(
+                "road.waviness",
+                w,
+                format!("must be finite, greater than 0 and at most {MAX_WAVINESS}"),
+            ));
         }
         let lo = self.min_frequency;
         if !lo.is_finite() || lo < MIN_FREQUENCY_LIMIT {
-            return Err(InvalidParameter::new("road.minFrequency", lo, format!("must be finite and at least {MIN_FREQUENCY_LIMIT}")));
+            return Err(InvalidParameter::new(
+                "road.minFrequency",
+                lo,
+                format!("must be finite and at least {MIN_FREQUENCY_LIMIT}"),
+            ));
         }
         let hi = self.max_frequency;
         if !hi.is_finite() || hi > MAX_FREQUENCY_LIMIT {
-            return Err(InvalidParameter::new("road.maxFrequency", hi, format!("must be finite and at most {MAX_FREQUENCY_LIMIT}")));
+            return Err(InvalidParameter::new(
+                "road.maxFrequency",
+                hi,
+                format!("must be finite and at most {MAX_FREQUENCY_LIMIT}"),
+            ));
         }
         if lo >= hi {
-            return Err(InvalidParameter::new("road.minFrequency", lo, format!("must be less than road.maxFrequency ({hi})")));
+            return Err(InvalidParameter::new(
+                "road.minFrequency",
+                lo,
+                format!("must be less than road.maxFrequency ({hi})"),
+            ));
         }
         let c = self.cutoff_frequency;
         if !c.is_finite() || !(0.0..=MAX_FREQUENCY_LIMIT).contains(&c) {

@@ -108,7 +108,15 @@ impl Spectral {
         let ratio = hi / lo;
         let r_max = MAX_SEGMENT as f64 * SAMPLE_FRACTION / MIN_WAVES;
         let nb = ((ratio.ln() / r_max.ln()) - 1e-12).ceil().max(1.0) as usize;
-        let edge = |b: usize| if b == 0 { lo } else if b == nb { hi } else { lo * ratio.powf(b as f64 / nb as f64) };
+        let edge = |b: usize| {
+            if b == 0 {
+                lo
+            } else if b == nb {
+                hi
+            } else {
+                lo * ratio.powf(b as f64 / nb as f64)
+            }
+        };
         let bands = (0..nb)
             .map(|b| {
                 let (e0, e1) = (edge(b), edge(b + 1));
@@ -174,7 +182,8 @@ impl Band {
             let t0 = (i - 1 - j * h) as usize;
             let a = self.slot(j);
             let b = self.slot(j - 1);
-            let (sa, sb) = (&self.cache.segs[a].2[t0..t0 + 4], &self.cache.segs[b].2[t0 + h as usize..t0 + h as usize + 4]);
+            let (sa, sb) =
+                (&self.cache.segs[a].2[t0..t0 + 4], &self.cache.segs[b].2[t0 + h as usize..t0 + h as usize + 4]);
             [sa[0] + sb[0], sa[1] + sb[1], sa[2] + sb[2], sa[3] + sb[3]]
         } else {
             [self.grid(i - 1), self.grid(i), self.grid(i + 1), self.grid(i + 2)]

@@ -16,8 +16,7 @@ pub fn welch(signal: &[f64], sample_rate: f64, segment: usize) -> (Vec<f64>, Vec
         return (Vec::new(), Vec::new());
     }
     let hop = m / 2;
-    let win: Vec<f64> =
-        (0..m).map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 / m as f64).cos())).collect();
+    let win: Vec<f64> = (0..m).map(|i| 0.5 * (1.0 - (std::f64::consts::TAU * i as f64 / m as f64).cos())).collect();
     let s2: f64 = win.iter().map(|w| w * w).sum();
     let fft = FftPlanner::new().plan_fft_forward(m);
     let nf = m / 2 + 1;

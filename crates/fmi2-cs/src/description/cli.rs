@@ -81,12 +81,12 @@ fn first_difference(committed: &str, generated: &str) -> String {
             (None, None) => return "The files differ only in line endings or the final newline.".to_owned(),
             (a, b) => {
                 return format!(
-                    "First difference at line {line} (committed {} lines, generated {}):\n  committed: {}\n  generated: {}",
-                    committed.lines().count(),
-                    generated.lines().count(),
-                    a.map(str::trim).unwrap_or("<end of file>"),
-                    b.map(str::trim).unwrap_or("<end of file>"),
-                )
+                "First difference at line {line} (committed {} lines, generated {}):\n  committed: {}\n  generated: {}",
+                committed.lines().count(),
+                generated.lines().count(),
+                a.map(str::trim).unwrap_or("<end of file>"),
+                b.map(str::trim).unwrap_or("<end of file>"),
+            )
             }
         }
     }

@@ -279,7 +279,10 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M, guid
         fmt_f64(de.step_size)
     );
 
-    let _ = writeln!(h, "<h2>Log categories</h2>\n<table>\n<thead><tr><th>Name</th><th>Description</th></tr></thead>\n<tbody>");
+    let _ = writeln!(
+        h,
+        "<h2>Log categories</h2>\n<table>\n<thead><tr><th>Name</th><th>Description</th></tr></thead>\n<tbody>"
+    );
     for (n, d) in STANDARD_LOG_CATEGORIES.iter().chain(info.log_categories) {
         let _ = writeln!(h, "<tr><td><code>{}</code></td><td>{}</td></tr>", escape(n), escape(d));
     }

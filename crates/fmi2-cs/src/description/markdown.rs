@@ -13,7 +13,9 @@ fn cell(s: &str) -> String {
 }
 
 pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M) -> String {
-    let mut out = String::from("| name | causality, variability | type | unit | start | description |\n|---|---|---|---|---|---|\n");
+    let mut out = String::from(
+        "| name | causality, variability | type | unit | start | description |\n|---|---|---|---|---|---|\n",
+    );
     for v in vars {
         let start = has_start(v);
         let (ty, unit, start) = match &v.kind {
@@ -26,7 +28,9 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M) -> S
                 },
                 if start { fmt_f64(get(default)) } else { String::new() },
             ),
-            Kind::Integer { get, .. } => ("Integer".into(), String::new(), if start { get(default).to_string() } else { String::new() }),
+            Kind::Integer { get, .. } => {
+                ("Integer".into(), String::new(), if start { get(default).to_string() } else { String::new() })
+            }
             Kind::Enumeration { type_name, get, .. } => {
                 let items = info
                     .enum_types
@@ -34,9 +38,15 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M) -> S
                     .find(|e| e.name == *type_name)
                     .map(|e| e.items.iter().map(|i| format!("{}={}", i.name, i.value)).collect::<Vec<_>>().join(", "))
                     .unwrap_or_default();
-                (format!("{type_name}: {items}"), String::new(), if start { get(default).to_string() } else { String::new() })
+                (
+                    format!("{type_name}: {items}"),
+                    String::new(),
+                    if start { get(default).to_string() } else { String::new() },
+                )
             }
-            Kind::Boolean { get, .. } => ("Boolean".into(), String::new(), if start { get(default).to_string() } else { String::new() }),
+            Kind::Boolean { get, .. } => {
+                ("Boolean".into(), String::new(), if start { get(default).to_string() } else { String::new() })
+            }
         };
         out.push_str(&format!(
             "| `{}` | {}, {} | {} | {} | {} | {} |\n",

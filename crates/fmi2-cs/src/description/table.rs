@@ -49,8 +49,7 @@ pub(crate) fn effective_initial<M>(v: &Variable<M>) -> Option<Initial> {
 /// FMI 2.0: a start value is required for inputs and for `initial` exact/approx, and forbidden otherwise
 /// (calculated, independent).
 pub(crate) fn has_start<M>(v: &Variable<M>) -> bool {
-    v.causality == Causality::Input
-        || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
+    v.causality == Causality::Input || matches!(effective_initial(v), Some(Initial::Exact | Initial::Approx))
 }
 
 /// FMI 2.0 `InitialUnknowns`: outputs with initial approx/calculated and all calculated parameters
@@ -75,17 +74,9 @@ pub(crate) fn indices(names: &[&str], index: &BTreeMap<&'static str, usize>) -> 
 
 /// 1-based indices of a row's `initial_dependencies`, ascending and without duplicates.
 /// Unknown names are left out here (reported by [`check`]).
-pub(crate) fn dependency_indices<M>(
-    v: &Variable<M>,
-    index: &BTreeMap<&'static str, usize>,
-) -> Option<Vec<usize>> {
-    v.initial_dependencies.map(|deps| {
-        deps.iter()
-            .filter_map(|d| index.get(d).copied())
-            .collect::<BTreeSet<_>>()
-            .into_iter()
-            .collect()
-    })
+pub(crate) fn dependency_indices<M>(v: &Variable<M>, index: &BTreeMap<&'static str, usize>) -> Option<Vec<usize>> {
+    v.initial_dependencies
+        .map(|deps| deps.iter().filter_map(|d| index.get(d).copied()).collect::<BTreeSet<_>>().into_iter().collect())
 }
 
 /// Every violation of the FMI 2.0 rules (and of the table's own cross references) found in the model's
@@ -99,10 +90,7 @@ fn check_parts<M>(info: &ModelInfo, vars: &[Variable<M>], model: &M) -> Vec<Stri
     let mut p = |s: String| problems.push(s);
 
     if info.model_identifier.is_empty()
-        || !info
-            .model_identifier
-            .chars()
-            .all(|c| c.is_ascii_alphanumeric() || c == '_')
+        || !info.model_identifier.chars().all(|c| c.is_ascii_alphanumeric() || c == '_')
         || info.model_identifier.starts_with(|c: char| c.is_ascii_digit())
     {
         p(format!(
@@ -237,9 +225,9 @@ fn check_parts<M>(info: &ModelInfo, vars: &[Variable<M>], model: &M) -> Vec<Stri
                 }
                 match (unit, display_unit) {
                     (None, Some(d)) => p(format!("Variable \"{n}\" has display unit \"{d}\" but no unit.")),
-                    (Some(u), Some(d)) if units.get(u).is_some_and(|ds| !ds.contains(d)) => p(format!(
-                        "Variable \"{n}\" uses display unit \"{d}\", which unit \"{u}\" does not declare."
-                    )),
+                    (Some(u), Some(d)) if units.get(u).is_some_and(|ds| !ds.contains(d)) => {
+                        p(format!("Variable \"{n}\" uses display unit \"{d}\", which unit \"{u}\" does not declare."))
+                    }
                     _ => {}
                 }
                 if let (Some(lo), Some(hi)) = (min, max) {

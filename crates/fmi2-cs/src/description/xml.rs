@@ -2,8 +2,8 @@
 //! (`fmi2ModelDescription.xsd`), in the schema's element order; `@name` fields are attributes,
 //! `None` attributes and empty optional elements are left out.
 
-use super::table::{indices, 
-    causality_str, dependency_indices, has_start, index_by_name, initial_str, is_initial_unknown,
+use super::table::{
+    causality_str, dependency_indices, has_start, index_by_name, indices, initial_str, is_initial_unknown,
     variability_str,
 };
 use super::STANDARD_LOG_CATEGORIES;
@@ -301,15 +301,12 @@ fn scalar_variable<'a, M>(v: &'a Variable<M>, default: &M) -> ScalarVariable<'a>
             max: max.map(fmt_f64),
             start: start.then(|| fmt_f64(get(default))),
         }),
-        Kind::Integer { min, max, get, .. } => TypeElement::Integer(Integer {
-            min: *min,
-            max: *max,
-            start: start.then(|| get(default)),
-        }),
-        Kind::Enumeration { type_name, get, .. } => TypeElement::Enumeration(EnumerationVar {
-            declared_type: type_name,
-            start: start.then(|| get(default)),
-        }),
+        Kind::Integer { min, max, get, .. } => {
+            TypeElement::Integer(Integer { min: *min, max: *max, start: start.then(|| get(default)) })
+        }
+        Kind::Enumeration { type_name, get, .. } => {
+            TypeElement::Enumeration(EnumerationVar { declared_type: type_name, start: start.then(|| get(default)) })
+        }
         Kind::Boolean { get, .. } => TypeElement::Boolean(Boolean { start: start.then(|| get(default)) }),
     };
     ScalarVariable {
@@ -340,10 +337,7 @@ fn model_structure<M>(vars: &[Variable<M>]) -> ModelStructure {
         .iter()
         .enumerate()
         .filter(|(_, v)| is_initial_unknown(v))
-        .map(|(i, v)| Unknown {
-            index: i + 1,
-            dependencies: dependency_indices(v, &index).map(|d| join(&d)),
-        })
+        .map(|(i, v)| Unknown { index: i + 1, dependencies: dependency_indices(v, &index).map(|d| join(&d)) })
         .collect();
     ModelStructure {
         outputs: (!outputs.is_empty()).then_some(Unknowns { unknowns: outputs }),
@@ -460,8 +454,20 @@ mod tests {
     #[test]
     fn floats_round_trip() {
         for x in [
-            0.0, -0.0, 1.0, 16.6667, 256e-6, 1e-300, 5e-324, f64::MAX, f64::MIN_POSITIVE, 0.1 + 0.2, 1e15,
-            123456789.123, -3.6e-5, 1.0 / 3.0,
+            0.0,
+            -0.0,
+            1.0,
+            16.6667,
+            256e-6,
+            1e-300,
+            5e-324,
+            f64::MAX,
+            f64::MIN_POSITIVE,
+            0.1 + 0.2,
+            1e15,
+            123456789.123,
+            -3.6e-5,
+            1.0 / 3.0,
         ] {
             let s = fmt_f64(x);
             assert_eq!(s.parse::<f64>().unwrap().to_bits(), x.to_bits(), "{x} -> {s}");

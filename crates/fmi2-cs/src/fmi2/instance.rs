@@ -187,7 +187,9 @@ impl<M: Model> Instance<M> {
             return refuse(f.message.clone());
         }
         if name.trim().is_empty() {
-            return refuse("the instance name is empty; FMI 2.0 requires at least one non-white-space character.".into());
+            return refuse(
+                "the instance name is empty; FMI 2.0 requires at least one non-white-space character.".into(),
+            );
         }
         let guid = match args.guid {
             Ok(g) => g,

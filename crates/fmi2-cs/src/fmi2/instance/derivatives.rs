@@ -33,11 +33,17 @@ impl<M: Model> Instance<M> {
             for ((&r, &o), &x) in vr.iter().zip(order).zip(value) {
                 let v = s.variable(BaseType::Real, r)?;
                 if v.causality != Causality::Input || v.variability != Variability::Continuous {
-                    return Err(Failure::error(format!("{} is not a continuous input: it has no input derivative.", v.name)));
+                    return Err(Failure::error(format!(
+                        "{} is not a continuous input: it has no input derivative.",
+                        v.name
+                    )));
                 }
                 Self::check_order(o, v.name)?;
                 if !x.is_finite() {
-                    return Err(Failure::error(format!("der({}) = {x} is invalid: it must be a finite number.", v.name)));
+                    return Err(Failure::error(format!(
+                        "der({}) = {x} is invalid: it must be a finite number.",
+                        v.name
+                    )));
                 }
                 targets.push((v.name, x));
             }
@@ -49,7 +55,12 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2GetRealOutputDerivatives`: first time derivatives of Real outputs at the current time.
-    pub fn get_real_output_derivatives(&mut self, vr: Arg<&[u32]>, order: Arg<&[i32]>, value: Arg<&mut [f64]>) -> Status {
+    pub fn get_real_output_derivatives(
+        &mut self,
+        vr: Arg<&[u32]>,
+        order: Arg<&[i32]>,
+        value: Arg<&mut [f64]>,
+    ) -> Status {
         self.call(Func::GetRealOutputDerivatives, |s| {
             s.require(M::info().capabilities.max_output_derivative_order >= 1, "maxOutputDerivativeOrder > 0")?;
             let (vr, order, value) = (vr?, order?, value?);
