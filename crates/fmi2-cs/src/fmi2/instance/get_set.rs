@@ -110,22 +110,7 @@ impl<M: Model> Instance<M> {
                 if x.is_nan() {
                     return Err(Failure::error(format!("{} = NaN is invalid: a value must be a number.", v.name)));
                 }
-                if let Some(lo) = min {
-                    if x < *lo {
-                        return Err(Failure::error(format!(
-                            "{} = {x} is invalid: it is below its min = {lo}.",
-                            v.name
-                        )));
-                    }
-                }
-                if let Some(hi) = max {
-                    if x > *hi {
-                        return Err(Failure::error(format!(
-                            "{} = {x} is invalid: it is above its max = {hi}.",
-                            v.name
-                        )));
-                    }
-                }
+                check_range(v.name, x, *min, *max)?;
                 set(m, x).map_err(Failure::from)
             }
             _ => Err(Failure::error(format!("{} cannot be set as Real.", v.name))),
@@ -136,22 +121,7 @@ impl<M: Model> Instance<M> {
     pub fn set_integer(&mut self, vr: Arg<&[u32]>, value: Arg<&[i32]>) -> Status {
         self.set_values(Func::SetInteger, BaseType::Integer, vr, value, |v, m, x| match &v.kind {
             Kind::Integer { min, max, set: Some(set), .. } => {
-                if let Some(lo) = min {
-                    if x < *lo {
-                        return Err(Failure::error(format!(
-                            "{} = {x} is invalid: it is below its min = {lo}.",
-                            v.name
-                        )));
-                    }
-                }
-                if let Some(hi) = max {
-                    if x > *hi {
-                        return Err(Failure::error(format!(
-                            "{} = {x} is invalid: it is above its max = {hi}.",
-                            v.name
-                        )));
-                    }
-                }
+                check_range(v.name, x, *min, *max)?;
                 set(m, x).map_err(Failure::from)
             }
             Kind::Enumeration { type_name, set: Some(set), .. } => {
@@ -191,4 +161,20 @@ impl<M: Model> Instance<M> {
             Ok(Status::Ok)
         })
     }
+}
+
+/// The declared min/max of a Real or Integer variable, with the one sentence naming variable, value and rule.
+fn check_range<T: PartialOrd + std::fmt::Display>(
+    name: &str,
+    x: T,
+    min: Option<T>,
+    max: Option<T>,
+) -> Result<(), Failure> {
+    if let Some(lo) = min.filter(|lo| x < *lo) {
+        return Err(Failure::error(format!("{name} = {x} is invalid: it is below its min = {lo}.")));
+    }
+    if let Some(hi) = max.filter(|hi| x > *hi) {
+        return Err(Failure::error(format!("{name} = {x} is invalid: it is above its max = {hi}.")));
+    }
+    Ok(())
 }
