@@ -1,0 +1,230 @@
+/* An independent C host benchmark of the FMU through its exported FMI 2.0 API (issue 13).
+ *
+ *   hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP]
+ *
+ * dlopen()s the FMU's shared library, reads the GUID and the Real outputs from modelDescription.xml (as an
+ * importer does), runs H simulated hours (default 1) with the model's defaults (1 ms internal step, class C road,
+ * 60 km/h) in communication steps of STEP s (default 0.01) at t = k·STEP, and after every step reads every Real
+ * output with one fmi2GetReal (as libcosim does). Then, in the same process, it times the bare floor of a dense
+ * exact step: x = Φ x + Γ [u; u̇] for the vehicle's 12 states (12×12 + 12×4) and for today's 26 states (26×26 +
+ * 26×4), as column-axpy loops over the same number of steps. Prints figures; asserts nothing about time.
+ * Built and run by scripts/bench-c-host (`--hours 0.05` in ./scripts/test's short profile).
+ */
+#include <dlfcn.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/resource.h>
+#include <time.h>
+
+typedef void *fmi2Component;
+typedef unsigned int fmi2ValueReference;
+typedef double fmi2Real;
+typedef int fmi2Boolean;
+typedef const char *fmi2String;
+typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
+typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
+typedef struct {
+    void *logger, *allocateMemory, *freeMemory, *stepFinished, *componentEnvironment;
+} fmi2CallbackFunctions;
+
+static fmi2Component (*Instantiate)(fmi2String, fmi2Type, fmi2String, fmi2String, const fmi2CallbackFunctions *,
+                                    fmi2Boolean, fmi2Boolean);
+static void (*FreeInstance)(fmi2Component);
+static fmi2Status (*SetupExperiment)(fmi2Component, fmi2Boolean, fmi2Real, fmi2Real, fmi2Boolean, fmi2Real);
+static fmi2Status (*EnterInitializationMode)(fmi2Component);
+static fmi2Status (*ExitInitializationMode)(fmi2Component);
+static fmi2Status (*Terminate)(fmi2Component);
+static fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
+static fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+
+#define MAX_VARS 1024
+
+static void *sym(void *so, const char *name) {
+    void *p = dlsym(so, name);
+    if (!p) {
+        fprintf(stderr, "hour_host: %s not exported: %s\n", name, dlerror());
+        exit(2);
+    }
+    return p;
+}
+
+static double now(void) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The value of attribute `name="…"` inside [from, to), copied to out; 0 if absent. */
+static int attr(const char *from, const char *to, const char *name, char *out, size_t cap) {
+    char key[64];
+    snprintf(key, sizeof key, " %s=\"", name);
+    const char *a = strstr(from, key);
+    if (!a || a >= to) return 0;
+    a += strlen(key);
+    const char *e = strchr(a, '"');
+    if (!e || e >= to || (size_t)(e - a) >= cap) return 0;
+    memcpy(out, a, e - a);
+    out[e - a] = 0;
+    return 1;
+}
+
+/* GUID, the value references of every Real output, and those of two named variables. */
+static size_t read_description(const char *path, char *guid, size_t guid_cap, fmi2ValueReference *outs,
+                               fmi2ValueReference *aw, fmi2ValueReference *h_vr) {
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        perror(path);
+        exit(2);
+    }
+    fseek(f, 0, SEEK_END);
+    long n = ftell(f);
+    fseek(f, 0, SEEK_SET);
+    char *xml = malloc(n + 1);
+    if (fread(xml, 1, n, f) != (size_t)n) exit(2);
+    xml[n] = 0;
+    fclose(f);
+    const char *root = strstr(xml, "<fmiModelDescription");
+    if (!root || !attr(root, strchr(root, '>'), "guid", guid, guid_cap)) {
+        fprintf(stderr, "hour_host: no guid in %s\n", path);
+        exit(2);
+    }
+    size_t count = 0;
+    for (const char *v = strstr(xml, "<ScalarVariable"); v; v = strstr(v + 1, "<ScalarVariable")) {
+        const char *end = strstr(v, "</ScalarVariable>");
+        if (!end) break;
+        char name[256], vr[32], causality[32];
+        if (!attr(v, end, "name", name, sizeof name) || !attr(v, end, "valueReference", vr, sizeof vr)) continue;
+        unsigned ref = (unsigned)strtoul(vr, NULL, 10);
+        if (strcmp(name, "comfort.seat.aw") == 0) *aw = ref;
+        if (strcmp(name, "solver.internalStep") == 0) *h_vr = ref;
+        int is_real = strstr(v, "<Real") && strstr(v, "<Real") < end;
+        if (is_real && attr(v, end, "causality", causality, sizeof causality) && strcmp(causality, "output") == 0 &&
+            count < MAX_VARS)
+            outs[count++] = ref;
+    }
+    free(xml);
+    return count;
+}
+
+/* x = M [x; v] for an n-state system with 4 inputs, M stored as n+4 columns of n: the dense exact step. */
+static double floor_ns(int n, long steps) {
+    int nc = n + 4;
+    double *m = malloc(sizeof(double) * n * nc), *x = calloc(n, sizeof(double)), *y = malloc(sizeof(double) * n);
+    /* A contraction (every row's absolute sum ≤ 0.9) driven by a varying input: no blow-up, no subnormals. */
+    for (int j = 0; j < nc; j++)
+        for (int i = 0; i < n; i++) m[j * n + i] = 0.9 / nc * sin(1.0 + 7.0 * i + 3.0 * j);
+    double v[4];
+    double t0 = now();
+    for (long k = 0; k < steps; k++) {
+        v[0] = 1e-3 * (double)(k & 1023);
+        v[1] = -v[0];
+        v[2] = 0.5 * v[0];
+        v[3] = 1e-3;
+        for (int i = 0; i < n; i++) y[i] = 0.0;
+        for (int j = 0; j < nc; j++) {
+            double s = j < n ? x[j] : v[j - n];
+            const double *col = m + j * n;
+            for (int i = 0; i < n; i++) y[i] += col[i] * s;
+        }
+        double *t = x;
+        x = y;
+        y = t;
+    }
+    double ns = (now() - t0) / steps * 1e9;
+    double sum = 0;
+    for (int i = 0; i < n; i++) sum += x[i];
+    if (!isfinite(sum)) printf("floor %d: non-finite state\n", n);
+    free(m);
+    free(x);
+    free(y);
+    return ns;
+}
+
+int main(int argc, char **argv) {
+    if (argc < 3) {
+        fprintf(stderr, "usage: hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP]\n");
+        return 2;
+    }
+    double hours = 1.0, comm = 0.01;
+    for (int i = 3; i + 1 < argc; i += 2) {
+        if (strcmp(argv[i], "--hours") == 0) hours = atof(argv[i + 1]);
+        else if (strcmp(argv[i], "--comm") == 0) comm = atof(argv[i + 1]);
+        else {
+            fprintf(stderr, "hour_host: unknown option %s\n", argv[i]);
+            return 2;
+        }
+    }
+    char guid[128];
+    static fmi2ValueReference outs[MAX_VARS];
+    fmi2ValueReference aw_vr = 0, h_vr = 0;
+    size_t n_out = read_description(argv[2], guid, sizeof guid, outs, &aw_vr, &h_vr);
+
+    void *so = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
+    if (!so) {
+        fprintf(stderr, "hour_host: %s\n", dlerror());
+        return 2;
+    }
+    Instantiate = sym(so, "fmi2Instantiate");
+    FreeInstance = sym(so, "fmi2FreeInstance");
+    SetupExperiment = sym(so, "fmi2SetupExperiment");
+    EnterInitializationMode = sym(so, "fmi2EnterInitializationMode");
+    ExitInitializationMode = sym(so, "fmi2ExitInitializationMode");
+    Terminate = sym(so, "fmi2Terminate");
+    GetReal = sym(so, "fmi2GetReal");
+    DoStep = sym(so, "fmi2DoStep");
+
+    double stop = hours * 3600.0;
+    long n_comm = lround(stop / comm);
+    double t_init = now();
+    fmi2Component c = Instantiate("hour_host", fmi2CoSimulation, guid, NULL, NULL, 0, 0);
+    if (!c || SetupExperiment(c, 0, 0.0, 0.0, 1, stop) != fmi2OK || EnterInitializationMode(c) != fmi2OK ||
+        ExitInitializationMode(c) != fmi2OK) {
+        fprintf(stderr, "hour_host: initialisation failed\n");
+        return 1;
+    }
+    double init_ms = (now() - t_init) * 1e3;
+    double h = 0;
+    GetReal(c, &h_vr, 1, &h);
+    double *values = malloc(sizeof(double) * (n_out ? n_out : 1));
+    double checksum = 0;
+    double t0 = now();
+    for (long k = 0; k < n_comm; k++) {
+        fmi2Status s = DoStep(c, k * comm, comm, 1);
+        if (s != fmi2OK && s != fmi2Warning) {
+            fprintf(stderr, "hour_host: fmi2DoStep(%g) returned %d\n", k * comm, s);
+            return 1;
+        }
+        if (GetReal(c, outs, n_out, values) != fmi2OK) {
+            fprintf(stderr, "hour_host: fmi2GetReal failed\n");
+            return 1;
+        }
+        checksum += values[0];
+    }
+    double run = now() - t0;
+    double aw = NAN;
+    GetReal(c, &aw_vr, 1, &aw);
+    Terminate(c);
+    FreeInstance(c);
+    free(values);
+
+    long steps = lround(stop / h);
+    double per_step = run / steps * 1e9;
+    double f12 = floor_ns(12, steps), f26 = floor_ns(26, steps);
+    struct rusage ru;
+    getrusage(RUSAGE_SELF, &ru);
+    printf("hour_host (C, dlopen, %zu Real outputs read after each fmi2DoStep): %g h simulated, internal step %g s, "
+           "%ld fmi2DoStep of %g s\n",
+           n_out, hours, h, n_comm, comm);
+    printf("  initialisation            %.2f ms\n", init_ms);
+    printf("  stepping wall time        %.3f s   (%.3f s per simulated hour; target < 0.36 s: %s)\n", run, run / hours,
+           run / hours < 0.36 ? "met" : "MISSED");
+    printf("  per internal step         %.1f ns  (real-time factor %.0fx)\n", per_step, stop / run);
+    printf("  floor 12x12+12x4 mat-vec  %.1f ns   ratio per step / floor = %.2f (target <= 3: %s)\n", f12,
+           per_step / f12, per_step / f12 <= 3.0 ? "met" : "MISSED");
+    printf("  floor 26x26+26x4 mat-vec  %.1f ns   ratio per step / floor = %.2f\n", f26, per_step / f26);
+    printf("  peak RSS                  %.1f MB\n", ru.ru_maxrss / 1024.0);
+    printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", aw, checksum);
+    return 0;
+}
