@@ -500,3 +500,43 @@ fn timing_first_heights_and_60_km() {
         );
     }
 }
+
+/// `Road::heights` advances each wheel's Catmull-Rom stencil along the grid; `Road::profile` looks every value up
+/// afresh. Both must give the same bits over long drives: across many spectral segment boundaries (a narrow
+/// band has short segments, a wide one several sub-bands), at speeds from a crawl to 150 m/s (where the stencil
+/// moves more than its width per call) and at a speed that varies and stops.
+#[test]
+fn stencil_advanced_along_the_grid_equals_fresh_lookup() {
+    let short_segments = RoadParams { min_frequency: 0.05, ..RoadParams::default() };
+    let sub_bands = RoadParams { min_frequency: 0.002, max_frequency: 10.0, seed: 7, ..RoadParams::default() };
+    assert!(Road::new(&short_segments, WHEELBASE).unwrap().segment_layout()[0].length < 600.0);
+    assert!(Road::new(&sub_bands, WHEELBASE).unwrap().segment_layout().len() >= 2);
+    let mut cases = vec![params(Generator::Spectral), short_segments, sub_bands];
+    cases.extend(all_generators().into_iter().skip(1));
+    let h = 1e-3;
+    for p in &cases {
+        let speeds: [&dyn Fn(usize) -> f64; 5] = [
+            &|_| 16.67,
+            &|_| 0.3,
+            &|_| 150.0,
+            &|i| 40.0 * (1.0 + (i as f64 * 1e-4).sin()), // 0 … 80 m/s, stopping at the troughs
+            &|i| if (i / 5000) % 3 == 0 { 0.0 } else { 27.0 + 20.0 * (i as f64 * 7e-3).cos() },
+        ];
+        for (k, v) in speeds.iter().enumerate() {
+            let steps = if p.generator == Generator::Spectral { 150_000 } else { 30_000 };
+            let mut road = Road::new(p, WHEELBASE).unwrap();
+            let mut fresh = Road::new(p, WHEELBASE).unwrap();
+            let mut x = 0.0;
+            for i in 0..steps {
+                let [front, rear] = road.heights(x, 0.0);
+                assert_eq!(front.to_bits(), fresh.profile(x).to_bits(), "{p:?} speed {k} step {i}");
+                assert_eq!(rear.to_bits(), fresh.profile(x - WHEELBASE).to_bits(), "{p:?} speed {k} step {i}");
+                x += v(i) * h;
+            }
+            if p.generator == Generator::Spectral && k == 2 {
+                let seg = road.segment_layout()[0].length;
+                assert!(x > 4.0 * seg, "{p:?}: the drive crosses only {:.1} segments", x / seg);
+            }
+        }
+    }
+}

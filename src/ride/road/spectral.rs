@@ -93,6 +93,23 @@ struct Cache {
     /// (segment index, last use, windowed samples)
     segs: Vec<(i64, u64, Vec<f64>)>,
     plan: Option<Arc<dyn Fft<f64>>>,
+    /// The last stencil of each wheel ([`Wheel`]), advanced along the grid instead of looked up again.
+    stencils: [Stencil; 2],
+}
+
+/// Which wheel a lookup is for: each keeps its own stencil, since the two are a wheelbase apart.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub(super) enum Wheel {
+    Front = 0,
+    Rear = 1,
+}
+
+/// The four blended grid values `p[k]` at indices `i − 1 + k` around the last lookup.
+#[derive(Clone, Copy, Default)]
+struct Stencil {
+    i: i64,
+    p: [f64; 4],
+    valid: bool,
 }
 
 impl fmt::Debug for Cache {
@@ -142,8 +159,16 @@ impl Spectral {
         Spectral { bands }
     }
 
+    /// Height at `x`, looked up afresh (random access).
     pub fn profile(&mut self, x: f64) -> f64 {
         self.bands.iter_mut().map(|b| b.profile(x)).sum()
+    }
+
+    /// Height at `x` for `wheel`, bit-identical to [`Spectral::profile`]: the wheel's last stencil is shifted
+    /// along the grid and only the grid values it has not seen yet are looked up (about one per two calls at
+    /// 60 km/h and 1 ms), instead of four values through two cache searches on every call.
+    pub fn profile_at(&mut self, x: f64, wheel: Wheel) -> f64 {
+        self.bands.iter_mut().map(|b| b.profile_at(x, wheel)).sum()
     }
 
     pub fn cached_samples(&self) -> usize {
@@ -168,16 +193,52 @@ impl Spectral {
     }
 }
 
+/// Catmull-Rom (Keys a = −½) cubic through `p` at `t` ∈ [0, 1) between `p[1]` and `p[2]`.
+#[inline]
+fn catmull_rom([p0, p1, p2, p3]: [f64; 4], t: f64) -> f64 {
+    0.5 * (2.0 * p1 + t * ((p2 - p0) + t * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + t * (3.0 * (p1 - p2) + p3 - p0))))
+}
+
 impl Band {
     /// Catmull-Rom interpolation of the blended grid.
     fn profile(&mut self, x: f64) -> f64 {
         let f = x / self.dx;
         let fl = f.floor();
         let t = f - fl;
+        let p = self.stencil(fl as i64);
+        catmull_rom(p, t)
+    }
+
+    /// [`Band::profile`] through the wheel's stencil: the same grid values (each is `grid(k)`, whichever way
+    /// it is fetched) and the same interpolation, so the same bits.
+    fn profile_at(&mut self, x: f64, wheel: Wheel) -> f64 {
+        let f = x / self.dx;
+        let fl = f.floor();
+        let t = f - fl;
         let i = fl as i64;
+        let last = self.cache.stencils[wheel as usize];
+        let p = match i.checked_sub(last.i) {
+            Some(0) if last.valid => last.p,
+            Some(d @ 1..=3) if last.valid => {
+                let d = d as usize;
+                let mut p = [0.0; 4];
+                p[..4 - d].copy_from_slice(&last.p[d..]);
+                for (k, v) in p.iter_mut().enumerate().skip(4 - d) {
+                    *v = self.grid(i - 1 + k as i64);
+                }
+                p
+            }
+            _ => self.stencil(i),
+        };
+        self.cache.stencils[wheel as usize] = Stencil { i, p, valid: true };
+        catmull_rom(p, t)
+    }
+
+    /// Blended grid values at indices `i − 1 … i + 2`.
+    fn stencil(&mut self, i: i64) -> [f64; 4] {
         let h = (self.n / 2) as i64;
         let j = (i - 1).div_euclid(h);
-        let [p0, p1, p2, p3] = if (i + 2).div_euclid(h) == j {
+        if (i + 2).div_euclid(h) == j {
             // The whole stencil lies in one half-segment (all but 3 in 32768 calls): two cache look-ups.
             let t0 = (i - 1 - j * h) as usize;
             let a = self.slot(j);
@@ -187,9 +248,7 @@ impl Band {
             [sa[0] + sb[0], sa[1] + sb[1], sa[2] + sb[2], sa[3] + sb[3]]
         } else {
             [self.grid(i - 1), self.grid(i), self.grid(i + 1), self.grid(i + 2)]
-        };
-        0.5 * (2.0 * p1
-            + t * ((p2 - p0) + t * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + t * (3.0 * (p1 - p2) + p3 - p0))))
+        }
     }
 
     /// Blended value at grid index `i` (x = i dx).
