@@ -534,7 +534,8 @@ fn stencil_advanced_along_the_grid_equals_fresh_lookup() {
                 x += v(i) * h;
             }
             if p.generator == Generator::Spectral && k == 2 {
-                let seg = road.segment_layout()[0].length;
+                // Of the band with the shortest segments: boundaries crossed in that band are what is tested.
+                let seg = road.segment_layout().iter().map(|s| s.length).fold(f64::INFINITY, f64::min);
                 assert!(x > 4.0 * seg, "{p:?}: the drive crosses only {:.1} segments", x / seg);
             }
         }

@@ -1,7 +1,7 @@
 //! Exact discretisation of `ẋ = A x + B u + Bw u̇` for an input that is linear in time over the step
 //! (first-order hold), by the matrix exponential of the Van Loan block matrix (spec §5).
 
-use super::half_car::{Input, InputMatrix, State, StateMatrix, StateSpace, NU, NX};
+use super::half_car::{Input, InputMatrix, State, StateMatrix, StateSpace, NU, NX, N_WE, N_WK, WE0, WK0};
 use nalgebra::SMatrix;
 
 /// Size of the Van Loan block matrix `[[A, B, Bw], [0, 0, I], [0, 0, 0]]` acting on `[x; u; u̇]`.
@@ -40,38 +40,210 @@ pub struct Discrete {
     /// Response to the mode's constant term over the step, `∫₀ʰ e^{Aσ} dσ · c0`; `None` in a mode without one
     /// (the linear model, discretised exactly as before contact and stops existed).
     pub gamma_c: Option<State>,
+    /// The same step by blocks for [`Discrete::step`], where the structure allows.
+    kernel: Kernel,
 }
 
 impl Discrete {
     pub fn new(ss: &StateSpace, h: f64) -> Self {
-        if ss.is_affine() {
+        let (phi, gamma_u, gamma_w, gamma_c) = if ss.is_affine() {
             let e = augmented_affine(ss, h).exp();
-            return Self {
-                h,
-                phi: e.fixed_view::<NX, NX>(0, 0).into_owned(),
-                gamma_u: e.fixed_view::<NX, NU>(0, NX).into_owned(),
-                gamma_w: e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
-                gamma_c: Some(e.fixed_view::<NX, 1>(0, NA).into_owned()),
-            };
+            (
+                e.fixed_view::<NX, NX>(0, 0).into_owned(),
+                e.fixed_view::<NX, NU>(0, NX).into_owned(),
+                e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+                Some(e.fixed_view::<NX, 1>(0, NA).into_owned()),
+            )
+        } else {
+            let e = augmented(ss, h).exp();
+            (
+                e.fixed_view::<NX, NX>(0, 0).into_owned(),
+                e.fixed_view::<NX, NU>(0, NX).into_owned(),
+                e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
+                None,
+            )
+        };
+        let reach = Reach::of(ss);
+        let mut d = Self { h, phi, gamma_u, gamma_w, gamma_c, kernel: Kernel::Dense };
+        d.clear_unreachable(&reach);
+        d.kernel = Kernel::new(&d, &reach);
+        d
+    }
+
+    /// Entries a state or input cannot reach through `A` are exactly zero in `e^{Ah}` and its integrals; the
+    /// matrix exponential leaves rounding there (the Padé solve mixes the blocks), which is set to its exact 0.
+    fn clear_unreachable(&mut self, reach: &Reach) {
+        for j in 0..NX {
+            for i in (0..NX).filter(|&i| !reach.state[j][i]) {
+                self.phi[(i, j)] = 0.0;
+            }
         }
-        let e = augmented(ss, h).exp();
-        Self {
-            h,
-            phi: e.fixed_view::<NX, NX>(0, 0).into_owned(),
-            gamma_u: e.fixed_view::<NX, NU>(0, NX).into_owned(),
-            gamma_w: e.fixed_view::<NX, NU>(0, NX + NU).into_owned(),
-            gamma_c: None,
+        for i in (0..NX).filter(|&i| !reach.input[i]) {
+            self.gamma_u.row_mut(i).fill(0.0);
+            self.gamma_w.row_mut(i).fill(0.0);
+        }
+        if let Some(c) = &mut self.gamma_c {
+            for i in (0..NX).filter(|&i| !reach.constant[i]) {
+                c[i] = 0.0;
+            }
         }
     }
 
     /// `u` is the input at the start of the step, `w` its (constant) rate over the step.
     #[inline]
-    #[allow(clippy::op_ref)] // by reference: `self.phi * x` copies the 26×26 matrix on every step
     pub fn step(&self, x: &State, u: &Input, w: &Input) -> State {
+        match &self.kernel {
+            Kernel::Blocked(b) => b.step(x, u, w),
+            Kernel::Dense => self.step_dense(x, u, w),
+        }
+    }
+
+    /// Whether [`Discrete::step`] runs by blocks (the structure of spec §1 confirmed) rather than densely.
+    pub fn is_blocked(&self) -> bool {
+        matches!(self.kernel, Kernel::Blocked(_))
+    }
+
+    /// The step as three dense products (the form before [`Kernel`]; kept for the benchmarks and tests).
+    #[allow(clippy::op_ref)] // by reference: `self.phi * x` copies the 26×26 matrix on every step
+    pub fn step_dense(&self, x: &State, u: &Input, w: &Input) -> State {
         let y = &self.phi * x + &self.gamma_u * u + &self.gamma_w * w;
         match &self.gamma_c {
             Some(c) => y + c,
             None => y,
+        }
+    }
+}
+
+/// Which states each state, the inputs and the constant term can reach through the graph of `A`
+/// (`A[i][k] ≠ 0`: state k drives state i): the structural nonzeros of `e^{Ah}` and of the input responses.
+struct Reach {
+    /// `state[j][i]`: state j reaches state i (every state reaches itself).
+    state: [[bool; NX]; NX],
+    /// Some input (road height or its rate) reaches state i.
+    input: [bool; NX],
+    constant: [bool; NX],
+}
+
+impl Reach {
+    fn of(ss: &StateSpace) -> Self {
+        let closure = |seed: [bool; NX]| {
+            let mut r = seed;
+            loop {
+                let mut grown = false;
+                for i in 0..NX {
+                    if !r[i] && (0..NX).any(|k| r[k] && ss.a[(i, k)] != 0.0) {
+                        r[i] = true;
+                        grown = true;
+                    }
+                }
+                if !grown {
+                    return r;
+                }
+            }
+        };
+        let state = std::array::from_fn(|j| closure(std::array::from_fn(|i| i == j)));
+        let input = closure(std::array::from_fn(|i| (0..NU).any(|k| ss.b[(i, k)] != 0.0 || ss.bw[(i, k)] != 0.0)));
+        let constant = closure(std::array::from_fn(|i| ss.c0[i] != 0.0));
+        Self { state, input, constant }
+    }
+}
+
+/// The vehicle (with the engine oscillator), the Wk filter and the We filter: the blocks of the state.
+const NV: usize = WK0;
+/// The vehicle block's states and the inputs with their rates: what every row of the step reads.
+const NDRIVE: usize = NV + 2 * NU;
+
+/// The step by blocks. The vehicle drives the two ISO filters and nothing drives back, and each filter is driven
+/// only by its own signal, so three of `Φ`'s nine blocks are zero: each row block reads the vehicle, the inputs and
+/// its own states only (516 products instead of 780), with sizes known to the compiler, which unrolls and
+/// vectorises them. Used only where [`Reach`] confirms the structure; otherwise the dense step.
+#[derive(Clone, Debug, PartialEq)]
+enum Kernel {
+    Blocked(Box<Blocked>),
+    Dense,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+struct Blocked {
+    vehicle: SMatrix<f64, NV, NDRIVE>,
+    wk_drive: SMatrix<f64, N_WK, NDRIVE>,
+    wk_own: SMatrix<f64, N_WK, N_WK>,
+    we_drive: SMatrix<f64, N_WE, NDRIVE>,
+    we_own: SMatrix<f64, N_WE, N_WE>,
+    constant: Option<State>,
+}
+
+impl Kernel {
+    fn new(d: &Discrete, reach: &Reach) -> Self {
+        let blocks = [0..NV, WK0..WE0, WE0..NX];
+        let block_of = |i: usize| blocks.iter().position(|b| b.contains(&i)).expect("the blocks cover the state");
+        // State j may reach state i only within its own block, or from the vehicle into a filter.
+        let structured = (0..NX).all(|j| (0..NX).all(|i| !reach.state[j][i] || block_of(j) == block_of(i) || j < NV));
+        if !structured {
+            return Kernel::Dense;
+        }
+        let drive = |rows: std::ops::Range<usize>| {
+            let n = rows.len();
+            nalgebra::DMatrix::from_fn(n, NDRIVE, |r, c| {
+                let i = rows.start + r;
+                match c {
+                    c if c < NV => d.phi[(i, c)],
+                    c if c < NV + NU => d.gamma_u[(i, c - NV)],
+                    c => d.gamma_w[(i, c - NV - NU)],
+                }
+            })
+        };
+        Kernel::Blocked(Box::new(Blocked {
+            vehicle: SMatrix::from_iterator(drive(0..NV).iter().copied()),
+            wk_drive: SMatrix::from_iterator(drive(WK0..WE0).iter().copied()),
+            wk_own: d.phi.fixed_view::<N_WK, N_WK>(WK0, WK0).into_owned(),
+            we_drive: SMatrix::from_iterator(drive(WE0..NX).iter().copied()),
+            we_own: d.phi.fixed_view::<N_WE, N_WE>(WE0, WE0).into_owned(),
+            constant: d.gamma_c,
+        }))
+    }
+}
+
+impl Blocked {
+    #[inline]
+    fn step(&self, x: &State, u: &Input, w: &Input) -> State {
+        blocked_step(self, x, u, w)
+    }
+}
+
+/// [`Blocked::step`], compiled also for AVX-512 and AVX2 and chosen at run time by what the CPU has: four or two
+/// times the lanes of the portable SSE2 path. No FMA: each row's products are summed in the same order at any
+/// vector width, so every path gives the same bits (and the same as aarch64), which a fused multiply-add would not.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+fn blocked_step(b: &Blocked, x: &State, u: &Input, w: &Input) -> State {
+    let mut v = [0.0; NDRIVE];
+    v[..NV].copy_from_slice(&x.as_slice()[..NV]);
+    v[NV..NV + NU].copy_from_slice(u.as_slice());
+    v[NV + NU..].copy_from_slice(w.as_slice());
+    let mut y = b.constant.unwrap_or_else(State::zeros);
+    let (vehicle, filters) = y.as_mut_slice().split_at_mut(NV);
+    let (wk, we) = filters.split_at_mut(N_WK);
+    let (vehicle, wk, we) = (as_array(vehicle), as_array(wk), as_array(we));
+    accumulate(vehicle, &b.vehicle, &v);
+    accumulate(wk, &b.wk_drive, &v);
+    accumulate(wk, &b.wk_own, &x.as_slice()[WK0..WE0]);
+    accumulate(we, &b.we_drive, &v);
+    accumulate(we, &b.we_own, &x.as_slice()[WE0..]);
+    y
+}
+
+#[inline(always)]
+fn as_array<const R: usize>(s: &mut [f64]) -> &mut [f64; R] {
+    s.try_into().expect("the blocks add up to the state")
+}
+
+/// `y += m v`, column by column, with the sizes known so that the caller's target features vectorise it.
+#[inline(always)]
+fn accumulate<const R: usize, const C: usize>(y: &mut [f64; R], m: &SMatrix<f64, R, C>, v: &[f64]) {
+    for (column, &vj) in m.as_slice().chunks_exact(R).zip(v) {
+        let column: &[f64; R] = column.try_into().expect("a column has R rows");
+        for i in 0..R {
+            y[i] += column[i] * vj;
         }
     }
 }

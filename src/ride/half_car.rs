@@ -273,8 +273,23 @@ impl OutputMap {
 
     /// The linear part alone (the map's rate: applied to `(ẋ, u̇, 0)` it gives the output's time derivative).
     pub fn eval_linear(&self, x: &State, u: &Input, w: &Input) -> f64 {
-        (self.cx * x)[0] + (self.du * u)[0] + (self.dw * w)[0]
+        dot(self.cx.as_slice(), x.as_slice()) + (self.du * u)[0] + (self.dw * w)[0]
     }
+}
+
+/// `a · b` with four running sums, which the compiler keeps in one vector register (a 1×26 by 26×1 `Mul` goes
+/// through nalgebra's general product and cost 14 % of a run's profile).
+#[inline]
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    let mut s = [0.0; 4];
+    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
+    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(p, q)| p * q).sum();
+    for (p, q) in ca.zip(cb) {
+        for k in 0..4 {
+            s[k] += p[k] * q[k];
+        }
+    }
+    (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 
 /// Which physical quantity an output is; [`Outputs::map`] gives its linear map.

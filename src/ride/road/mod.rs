@@ -98,7 +98,9 @@ impl Road {
     pub fn heights(&mut self, x_front: f64, external_front: f64) -> [f64; 2] {
         let x_rear = x_front - self.wheelbase;
         match &mut self.source {
-            Source::Spectral(s) => [s.profile_at(x_front, spectral::Wheel::Front), s.profile_at(x_rear, spectral::Wheel::Rear)],
+            Source::Spectral(s) => {
+                [s.profile_at(x_front, spectral::Wheel::Front), s.profile_at(x_rear, spectral::Wheel::Rear)]
+            }
             Source::Harmonic(h) => [h.profile(x_front), h.profile(x_rear)],
             Source::Wiener(w) => {
                 let r = w.profile(x_rear);

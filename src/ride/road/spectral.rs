@@ -95,6 +95,8 @@ struct Cache {
     plan: Option<Arc<dyn Fft<f64>>>,
     /// The last stencil of each wheel ([`Wheel`]), advanced along the grid instead of looked up again.
     stencils: [Stencil; 2],
+    /// The two slots [`Band::slot`] returned last, most recent first.
+    recent: [usize; 2],
 }
 
 /// Which wheel a lookup is for: each keeps its own stencil, since the two are a wheelbase apart.
@@ -266,8 +268,14 @@ impl Band {
     fn slot(&mut self, j: i64) -> usize {
         self.cache.clock += 1;
         let clock = self.cache.clock;
-        if let Some(s) = self.cache.segs.iter().position(|s| s.0 == j) {
+        // The last two slots found first: a lookup asks for a segment and the one before it, again and again.
+        let recent = self.cache.recent;
+        let hit = recent.into_iter().find(|&s| self.cache.segs.get(s).is_some_and(|seg| seg.0 == j));
+        if let Some(s) = hit.or_else(|| self.cache.segs.iter().position(|s| s.0 == j)) {
             self.cache.segs[s].1 = clock;
+            if recent[0] != s {
+                self.cache.recent = [s, recent[0]];
+            }
             return s;
         }
         let data = self.generate(j);
