@@ -9,6 +9,10 @@
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
 //! * `floor/nalgebra`: the bare update `x = Φx + Γu u + Γw w` (SMatrix 26×26, 26×2, 26×2), the real Φ.
 //! * `floor/hand_loop`: the same as one hand-written 26×30 column-axpy loop on arrays (auto-vectorised).
+//! * `floor/hand_loop_12`: the same loop for the vehicle's own 12 states (12×16), the issue-13 floor.
+//! * `floor/discrete_step_dense`: the dense step `Discrete::step` ran before its blocked kernel (issue 13).
+//! * `step/road_fresh_lookup`: `Road::heights`'s values by `Road::profile`, each stencil looked up afresh (before
+//!   issue 13; bit-identical, tests/road.rs).
 //! * `floor/discrete_step`, `floor/nalgebra_by_ref`: the real `Discrete::step` behind an opaque reference, and the
 //!   proposed form (products through references, no copy of Φ).
 //! * `init/exit_60m`, `init/exit_60km`: `fmi2ExitInitializationMode` with the stop time of a 60 m and a 60 km drive
@@ -125,6 +129,25 @@ fn bench_step(c: &mut Criterion) {
             })
         });
     }
+    {
+        // The heights as looked up before issue 13: every stencil afresh, at both wheels (bit-identical, tests/road.rs).
+        let p = VehicleParams::default();
+        let wb = p.wheelbase();
+        let mut road = Road::new(&RoadParams::default(), wb).unwrap();
+        let dx = DEFAULT_SPEED * H;
+        let mut x = 0.0;
+        g.bench_function("road_fresh_lookup", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x += dx;
+                    let x = black_box(x);
+                    black_box([road.profile(x), road.profile(x - wb)]);
+                }
+                record("step/road_fresh_lookup", iters, 1, start.elapsed())
+            })
+        });
+    }
     g.finish();
 }
 
@@ -170,6 +193,22 @@ fn bench_floor(c: &mut Criterion) {
                 }
                 black_box(&x);
                 record("floor/discrete_step", iters, 1, start.elapsed())
+            })
+        });
+    }
+    {
+        // The dense step that `Discrete::step` replaced by its blocked kernel (issue 13), side by side with it.
+        let mut x = State::from_element(1e-3);
+        let u = Input::new(1e-3, -2e-3);
+        let w = Input::new(0.1, -0.05);
+        g.bench_function("discrete_step_dense", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x = black_box(&d).step_dense(&x, &black_box(u), &black_box(w));
+                }
+                black_box(&x);
+                record("floor/discrete_step_dense", iters, 1, start.elapsed())
             })
         });
     }
@@ -223,6 +262,42 @@ fn bench_floor(c: &mut Criterion) {
                 }
                 black_box(&x);
                 record("floor/hand_loop", iters, 1, start.elapsed())
+            })
+        });
+    }
+    {
+        // The vehicle's own 12 states (Φ's upper-left block, the first 12 rows of Γu, Γw) as a 12×16 column loop:
+        // the physical minimum of a dense exact step, which issue 13's per-step target is stated against.
+        const N12: usize = 12;
+        const NC: usize = N12 + 2 * NU;
+        let mut m = [[0.0f64; N12]; NC];
+        for (j, col) in m.iter_mut().enumerate() {
+            for (i, v) in col.iter_mut().enumerate() {
+                *v = match j {
+                    j if j < N12 => d.phi[(i, j)],
+                    j if j < N12 + NU => d.gamma_u[(i, j - N12)],
+                    j => d.gamma_w[(i, j - N12 - NU)],
+                };
+            }
+        }
+        let mut x = [1e-3f64; N12];
+        let uw = [1e-3, -2e-3, 0.1, -0.05];
+        g.bench_function("hand_loop_12", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    let uw = black_box(uw);
+                    let mut y = [0.0f64; N12];
+                    for (j, col) in m.iter().enumerate() {
+                        let s = if j < N12 { x[j] } else { uw[j - N12] };
+                        for i in 0..N12 {
+                            y[i] += col[i] * s;
+                        }
+                    }
+                    x = y;
+                }
+                black_box(&x);
+                record("floor/hand_loop_12", iters, 1, start.elapsed())
             })
         });
     }
@@ -398,16 +473,25 @@ fn summary(test_mode: bool) {
         m("step/calm_linear")
     );
     println!("   Simulation::advance_to, no FMI layer:                   {sim:8.1} ns");
-    println!("   Road::heights alone:                                    {road:8.1} ns");
+    println!(
+        "   Road::heights alone:                                    {road:8.1} ns  (stencils advanced along the grid)"
+    );
+    println!("   same heights looked up afresh (before issue 13):        {:8.1} ns", m("step/road_fresh_lookup"));
     println!("   floor, nalgebra x = Φx + Γu u + Γw w:                    {floor:8.1} ns");
     println!("   floor, hand-written 26×30 loop:                         {hand:8.1} ns");
+    let floor12 = m("floor/hand_loop_12");
+    println!("   floor, the vehicle's own 12 states, 12×16 loop:         {floor12:8.1} ns");
+    let dense = m("floor/discrete_step_dense");
+    println!("   Discrete::step_dense (the step before issue 13):        {dense:8.1} ns");
     let by_ref = m("floor/nalgebra_by_ref");
     let dstep = m("floor/discrete_step");
-    println!("   Discrete::step behind an opaque reference:              {dstep:8.1} ns  (LLVM drops the Φ copy here, not in advance_to)");
+    println!("   Discrete::step (blocked kernel) behind an opaque ref.:  {dstep:8.1} ns");
     println!("   proposed Discrete::step through references:             {by_ref:8.1} ns");
     let ratio = step / floor;
     println!("   ratio C API / nalgebra floor = {ratio:.2} (target ≤ 2): {}", verdict(ratio <= 2.0));
     println!("   ratio C API / hand-loop floor = {:.2}", step / hand);
+    let r12 = m("step/capi_10ms_linear") / floor12;
+    println!("   ratio C API (linear) / 12-state floor = {r12:.2} (issue 13 target ≤ 3): {}", verdict(r12 <= 3.0));
     println!(
         "one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]",
         verdict(hour < 0.5)

@@ -13,14 +13,13 @@ struct Compensated {
 }
 
 impl Compensated {
+    /// Knuth's branch-free two-sum: the rounding error of `sum + x`, exactly, as Neumaier's ordered form gives it
+    /// (so the same bits) without a branch that the sign and size of each sample make unpredictable.
     #[inline]
     fn add(&mut self, x: f64) {
         let t = self.sum + x;
-        if self.sum.abs() >= x.abs() {
-            self.comp += (self.sum - t) + x;
-        } else {
-            self.comp += (x - t) + self.sum;
-        }
+        let x_part = t - self.sum;
+        self.comp += (self.sum - (t - x_part)) + (x - x_part);
         self.sum = t;
     }
     #[inline]
@@ -201,6 +200,32 @@ impl RunningStatistics {
             crest_factor_above_9: self.crest_factor() > 9.0,
             mtvv_ratio_above_1_5: self.mtvv() / aw > 1.5,
             vdv_ratio_above_1_75: self.vdv() / (aw * self.duration().powf(0.25)) > 1.75,
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::Compensated;
+
+    /// The branch-free two-sum keeps the same error term, bit for bit, as Neumaier's ordered form it replaced,
+    /// over samples of every size and sign (each form's error term is the exact rounding error of the sum).
+    #[test]
+    fn two_sum_equals_neumaier() {
+        let mut neumaier = (0.0f64, 0.0f64);
+        let mut two_sum = Compensated::default();
+        let mut s = 0x9e3779b97f4a7c15u64;
+        for i in 0..1_000_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let m = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let x = m * 10f64.powi((i % 31) - 15);
+            let t = neumaier.0 + x;
+            neumaier.1 += if neumaier.0.abs() >= x.abs() { (neumaier.0 - t) + x } else { (x - t) + neumaier.0 };
+            neumaier.0 = t;
+            two_sum.add(x);
+            assert_eq!((two_sum.sum.to_bits(), two_sum.comp.to_bits()), (neumaier.0.to_bits(), neumaier.1.to_bits()));
         }
     }
 }
