@@ -12,6 +12,11 @@ Checks, for each platform:
   compared with linux64 within BOUND below; the FMU state serialized at 5 s on each platform, deserialized on
   every platform and run on to 10 s: bit-identical to the uninterrupted run on the same platform, within BOUND of
   it across platforms.
+* linux64 once more on emulated x86-64 CPUs: without AVX-512 (qemu-x86_64 -cpu Haswell: AVX2 and FMA), which
+  must give the same bits as this CPU (the model picks its step kernel by CPU at run time, issue 13, and the
+  kernels sum in the same order); and without AVX or FMA (-cpu Nehalem), within BOUND: there glibc's libm picks
+  its non-FMA sin, cos, exp and pow, which round differently in the last bit (measured: the build before issue 13
+  differs there just as much).
 Prints the agreement figures (max |difference| / RMS of the linux64 signal, identical samples) per platform.
 """
 
@@ -79,7 +84,11 @@ TOOLS = {
     "readelf": "readelf",
     "nm": "nm",
     "qemu": QEMU,
+    "qemu-x86_64": "qemu-x86_64",
 }
+# Emulated x86-64 CPUs for the linux64 library, beside the machine's own, and whether the bits must be the same:
+# AVX2 and FMA without AVX-512 (libm's FMA variants as here), and no AVX or FMA (libm's other variants).
+X86_CPUS = {"Haswell": True, "Nehalem": False}
 PLATFORMS = ("linux64", "win64", "aarch64-linux")
 LIBRARY = {"linux64": "VehicleRide.so", "win64": "VehicleRide.dll", "aarch64-linux": "VehicleRide.so"}
 
@@ -275,6 +284,17 @@ def main() -> None:
             states[p] = work / f"state-{p}.bin"
             runs[p] = trace(host, libs[p], guid, "trace", work / f"trace-{p}.bin", states[p], vrs)
             print(f"{p}: 10 s run, {runs[p].size} samples of {len(vrs)} Real outputs in {time.monotonic() - t0:.1f} s")
+        native = hosts["linux64"]
+        for cpu, same_bits in X86_CPUS.items():
+            t0 = time.monotonic()
+            native.prefix = [t["qemu-x86_64"], "-cpu", cpu]
+            y = trace(native, libs["linux64"], guid, "trace", work / f"trace-{cpu}.bin", work / f"state-{cpu}.bin", vrs)
+            native.prefix = []
+            worst, same = agreement(y, runs["linux64"], names, f"linux64 on {cpu} against this CPU")
+            print(f"linux64 on an emulated {cpu} against this CPU: {same} of {y.size} samples bit-identical, "
+                  f"max |diff| / RMS = {worst:.3g}, in {time.monotonic() - t0:.1f} s")
+            if same_bits and not np.array_equal(y, runs["linux64"]):
+                fail(f"linux64 on {cpu}: not bit-identical to the run on this CPU")
         for p in PLATFORMS[1:]:
             worst, same = agreement(runs[p], runs["linux64"], names, f"{p} against linux64")
             print(f"{p} against linux64: max |diff| / RMS = {worst:.3g} (bound {BOUND:g}); "
