@@ -195,6 +195,20 @@ impl Spectral {
     }
 }
 
+/// `f.floor()` for a grid coordinate, without the libm call that the baseline x86-64 target makes of it (no
+/// SSE4.1 `roundsd`): the same value for every |f| < 2⁶³, which a road position in grid units always is.
+#[inline]
+fn grid_floor(f: f64) -> f64 {
+    let t = f as i64 as f64;
+    if t > f {
+        t - 1.0
+    } else if t == f {
+        f // keeps −0
+    } else {
+        t
+    }
+}
+
 /// Catmull-Rom (Keys a = −½) cubic through `p` at `t` ∈ [0, 1) between `p[1]` and `p[2]`.
 #[inline]
 fn catmull_rom([p0, p1, p2, p3]: [f64; 4], t: f64) -> f64 {
@@ -205,7 +219,7 @@ impl Band {
     /// Catmull-Rom interpolation of the blended grid.
     fn profile(&mut self, x: f64) -> f64 {
         let f = x / self.dx;
-        let fl = f.floor();
+        let fl = grid_floor(f);
         let t = f - fl;
         let p = self.stencil(fl as i64);
         catmull_rom(p, t)
@@ -215,7 +229,7 @@ impl Band {
     /// it is fetched) and the same interpolation, so the same bits.
     fn profile_at(&mut self, x: f64, wheel: Wheel) -> f64 {
         let f = x / self.dx;
-        let fl = f.floor();
+        let fl = grid_floor(f);
         let t = f - fl;
         let i = fl as i64;
         let last = self.cache.stencils[wheel as usize];
@@ -308,5 +322,25 @@ impl Band {
         plan.process(&mut buf);
         let w = std::f64::consts::PI / n as f64;
         buf.iter().enumerate().map(|(t, c)| c.re * (w * t as f64).sin()).collect()
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::grid_floor;
+
+    #[test]
+    fn grid_floor_is_floor() {
+        let edges = [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1.0 - f64::EPSILON / 2.0, -(1.0 - f64::EPSILON / 2.0), 4.5e15];
+        let mut s = 0x2545f4914f6cdd1du64;
+        let samples = (0..100_000).map(|i| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi(i % 16)
+        });
+        for f in edges.into_iter().chain(samples) {
+            assert_eq!(grid_floor(f).to_bits(), f.floor().to_bits(), "{f}");
+        }
     }
 }
