@@ -505,19 +505,26 @@ struct Sv {
     enumeration: Option<BTreeMap<String, String>>,
     #[serde(rename = "Boolean")]
     boolean: Option<BTreeMap<String, String>>,
+    #[serde(rename = "String")]
+    string: Option<BTreeMap<String, String>>,
 }
 
 impl Sv {
     fn base_type(&self) -> &'static str {
-        match (&self.real, &self.integer, &self.enumeration, &self.boolean) {
-            (Some(_), None, None, None) => "Real",
-            (None, Some(_), None, None) | (None, None, Some(_), None) => "Integer",
-            (None, None, None, Some(_)) => "Boolean",
+        match (&self.real, &self.integer, &self.enumeration, &self.boolean, &self.string) {
+            (Some(_), None, None, None, None) => "Real",
+            (None, Some(_), None, None, None) | (None, None, Some(_), None, None) => "Integer",
+            (None, None, None, Some(_), None) => "Boolean",
+            (None, None, None, None, Some(_)) => "String",
             _ => panic!("{} must have exactly one type element", self.name),
         }
     }
     fn attrs(&self) -> &BTreeMap<String, String> {
-        [&self.real, &self.integer, &self.enumeration, &self.boolean].into_iter().flatten().next().unwrap()
+        [&self.real, &self.integer, &self.enumeration, &self.boolean, &self.string]
+            .into_iter()
+            .flatten()
+            .next()
+            .unwrap()
     }
     fn start(&self) -> Option<&str> {
         self.attrs().get("@start").map(String::as_str)
@@ -711,6 +718,12 @@ fn variables_in_table_order_with_start_values_from_default() {
                 x.boolean.as_ref().expect("Boolean");
                 if let Some(s) = x.start() {
                     assert_eq!(s.parse::<bool>().unwrap(), get(&default));
+                }
+            }
+            Kind::String { get, .. } => {
+                x.string.as_ref().expect("String");
+                if let Some(s) = x.start() {
+                    assert_eq!(s, get(&default));
                 }
             }
         }

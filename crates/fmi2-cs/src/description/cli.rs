@@ -3,7 +3,7 @@
 //!
 //! ```text
 //! model-description [--check] [PATH]      PATH defaults to modelDescription/modelDescription.xml
-//! fmu-package [--lib PATH] [--binary PLATFORM PATH]... --out PATH [--description PATH]
+//! fmu-package [--lib PATH] [--binary PLATFORM PATH]... [--resources DIR] --out PATH [--description PATH]
 //! ```
 
 use super::{documentation_html, guid, model_description_xml};
@@ -222,6 +222,28 @@ pub fn fmu_entries_for<M: Model>(binaries: &[(&str, &[u8])]) -> Result<BTreeMap<
     Ok(files)
 }
 
+/// Adds every file under `dir` (recursively) to `files` as `prefix/relative/path` ('/'-separated); refuses
+/// anything but folders and regular files, and names that are not UTF-8.
+pub fn add_tree(files: &mut BTreeMap<String, Vec<u8>>, prefix: &str, dir: &Path) -> Result<(), String> {
+    let entries = std::fs::read_dir(dir).map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+    for entry in entries {
+        let entry = entry.map_err(|e| format!("cannot list {}: {e}", dir.display()))?;
+        let path = entry.path();
+        let name = entry.file_name().into_string().map_err(|n| format!("{n:?} in {} is not UTF-8", dir.display()))?;
+        let key = format!("{prefix}/{name}");
+        let kind = entry.file_type().map_err(|e| format!("{}: {e}", path.display()))?;
+        if kind.is_dir() {
+            add_tree(files, &key, &path)?;
+        } else if kind.is_file() {
+            let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
+            files.insert(key, bytes);
+        } else {
+            return Err(format!("{} is neither a file nor a folder (links are not packaged)", path.display()));
+        }
+    }
+    Ok(())
+}
+
 /// A reproducible zip of `files`: in the map's (sorted) order, deflated, regular files only, mode 0644,
 /// a fixed timestamp (1980-01-01 00:00, the zip epoch) and Unix as the creating system.
 pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
@@ -246,14 +268,16 @@ pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
 /// Prints the FMU's absolute path.
 pub fn package_main<M: Model>() -> ExitCode {
     const P: &str = "fmu-package";
-    const USAGE: &str = "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... --out PATH [--description PATH]\n\
+    const USAGE: &str = "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... [--resources DIR] --out PATH [--description PATH]\n\
         Writes the FMU (modelDescription.xml generated from the variable table, the shared library\n\
         PATH as binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html) to --out.\n\
         --lib is the library of the platform this tool runs on; --binary PLATFORM PATH adds one of another\n\
         (linux64, win64, darwin64, linux32, win32, darwin32, aarch64-linux); give at least one.\n\
+        --resources DIR: the files under DIR go into the FMU's resources/ folder.\n\
         Refuses when the committed description (default modelDescription/modelDescription.xml) is out of date.";
     let mut lib: Option<PathBuf> = None;
     let mut out: Option<PathBuf> = None;
+    let mut resources: Option<PathBuf> = None;
     let mut description: PathBuf = DEFAULT_DESCRIPTION_PATH.into();
     let mut binaries: Vec<(String, PathBuf)> = Vec::new();
     let mut args = std::env::args_os().skip(1);
@@ -265,6 +289,7 @@ pub fn package_main<M: Model>() -> ExitCode {
             }
             Some("--lib") => &mut lib,
             Some("--out") => &mut out,
+            Some("--resources") => &mut resources,
             Some("--description") => match args.next() {
                 Some(v) => {
                     description = v.into();
@@ -310,7 +335,11 @@ pub fn package_main<M: Model>() -> ExitCode {
         }
     }
     let libraries: Vec<(&str, &[u8])> = libraries.iter().map(|(p, b)| (*p, b.as_slice())).collect();
-    let bytes = match fmu_entries_for::<M>(&libraries).and_then(|files| zip_bytes(&files)) {
+    let entries = fmu_entries_for::<M>(&libraries).and_then(|mut files| match &resources {
+        Some(dir) => add_tree(&mut files, "resources", dir).map(|()| files),
+        None => Ok(files),
+    });
+    let bytes = match entries.and_then(|files| zip_bytes(&files)) {
         Ok(b) => b,
         Err(e) => return fail(P, e),
     };

@@ -119,6 +119,13 @@ fn row<M>(v: &Variable<M>, info: &ModelInfo, default: &M) -> Row {
             min: String::new(),
             max: String::new(),
         },
+        Kind::String { get, .. } => Row {
+            ty: "String".into(),
+            unit: String::new(),
+            start: if start { format!("\"{}\"", escape(get(default))) } else { String::new() },
+            min: String::new(),
+            max: String::new(),
+        },
     }
 }
 

@@ -47,6 +47,11 @@ pub(crate) fn write<M>(info: &ModelInfo, vars: &[Variable<M>], default: &M) -> S
             Kind::Boolean { get, .. } => {
                 ("Boolean".into(), String::new(), if start { get(default).to_string() } else { String::new() })
             }
+            Kind::String { get, .. } => (
+                "String".into(),
+                String::new(),
+                if start { format!("\"{}\"", cell(get(default))) } else { String::new() },
+            ),
         };
         out.push_str(&format!(
             "| `{}` | {}, {} | {} | {} | {} | {} |\n",

@@ -271,7 +271,7 @@ fn check_parts<M>(info: &ModelInfo, vars: &[Variable<M>], model: &M) -> Vec<Stri
                     }
                 }
             },
-            Kind::Boolean { .. } => {}
+            Kind::Boolean { .. } | Kind::String { .. } => {}
         }
 
         // direct dependencies of outputs on inputs

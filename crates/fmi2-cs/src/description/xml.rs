@@ -228,6 +228,13 @@ enum TypeElement<'a> {
     Integer(Integer),
     Enumeration(EnumerationVar<'a>),
     Boolean(Boolean),
+    String(StringVar),
+}
+
+#[derive(Serialize)]
+struct StringVar {
+    #[serde(rename = "@start", skip_serializing_if = "Option::is_none")]
+    start: Option<String>,
 }
 
 #[derive(Serialize)]
@@ -308,6 +315,7 @@ fn scalar_variable<'a, M>(v: &'a Variable<M>, default: &M) -> ScalarVariable<'a>
             TypeElement::Enumeration(EnumerationVar { declared_type: type_name, start: start.then(|| get(default)) })
         }
         Kind::Boolean { get, .. } => TypeElement::Boolean(Boolean { start: start.then(|| get(default)) }),
+        Kind::String { get, .. } => TypeElement::String(StringVar { start: start.then(|| get(default).to_owned()) }),
     };
     ScalarVariable {
         name: v.name,

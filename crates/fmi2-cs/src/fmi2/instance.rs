@@ -30,7 +30,9 @@ mod get_set;
 use super::boundary::{Callbacks, StateSlot};
 use super::fmu_state::{self, FmuState, Snapshot};
 use super::logger::{Logger, ModelLog};
-use super::model::{BaseType, Causality, Experiment, Initial, Kind, Model, Variability, Variable};
+use super::model::{
+    BaseType, Causality, Experiment, Initial, InstantiationContext, Kind, Model, Variability, Variable,
+};
 use super::state_table::{Func, State};
 use super::status::{Arg, CallResult, Failure, Status};
 use super::types::{fmi2Boolean, fmi2False, fmi2Status, fmi2StatusKind, fmi2String, fmi2True, fmi2Type};
@@ -92,6 +94,7 @@ pub fn check_settable<M>(v: &Variable<M>, state: State) -> Result<(), &'static s
         Kind::Real { set, .. } => set.is_some(),
         Kind::Integer { set, .. } | Kind::Enumeration { set, .. } => set.is_some(),
         Kind::Boolean { set, .. } => set.is_some(),
+        Kind::String { set, .. } => set.is_some(),
     };
     if has_setter {
         Ok(())
@@ -105,22 +108,26 @@ struct VarIndex {
     real: Vec<(u32, usize)>,
     integer: Vec<(u32, usize)>,
     boolean: Vec<(u32, usize)>,
+    string: Vec<(u32, usize)>,
 }
 
 impl VarIndex {
     fn build<M>(variables: &[Variable<M>]) -> Result<Self, String> {
-        let mut index = VarIndex { real: Vec::new(), integer: Vec::new(), boolean: Vec::new() };
+        let mut index = VarIndex { real: Vec::new(), integer: Vec::new(), boolean: Vec::new(), string: Vec::new() };
         for (i, v) in variables.iter().enumerate() {
             match v.base_type() {
                 BaseType::Real => index.real.push((v.value_reference, i)),
                 BaseType::Integer => index.integer.push((v.value_reference, i)),
                 BaseType::Boolean => index.boolean.push((v.value_reference, i)),
-                BaseType::String => {}
+                BaseType::String => index.string.push((v.value_reference, i)),
             }
         }
-        for (list, base) in
-            [(&mut index.real, "Real"), (&mut index.integer, "Integer"), (&mut index.boolean, "Boolean")]
-        {
+        for (list, base) in [
+            (&mut index.real, "Real"),
+            (&mut index.integer, "Integer"),
+            (&mut index.boolean, "Boolean"),
+            (&mut index.string, "String"),
+        ] {
             list.sort_unstable();
             if let Some(w) = list.windows(2).find(|w| w[0].0 == w[1].0) {
                 return Err(format!(
@@ -137,7 +144,7 @@ impl VarIndex {
             BaseType::Real => &self.real,
             BaseType::Integer => &self.integer,
             BaseType::Boolean => &self.boolean,
-            BaseType::String => return None,
+            BaseType::String => &self.string,
         };
         list.binary_search_by_key(&vr, |e| e.0).ok().map(|k| list[k].1)
     }
@@ -170,7 +177,10 @@ pub struct Instance<M: Model> {
     model: M,
     experiment: Option<Experiment>,
     resource_location: Option<String>,
+    context: InstantiationContext,
     index: VarIndex,
+    /// The C strings the last `fmi2GetString` handed out (FMI: valid until the next call on the instance).
+    strings: Vec<std::ffi::CString>,
 }
 
 impl<M: Model> Instance<M> {
@@ -217,13 +227,21 @@ impl<M: Model> Instance<M> {
             Err(message) => return refuse(message),
         };
         let _ = args.visible; // no user interface to show or hide
+        let context = InstantiationContext {
+            instance_name: name.to_owned(),
+            resource_dir: super::resources::resource_dir(args.resource_location.as_deref()),
+        };
+        let mut model = M::default();
+        model.instantiated(&context);
         let instance = Box::new(Self {
             logger,
             state: State::Instantiated,
-            model: M::default(),
+            model,
             experiment: None,
             resource_location: args.resource_location,
+            context,
             index,
+            strings: Vec::new(),
         });
         instance.event(&format!("fmi2Instantiate: instance created in state {}.", instance.state));
         Some(instance)
@@ -247,6 +265,11 @@ impl<M: Model> Instance<M> {
 
     pub fn resource_location(&self) -> Option<&str> {
         self.resource_location.as_deref()
+    }
+
+    /// What the model was told at instantiation (the parsed resource folder).
+    pub fn context(&self) -> &InstantiationContext {
+        &self.context
     }
 
     pub fn logger(&self) -> &Logger {
@@ -384,6 +407,7 @@ impl<M: Model> Instance<M> {
     pub fn reset(&mut self) -> Status {
         self.call(Func::Reset, |s| {
             s.model = M::default();
+            s.model.instantiated(&s.context);
             s.experiment = None;
             s.transition(Func::Reset, State::Instantiated);
             Ok(Status::Ok)

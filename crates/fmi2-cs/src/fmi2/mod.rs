@@ -6,6 +6,7 @@
 //! - [`instance`]: the safe [`Instance`]: lifecycle, time bookkeeping, get/set, FMU states.
 //! - [`state_table`]: the Co-Simulation state machine, checked in one place.
 //! - [`status`], [`logger`], [`fmu_state`]: ordered statuses, %-safe logging, serialized FMU states.
+//! - [`resources`]: `fmuResourceLocation` (a file URI, a path or NULL) to the FMU's `resources/` folder.
 //!
 //! Memory: the layer allocates with Rust's allocator, not with the importer's `allocateMemory`/`freeMemory`
 //! (FMI 2.0 asks FMUs to use them; NULL callbacks are therefore fine). There are no globals: every instance
@@ -19,6 +20,7 @@ pub mod exports;
 pub mod fmu_state;
 pub mod instance;
 pub mod logger;
+pub mod resources;
 pub mod state_table;
 pub mod status;
 pub mod types;

@@ -118,6 +118,11 @@ pub enum Kind<M: 'static> {
         get: fn(&M) -> bool,
         set: Option<fn(&mut M, bool) -> ModelResult>,
     },
+    /// Read and written through `fmi2GetString`/`fmi2SetString` (a value holding a NUL character cannot be read).
+    String {
+        get: fn(&M) -> &str,
+        set: Option<fn(&mut M, &str) -> ModelResult>,
+    },
 }
 
 /// One row of the variable table.
@@ -154,6 +159,7 @@ impl<M> Variable<M> {
             Kind::Real { .. } => BaseType::Real,
             Kind::Integer { .. } | Kind::Enumeration { .. } => BaseType::Integer,
             Kind::Boolean { .. } => BaseType::Boolean,
+            Kind::String { .. } => BaseType::String,
         }
     }
 }
@@ -234,6 +240,17 @@ pub struct Experiment {
     pub tolerance: Option<f64>,
 }
 
+/// What `fmi2Instantiate` was given, for the model: handed to [`Model::instantiated`] on every fresh model
+/// (after `fmi2Instantiate` and after `fmi2Reset`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct InstantiationContext {
+    pub instance_name: String,
+    /// The FMU's `resources/` folder, parsed from `fmuResourceLocation` by [`super::resources::resource_dir`];
+    /// or why there is none (the end of a sentence, e.g. that the importer passed NULL), for the model to say
+    /// when it needs a file.
+    pub resource_dir: Result<std::path::PathBuf, String>,
+}
+
 /// A model the generic FMI layer can drive.
 ///
 /// Everything the model is (parameters, state, caches) is in the value itself: the layer implements
@@ -255,6 +272,12 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
 
     /// Current simulation time (the last communication point reached).
     fn time(&self) -> f64;
+
+    /// Called on the fresh `M::default()` by `fmi2Instantiate` and `fmi2Reset` (before any value is set). Default:
+    /// nothing; a model that reads files keeps `context.resource_dir` here.
+    fn instantiated(&mut self, context: &InstantiationContext) {
+        let _ = context;
+    }
 
     /// Called after an FMU state was restored by deserialization (caches skipped by serde may be rebuilt here).
     fn after_deserialize(&mut self) -> ModelResult {

@@ -67,9 +67,34 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi2GetString`: the variable table has no String variables, so every value reference is unknown.
+    /// `fmi2GetString`: the pointers stay valid until the next `fmi2GetString` on this instance (FMI asks the
+    /// importer to copy them before its next call).
     pub fn get_string(&mut self, vr: Arg<&[u32]>, value: Arg<&mut [fmi2String]>) -> Status {
-        self.get_values(Func::GetString, BaseType::String, vr, value, |_, _| None)
+        self.call(Func::GetString, |s| {
+            let vr = vr?;
+            let value = value?;
+            Self::check_lengths(vr, value.len())?;
+            let mut strings = Vec::with_capacity(vr.len());
+            for &r in vr {
+                let v = s.variable(BaseType::String, r)?;
+                let Kind::String { get, .. } = &v.kind else {
+                    return Err(Failure::error(format!("{} (value reference {r}) cannot be read as String.", v.name)));
+                };
+                let c = std::ffi::CString::new(get(&s.model)).map_err(|_| {
+                    Failure::error(format!(
+                        "{} (value reference {r}) holds a NUL character and cannot be returned as a C string.",
+                        v.name
+                    ))
+                })?;
+                strings.push(c);
+            }
+            for (out, c) in value.iter_mut().zip(&strings) {
+                *out = c.as_ptr();
+            }
+            // Moving the CStrings moves no character: the pointers handed out stay valid.
+            s.strings = strings;
+            Ok(Status::Ok)
+        })
     }
 
     /// Checks every value reference and settability first, then sets one by one.
@@ -149,16 +174,12 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi2SetString`: the variable table has no String variables, so every value reference is unknown.
+    /// `fmi2SetString`.
     pub fn set_string(&mut self, vr: Arg<&[u32]>, value: Arg<Vec<&str>>) -> Status {
-        self.call(Func::SetString, |s| {
-            let vr = vr?;
-            let value = value?;
-            Self::check_lengths(vr, value.len())?;
-            for &r in vr {
-                s.variable(BaseType::String, r)?;
-            }
-            Ok(Status::Ok)
+        let value = value.as_deref().map_err(Clone::clone);
+        self.set_values(Func::SetString, BaseType::String, vr, value, |v, m, x| match &v.kind {
+            Kind::String { set: Some(set), .. } => set(m, x).map_err(Failure::from),
+            _ => Err(Failure::error(format!("{} cannot be set as String.", v.name))),
         })
     }
 }
