@@ -1,0 +1,99 @@
+"""RoadProfile.fmu and DriveCycle.fmu on their own, through fmpy 0.3.32: validation, the profile played with
+VehicleRide's External rule, the drive cycle's exact distance, the resource location (NULL as fmusim passes it)
+and broken tables refused with the sentence naming the parameter, its value and the rule."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+from profiles import CYCLES, PROFILES, cycle_integral, external_height, table
+
+
+@pytest.mark.parametrize("name", ["RoadProfile.fmu", "DriveCycle.fmu", "VehicleRide.fmu"])
+def test_fmpy_validates_the_fmu(build, name):
+    import fmpy.validation
+
+    assert fmpy.validation.validate_fmu(str(build / name)) == []
+
+
+def test_road_profile_is_the_csv_under_the_vehicle_rule(build, slave):
+    s = slave(build / "RoadProfile.fmu")
+    s.start()
+    xs, hs = table(PROFILES / "iso8608-class-c.csv")
+    assert (s.get("profile.startDistance"), s.get("profile.endDistance")) == (xs[0], xs[-1])
+    rng = np.random.default_rng(16)
+    # Inside, on the rows, and beyond both ends (the end heights are held).
+    x = np.concatenate([rng.uniform(-5.0, 810.0, 3000), xs[::997], [-1.0, 0.0, 800.0, 1e4]])
+    got = np.empty_like(x)
+    for i, xi in enumerate(x):
+        s.set(distance=xi)
+        got[i] = s.get("height")
+    rule = external_height(xs, hs, x)
+    assert np.array_equal(got, rule), np.max(np.abs(got - rule))
+    # numpy's own interpolation (another rounding of the same line): within a few ulp of heights ~ 0.05 m.
+    assert np.max(np.abs(got - np.interp(x, xs, hs))) < 1e-16
+    s.close()
+
+
+def test_road_profile_string_parameter_picks_another_file(build, slave):
+    s = slave(build / "RoadProfile.fmu")
+    s.set(**{"profile.file": "bump.csv"})
+    s.start()
+    assert s.get("profile.file") == "bump.csv"
+    xs, hs = table(PROFILES / "bump.csv")
+    for x, want in [(10.0, 0.0), (51.0, 0.04), (50.5, 0.02), (300.0, 0.0)]:
+        s.set(distance=x)
+        assert s.get("height") == pytest.approx(want, abs=1e-7)
+    s.close()
+
+
+def test_null_resource_location_is_one_clear_error_when_the_file_is_needed(build, slave):
+    from fmpy.fmi1 import FMICallException
+
+    s = slave(build / "RoadProfile.fmu", resource_location=False)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    said = [m for m in s.messages if "profile.file" in m]
+    assert len(said) == 1, s.messages
+    assert 'profile.file = "iso8608-class-c.csv" cannot be read: the importer passed no resource location' in said[0]
+    assert "fmuResourceLocation = NULL" in said[0]
+
+
+def test_broken_and_missing_tables_are_refused_with_the_rule(build, slave, tmp_path):
+    from fmpy.fmi1 import FMICallException
+
+    backwards = tmp_path / "backwards.csv"
+    backwards.write_text("time,speed\n0,10\n5,12\n4,0\n")
+    reverse = tmp_path / "reverse.csv"
+    reverse.write_text("0,1\n1,-1\n")
+    cases = [
+        (str(backwards), f'cycle.file = "{backwards}" is invalid: time must increase strictly', "line 4"),
+        ("no-such-cycle.csv", 'cycle.file = "no-such-cycle.csv" cannot be read', "No such file"),
+        (str(reverse), f'cycle.file = "{reverse}" is invalid: speeds must be 0 or greater', "-1 m/s at t = 1 s"),
+    ]
+    for value, sentence, detail in cases:
+        s = slave(build / "DriveCycle.fmu")  # fmi2Error leaves an instance in state Error: one each
+        with pytest.raises(FMICallException):
+            s.set(**{"cycle.file": value})
+        said = [m for m in s.messages if "cycle.file" in m]
+        assert len(said) == 1 and sentence in said[0] and detail in said[0], s.messages
+
+
+@pytest.mark.parametrize("cycle", ["braking.csv", "accelerate-cruise-brake.csv"])
+def test_drive_cycle_distance_is_the_integral_of_its_table(build, slave, cycle):
+    s = slave(build / "DriveCycle.fmu")
+    s.start(**{"cycle.file": cycle})
+    ts, vs = table(CYCLES / cycle)
+    rng = np.random.default_rng(7)
+    t = 0.0
+    while t < ts[-1] + 2.0:
+        h = float(rng.uniform(1e-3, 0.37))  # uneven steps: the distance is exact at any
+        s.fmu.doStep(t, h)
+        t += h
+        assert s.get("speed") == pytest.approx(float(np.interp(t, ts, vs)), abs=1e-12)
+        assert s.get("distance") == pytest.approx(cycle_integral(ts, vs, t), abs=1e-10)
+    assert s.get("speed") == 0.0  # both cycles end at rest
+    s.close()
