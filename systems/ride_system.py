@@ -114,7 +114,12 @@ def simulate(system_dir: Path, stop: float | None = None, signals=SIGNALS) -> di
     stop = stop_time(ssd) if stop is None else stop
     h_ns = round(step_size(ssd) * NS)
     n_steps = round(stop * NS) // h_ns
-    execution = CosimExecution.from_ssp_file(str(system_dir))
+    try:
+        execution = CosimExecution.from_ssp_file(str(system_dir))
+    except AssertionError:  # libcosimpy 0.0.6 asserts on a NULL execution and drops libcosim's reason
+        from libcosimpy._internal import get_last_error_message
+
+        raise RuntimeError(f"libcosim cannot load the system {system_dir}: {get_last_error_message()}") from None
     index = {s.name.decode(): s.index for s in execution.slave_infos()}
     refs = {}
     for comp, var in signals:

@@ -1,0 +1,261 @@
+"""The SSP system ride-on-measured-road (issue 16) under libcosim (libcosimpy 0.0.6), against single-FMU fmpy runs.
+
+How libcosim's fixed-step algorithm moves values (Jacobi): every unit steps from t_i with the inputs it was given,
+then the outputs are read and passed on for the next step. So VehicleRide's step i uses DriveCycle's speed at t_i
+and road.heightInput = RoadProfile.height after step i-1, which RoadProfile computed from the distance it was given
+for that step, VehicleRide's distance at t_(i-1): the road reaches the wheel two communication steps late
+(2 h v = 3.3 cm at 60 km/h and h = 1 ms), the price of the loop VehicleRide -> RoadProfile -> VehicleRide.
+The reference loops below feed the same values at the same points, so they must agree bit for bit.
+
+libcosim ignores FMI 2.0 Enumerations: road.generator = External in the parameter set is skipped (warning), so in
+the libcosim runs VehicleRide rides its default Spectral road and road.heightInput has no effect. The road path is
+therefore also run with fmpy as the master (test_external_road_path_*), where road.generator can be set.
+"""
+
+from __future__ import annotations
+
+import re
+import subprocess
+import sys
+import xml.etree.ElementTree as ET
+import zipfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import ride_system
+from profiles import CYCLES, PROFILES, cycle_integral, external_height, table
+
+H = 1e-3
+VEHICLE = [
+    "vehicle.speed",
+    "vehicle.distance",
+    "road.heightInput",
+    "road.front.height",
+    "road.rear.height",
+    "body.heave",
+    "body.pitch",
+    "seat.acceleration",
+    "comfort.seat.aw",
+    "comfort.overall",
+]
+SIGNALS = (
+    [("DriveCycle", "speed"), ("DriveCycle", "distance"), ("RoadProfile", "height")]
+    + [("VehicleRide", v) for v in VEHICLE]
+)
+
+
+def system(build: Path, tmp: Path, vehicle="family-car", cycle=None, stop=20.0, edit=None) -> dict:
+    """A libcosim run of the packaged SSP, optionally with another drive cycle or an edited SSD."""
+    d = ride_system.extract(build / "ride-on-measured-road.ssp", vehicle, tmp / f"ssp-{vehicle}-{cycle}")
+    ssd = d / "SystemStructure.ssd"
+    text = ssd.read_text()
+    if cycle:
+        text = text.replace('value="accelerate-cruise-brake.csv"', f'value="{cycle}"')
+    if edit:
+        text = edit(text)
+    ssd.write_text(text)
+    return ride_system.simulate(d, stop, SIGNALS)
+
+
+def vehicle_parameters(build: Path, vehicle: str) -> dict:
+    """The parameter set's Real and Integer values, by name."""
+    with zipfile.ZipFile(build / "ride-on-measured-road.ssp") as z:
+        root = ET.fromstring(z.read(f"parameters/{vehicle}.ssv"))
+    ns = {"ssv": "http://ssp-standard.org/SSP1/SystemStructureParameterValues"}
+    out = {}
+    for p in root.iterfind(".//ssv:Parameter", ns):
+        for kind, conv in (("Real", float), ("Integer", int)):
+            e = p.find(f"ssv:{kind}", ns)
+            if e is not None:
+                out[p.get("name")] = conv(e.get("value"))
+    return out
+
+
+def single_fmu_loop(slave, build, params, speeds, n_steps, profile=None, lag=True) -> dict:
+    """VehicleRide alone in fmpy; a Python loop feeds speeds[i] and the profile's height into road.heightInput at
+    every communication point t_i = i h, with libcosim's lag (the distance at t_(i-1)) or without (at t_i)."""
+    s = slave(build / "VehicleRide.fmu")
+    s.start(**params, **{"vehicle.speed": speeds[0]})
+    vr = {n: s.vr(n) for n in VEHICLE}
+    xs, hs = profile if profile else table(PROFILES / "iso8608-class-c.csv")
+    distance = [s.get("vehicle.distance")]
+    out = np.empty((n_steps, len(VEHICLE)))
+    fed = np.empty(n_steps)
+    for i in range(n_steps):
+        x = distance[max(i - 1, 0)] if lag else distance[i]
+        fed[i] = float(external_height(xs, hs, x))
+        s.fmu.setReal([vr["vehicle.speed"], vr["road.heightInput"]], [speeds[i], fed[i]])
+        s.fmu.doStep(i * H, H)
+        out[i] = s.fmu.getReal([vr[n] for n in VEHICLE])
+        distance.append(out[i, 1])
+    s.close()
+    res = {f"VehicleRide.{n}": out[:, k] for k, n in enumerate(VEHICLE)}
+    res["fed"] = fed
+    return res
+
+
+def first_speed(cycle: str) -> float:
+    return float(table(CYCLES / cycle)[1][0])
+
+
+def test_the_ssd_and_parameter_sets_validate_against_the_ssp_1_0_schema(build):
+    """The schemas are the SSP 1.0 XSD files fmpy ships (fmpy/ssp/schema), applied with lxml."""
+    import fmpy
+    from lxml import etree
+
+    schema_dir = Path(fmpy.__file__).parent / "ssp" / "schema"
+    ssd_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureDescription.xsd"))
+    ssv_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureParameterValues.xsd"))
+    with zipfile.ZipFile(build / "ride-on-measured-road.ssp") as z:
+        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
+        assert ssd_schema.validate(ssd), ssd_schema.error_log
+        ssvs = [n for n in z.namelist() if n.endswith(".ssv")]
+        assert len(ssvs) == 2
+        for name in ssvs:
+            doc = etree.fromstring(z.read(name))
+            assert ssv_schema.validate(doc), (name, ssv_schema.error_log)
+    # The schema does reject a broken description: a connector of no kind the standard knows, a connection
+    # without its start connector.
+    for old, new in [('kind="output"', 'kind="sideways"'), ('startConnector="speed"', "")]:
+        text = etree.tostring(ssd).decode().replace(old, new, 1)
+        assert not ssd_schema.validate(etree.fromstring(text)), old
+
+
+def test_an_unknown_variable_in_a_connection_is_libcosims_error_not_a_crash(build, tmp_path):
+    d = ride_system.extract(build / "ride-on-measured-road.ssp", "family-car", tmp_path / "bad")
+    ssd = d / "SystemStructure.ssd"
+    ssd.write_text(ssd.read_text().replace('"vehicle.speed"', '"vehicle.sped"'))
+    # In a subprocess, in case libcosim crashed the interpreter.
+    code = f"import sys; sys.path.insert(0, {str(ride_system.ROOT / 'systems')!r}); import ride_system; ride_system.simulate(ride_system.Path({str(d)!r}), 0.01)"
+
+    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    print(r.stderr[-600:])
+    assert r.returncode == 1, (r.returncode, r.stderr[-2000:])  # a Python exception, not a signal
+    assert "RuntimeError: libcosim cannot load the system" in r.stderr
+    assert "vehicle.sped" in r.stderr, r.stderr[-2000:]
+
+
+@pytest.mark.parametrize("vehicle", ["family-car", "sports-car"])
+def test_the_system_run_equals_a_single_fmu_run_fed_the_same_profile(build, slave, tmp_path, vehicle):
+    n = 20_000
+    sysrun = system(build, tmp_path, vehicle)
+    # The speeds libcosim passed: DriveCycle's output at t_i (at t_0 after initialisation: the table's first row).
+    speeds = np.concatenate([[first_speed("accelerate-cruise-brake.csv")], sysrun["DriveCycle.speed"][:-1]])
+    params = {k: v for k, v in vehicle_parameters(build, vehicle).items() if k != "road.generator"}
+    ref = single_fmu_loop(slave, build, params, speeds, n)
+    assert np.array_equal(sysrun["VehicleRide.vehicle.speed"], speeds)
+    # RoadProfile in the system computed, and libcosim fed, exactly what the Python loop computed and fed.
+    assert np.array_equal(sysrun["VehicleRide.road.heightInput"], ref["fed"])
+    # RoadProfile.height after step i is the profile at VehicleRide's distance at t_i, fed for step i + 1.
+    assert np.array_equal(sysrun["RoadProfile.height"][:-1], ref["fed"][1:])
+    diffs = {k: float(np.max(np.abs(sysrun[k] - ref[k]))) for k in ref if k != "fed"}
+    print(vehicle, diffs)
+    for k, d in diffs.items():
+        assert d == 0.0, (k, d)
+
+
+def test_a_constant_speed_cycle_reproduces_the_constant_speed_run(build, slave, tmp_path):
+    cycle = "constant-60kmh.csv"
+    assert first_speed(cycle) == 60.0 / 3.6  # the FMU's default speed, to the bit
+    sysrun = system(build, tmp_path, cycle=cycle)
+    n = len(sysrun["time"])
+    s = slave(build / "VehicleRide.fmu")
+    s.start()  # the family car is the default vehicle; its set only writes the defaults out
+    names = [f"VehicleRide.{v}" for v in VEHICLE if v != "road.heightInput"]
+    vr = [s.vr(k.removeprefix("VehicleRide.")) for k in names]
+    out = np.empty((n, len(vr)))
+    for i in range(n):
+        s.fmu.doStep(i * H, H)
+        out[i] = s.fmu.getReal(vr)
+    s.close()
+    for k, name in enumerate(names):
+        assert np.array_equal(sysrun[name], out[:, k]), (name, np.max(np.abs(sysrun[name] - out[:, k])))
+
+
+def test_a_braking_cycle_ends_at_rest_with_the_tables_distance(build, tmp_path):
+    cycle = "braking.csv"
+    sysrun = system(build, tmp_path, cycle=cycle, stop=20.0)
+    ts, vs = table(CYCLES / cycle)
+    exact = cycle_integral(ts, vs, 20.0)
+    assert exact == pytest.approx(60 / 3.6 * (5 + 8 / 2), rel=1e-15)  # 150 m: 5 s at 60 km/h, 8 s braking
+    assert sysrun["DriveCycle.speed"][-1] == 0.0
+    assert sysrun["VehicleRide.vehicle.speed"][-1] == 0.0
+    assert sysrun["DriveCycle.distance"][-1] == pytest.approx(exact, abs=1e-9)
+    # VehicleRide holds each step's speed v(t_i) (zero-order hold): its distance is the left Riemann sum, which
+    # for a piecewise-linear speed with corners on the grid is the integral minus h/2 (v(T) - v(0)).
+    riemann = exact - H / 2 * (vs[-1] - vs[0])
+    got = sysrun["VehicleRide.vehicle.distance"][-1]
+    print(f"braking: table {exact:.12f} m, DriveCycle {sysrun['DriveCycle.distance'][-1]:.12f} m, "
+          f"VehicleRide {got:.12f} m (left Riemann sum {riemann:.12f} m)")
+    assert got == pytest.approx(riemann, abs=1e-9)
+
+
+def test_the_verdict_is_the_fmus_own_comfort_reaction(build, slave):
+    import fmpy
+
+    seen = set()
+    for road_class in range(1, 8):
+        r = fmpy.simulate_fmu(
+            str(build / "VehicleRide.fmu"),
+            start_values={"road.class": road_class},
+            stop_time=4.0,
+            output_interval=4.0,
+            output=["comfort.overall", "comfort.reaction"],
+        )
+        level, _ = ride_system.reaction(float(r["comfort.overall"][-1]))
+        assert level == int(r["comfort.reaction"][-1]), (road_class, r["comfort.overall"][-1])
+        seen.add(level)
+    assert len(seen) >= 4, seen  # the check covers several bands, not one
+
+
+def fmpy_master(slave, build, params, cycle, n_steps) -> dict:
+    """The three FMUs under a Python master with libcosim's schedule (all step from t_i, then outputs are passed
+    on), in fmpy, where road.generator = External can be set."""
+    dc, rp, vr = slave(build / "DriveCycle.fmu"), slave(build / "RoadProfile.fmu"), slave(build / "VehicleRide.fmu")
+    dc.start(**{"cycle.file": cycle})
+    rp.start()
+    vr.start(**params)
+    names = [f"VehicleRide.{v}" for v in VEHICLE]
+    out = np.empty((n_steps, len(VEHICLE)))
+    speeds = np.empty(n_steps)
+    # Initialisation: the connections resolved in dependency order.
+    vr.set(**{"vehicle.speed": dc.get("speed")})
+    rp.set(distance=vr.get("vehicle.distance"))
+    vr.set(**{"road.heightInput": rp.get("height")})
+    vr_refs = [vr.vr(v) for v in VEHICLE]
+    for i in range(n_steps):
+        speeds[i] = vr.get("vehicle.speed")
+        for s in (dc, rp, vr):
+            s.fmu.doStep(i * H, H)
+        speed, height = dc.get("speed"), rp.get("height")
+        out[i] = vr.fmu.getReal(vr_refs)
+        vr.set(**{"vehicle.speed": speed, "road.heightInput": height})
+        rp.set(distance=out[i, 1])
+    for s in (dc, rp, vr):
+        s.close()
+    return {"speeds": speeds, **{n: out[:, k] for k, n in enumerate(names)}}
+
+
+def test_external_road_path_equals_the_single_fmu_run_and_the_lag_is_measured(build, slave):
+    n = 20_000
+    params = vehicle_parameters(build, "family-car")
+    assert params["road.generator"] == 4
+    master = fmpy_master(slave, build, params, "accelerate-cruise-brake.csv", n)
+    ref = single_fmu_loop(slave, build, params, master["speeds"], n)
+    for k in ref:
+        if k != "fed":
+            assert np.array_equal(master[k], ref[k]), (k, np.max(np.abs(master[k] - ref[k])))
+    # External: the front wheel's road is the height fed at the step's start.
+    assert np.array_equal(ref["VehicleRide.road.front.height"], ref["fed"])
+    # The same run fed without libcosim's lag (the profile at the distance at t_i): what the loop through
+    # RoadProfile costs. Figures printed; the bound is the one measured here, with a margin.
+    ideal = single_fmu_loop(slave, build, params, master["speeds"], n, lag=False)
+    seat = master["VehicleRide.seat.acceleration"]
+    d_seat = float(np.max(np.abs(seat - ideal["VehicleRide.seat.acceleration"])))
+    rms_seat = float(np.sqrt(np.mean(seat**2)))
+    aw, aw_ideal = master["VehicleRide.comfort.overall"][-1], ideal["VehicleRide.comfort.overall"][-1]
+    print(f"profile at the distance of t_(i-1) vs t_i: max |d seat.acceleration| = {d_seat:.4g} m/s2 (RMS {rms_seat:.4g}), "
+          f"comfort.overall {aw:.6f} vs {aw_ideal:.6f} m/s2 ({(aw - aw_ideal) / aw_ideal:+.3%})")
+    assert abs(aw - aw_ideal) / aw_ideal < 1e-3  # measured: 2e-5 (family car, first 20 s of the default cycle)
