@@ -32,6 +32,11 @@ SSP = ROOT / "build" / "ride-on-measured-road.ssp"
 DEFAULT_VEHICLE = "family-car"
 NS = 1_000_000_000
 
+LIBCOSIM_ENUM_NOTE = (
+    "libcosim ignores FMI 2.0 Enumerations, so road.generator = External from the parameter set is not applied: "
+    "VehicleRide rode its default Spectral road and road.heightInput (RoadProfile.height) had no effect"
+)
+
 # (component, variable) recorded after every step, in the CSV's column order.
 SIGNALS = [
     ("DriveCycle", "speed"),
@@ -178,11 +183,15 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         result = simulate(system, a.stop)
         wall = time.perf_counter() - start
+        ssv = (system / "parameters" / f"{a.vehicle}.ssv").read_text(encoding="utf-8")
     a.out.mkdir(parents=True, exist_ok=True)
     stem = a.out / f"ride-on-measured-road-{a.vehicle}"
     write_csv(result, stem.with_suffix(".csv"))
     v = verdict(result, a.vehicle)
     v["wall_time_s"] = round(wall, 2)
+    if 'name="road.generator"' in ssv:
+        v["note"] = LIBCOSIM_ENUM_NOTE
+        print(f"note: {LIBCOSIM_ENUM_NOTE}", file=sys.stderr)
     stem.with_suffix(".json").write_text(json.dumps(v, indent=2) + "\n")
     print(f"{stem.with_suffix('.csv')}\n{stem.with_suffix('.json')}\n{v['verdict']}, {v['distance_m']:.1f} m, "
           f"{len(result['time'])} steps in {wall:.1f} s")
