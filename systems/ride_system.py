@@ -18,7 +18,6 @@ import argparse
 import json
 import math
 import re
-import shutil
 import sys
 import tempfile
 import time

@@ -14,7 +14,6 @@ therefore also run with fmpy as the master (test_external_road_path_*), where ro
 
 from __future__ import annotations
 
-import re
 import subprocess
 import sys
 import xml.etree.ElementTree as ET
