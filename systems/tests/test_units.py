@@ -97,3 +97,13 @@ def test_drive_cycle_distance_is_the_integral_of_its_table(build, slave, cycle):
         assert s.get("distance") == pytest.approx(cycle_integral(ts, vs, t), abs=1e-10)
     assert s.get("speed") == 0.0  # both cycles end at rest
     s.close()
+
+
+def test_reset_gives_the_default_profile_and_keeps_the_resource_folder(build, slave):
+    s = slave(build / "RoadProfile.fmu")
+    s.start(**{"profile.file": "bump.csv"})
+    assert s.get("profile.endDistance") == 200.0
+    s.fmu.reset()  # back to Instantiated with the defaults; the resource folder is handed to the model again
+    s.start()
+    assert (s.get("profile.file"), s.get("profile.endDistance")) == ("iso8608-class-c.csv", 800.0)
+    s.close()
