@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{f3af85ed-7aa1-5b4b-8c53-3f2db4a5c8e0}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{8f5347c2-cf62-50a6-9f63-9846eac76593}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -221,6 +221,12 @@
     <ScalarVariable name="road.generator" valueReference="3" description="How the road profile is made (model spec section 4)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RoadGenerator" start="1"/>
     </ScalarVariable>
+    <ScalarVariable name="road.classCode" valueReference="8" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom)" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="9" start="3"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.generatorCode" valueReference="9" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="1"/>
     </ScalarVariable>
@@ -344,6 +350,9 @@
     <ScalarVariable name="comfort.reaction" valueReference="5" description="Likely comfort reaction to comfort.overall (ISO 2631-1 Annex C; overlapping bands split at their geometric means)" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="ComfortReaction"/>
     </ScalarVariable>
+    <ScalarVariable name="comfort.reactionCode" valueReference="10" description="comfort.reaction as an Integer, for importers without Enumerations: 1 not uncomfortable … 6 extremely uncomfortable" causality="output" variability="discrete" initial="calculated">
+      <Integer min="1" max="6"/>
+    </ScalarVariable>
     <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre has left the road at some time during the run (with tire.unilateralContact = false: its dynamic load has reached minus its static load, where the linear tyre would pull)" causality="output" variability="discrete" initial="calculated">
       <Boolean/>
     </ScalarVariable>
@@ -362,8 +371,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
       <Unknown index="47" dependencies=""/>
       <Unknown index="48" dependencies=""/>
       <Unknown index="49" dependencies=""/>
@@ -374,20 +381,20 @@
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="44"/>
+      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies=""/>
+      <Unknown index="59" dependencies="46"/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies="44"/>
+      <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies=""/>
+      <Unknown index="64" dependencies="46"/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="44"/>
+      <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies=""/>
+      <Unknown index="70" dependencies="46"/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
@@ -402,13 +409,14 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40" dependencies="18 19 20"/>
-      <Unknown index="41" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="42" dependencies="22 37"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
+      <Unknown index="42" dependencies="18 19 20"/>
+      <Unknown index="43" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="44" dependencies="22 37"/>
       <Unknown index="47"/>
       <Unknown index="48"/>
       <Unknown index="49"/>
@@ -447,6 +455,9 @@
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

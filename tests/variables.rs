@@ -45,3 +45,36 @@ fn readme_variable_table_is_current() {
         "README.md's variable table is stale: run `cargo run --bin model-description -- --readme`"
     );
 }
+
+/// Each Integer twin of an enumeration (for importers that ignore Enumerations, e.g. libcosim) reads what the
+/// enumeration reads and sets what it sets, either way round, and refuses a bad value in its own name.
+#[test]
+fn integer_twins_mirror_their_enumerations() {
+    let table = RideModel::variables();
+    let integer = |name: &str| match table.iter().find(|v| v.name == name).map(|v| &v.kind) {
+        Some(Kind::Integer { get, set, .. }) | Some(Kind::Enumeration { get, set, .. }) => (*get, *set),
+        _ => panic!("{name} is not an Integer or Enumeration variable"),
+    };
+    for (enumeration, twin, values) in
+        [("road.class", "road.classCode", 1..=9), ("road.generator", "road.generatorCode", 1..=4)]
+    {
+        let (get_e, set_e) = integer(enumeration);
+        let (get_t, set_t) = integer(twin);
+        let (set_e, set_t) = (set_e.unwrap(), set_t.unwrap());
+        for v in values.clone() {
+            let mut m = RideModel::default();
+            set_t(&mut m, v).unwrap();
+            assert_eq!((get_e(&m), get_t(&m)), (v, v), "{twin} = {v}");
+            let mut m = RideModel::default();
+            set_e(&mut m, v).unwrap();
+            assert_eq!((get_e(&m), get_t(&m)), (v, v), "{enumeration} = {v}");
+        }
+        let mut m = RideModel::default();
+        let err = set_t(&mut m, values.end() + 1).expect_err(twin);
+        assert!(err.message.starts_with(twin), "{}", err.message);
+    }
+    let (get_e, _) = integer("comfort.reaction");
+    let (get_t, _) = integer("comfort.reactionCode");
+    let m = RideModel::default();
+    assert_eq!(get_e(&m), get_t(&m));
+}

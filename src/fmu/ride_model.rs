@@ -203,14 +203,24 @@ impl RideModel {
     }
 
     pub fn set_road_class(&mut self, v: i32) -> ModelResult {
+        self.set_road_class_as("road.class", v)
+    }
+
+    /// The road class set through the variable `name` (the enumeration or its Integer twin).
+    pub fn set_road_class_as(&mut self, name: &'static str, v: i32) -> ModelResult {
         let class = RoadClass::from_i32(v)
-            .ok_or_else(|| ModelError::invalid("road.class", v, "must be 1 (A) to 8 (H) or 9 (Custom)"))?;
+            .ok_or_else(|| ModelError::invalid(name, v, "must be 1 (A) to 8 (H) or 9 (Custom)"))?;
         self.set_road(|r| r.class = class)
     }
 
     pub fn set_generator(&mut self, v: i32) -> ModelResult {
+        self.set_generator_as("road.generator", v)
+    }
+
+    /// The generator set through the variable `name` (the enumeration or its Integer twin).
+    pub fn set_generator_as(&mut self, name: &'static str, v: i32) -> ModelResult {
         let g = Generator::from_i32(v).ok_or_else(|| {
-            ModelError::invalid("road.generator", v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)")
+            ModelError::invalid(name, v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)")
         })?;
         self.set_road(|r| r.generator = g)
     }
