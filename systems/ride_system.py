@@ -6,17 +6,15 @@ writes DIR/ride-on-measured-road-NAME.csv (every communication point) and DIR/ri
 it replaces the one SystemStructure.ssd binds to VehicleRide in an extracted copy of the package, because
 libcosim applies a component's first parameter set and libcosimpy 0.0.6 cannot name another.
 
-libcosim ignores FMI 2.0 Enumeration variables: road.generator = External in the parameter set is skipped with a
-warning (the FMU keeps its own default road, Spectral, and road.heightInput has no effect), and comfort.reaction
-cannot be read, so the verdict here is ISO 2631-1 Annex C applied to comfort.overall with the FMU's band limits
-(the overlapping bands split at their geometric means), which the tests check against the FMU's own enumeration.
+libcosim ignores FMI 2.0 Enumeration variables, so the system uses VehicleRide's Integer twins: the parameter sets
+choose the External road by road.generatorCode = 4, and the verdict is comfort.reactionCode (1 … 6) as the FMU
+computes it, named by the FMU's own ComfortReaction items.
 """
 
 from __future__ import annotations
 
 import argparse
 import json
-import math
 import re
 import sys
 import tempfile
@@ -30,11 +28,6 @@ ROOT = Path(__file__).resolve().parents[1]
 SSP = ROOT / "build" / "ride-on-measured-road.ssp"
 DEFAULT_VEHICLE = "family-car"
 NS = 1_000_000_000
-
-LIBCOSIM_ENUM_NOTE = (
-    "libcosim ignores FMI 2.0 Enumerations, so road.generator = External from the parameter set is not applied: "
-    "VehicleRide rode its default Spectral road and road.heightInput (RoadProfile.height) had no effect"
-)
 
 # (component, variable) recorded after every step, in the CSV's column order.
 SIGNALS = [
@@ -55,25 +48,24 @@ SIGNALS = [
     ("VehicleRide", "comfort.seat.mtvv"),
     ("VehicleRide", "comfort.pitch.aw"),
     ("VehicleRide", "comfort.overall"),
+    ("VehicleRide", "comfort.reactionCode"),
 ]
 
-# ISO 2631-1:1997 Annex C.2.3 (public transport): the bands' edges in m/s², the overlapping ones split at their
-# geometric means, as the FMU's comfort.reaction does.
-REACTIONS = [
-    "not uncomfortable",
-    "a little uncomfortable",
-    "fairly uncomfortable",
-    "uncomfortable",
-    "very uncomfortable",
-    "extremely uncomfortable",
-]
-THRESHOLDS = [0.315, math.sqrt(0.5 * 0.63), math.sqrt(0.8 * 1.0), math.sqrt(1.25 * 1.6), math.sqrt(2.0 * 2.5)]
+def reaction_labels(ssp_or_dir: Path) -> dict[int, str]:
+    """{1: 'not uncomfortable', …}: the ComfortReaction items of the packaged VehicleRide.fmu, in words."""
+    import io
+    import xml.etree.ElementTree as ET
 
+    def fmu_bytes() -> bytes:
+        if ssp_or_dir.is_dir():
+            return (ssp_or_dir / "resources" / "VehicleRide.fmu").read_bytes()
+        with zipfile.ZipFile(ssp_or_dir) as z:
+            return z.read("resources/VehicleRide.fmu")
 
-def reaction(a_v: float) -> tuple[int, str]:
-    """(1 … 6, label) of the overall vibration total value a_v (m/s²)."""
-    level = 1 + sum(a_v >= t for t in THRESHOLDS)
-    return level, REACTIONS[level - 1]
+    with zipfile.ZipFile(io.BytesIO(fmu_bytes())) as fmu:
+        md = ET.fromstring(fmu.read("modelDescription.xml"))
+    items = md.findall(".//SimpleType[@name='ComfortReaction']/Enumeration/Item")
+    return {int(i.get("value")): re.sub(r"(?<!^)(?=[A-Z])", " ", i.get("name")).lower() for i in items}
 
 
 def vehicles(ssp: Path) -> list[str]:
@@ -131,16 +123,21 @@ def simulate(system_dir: Path, stop: float | None = None, signals=SIGNALS) -> di
         refs[(comp, var)] = (index[comp], found[var])
     observer = CosimObserver.create_last_value()
     execution.add_observer(observer)
-    by_slave: dict[int, list[tuple[int, int]]] = {}
+    found_types = {
+        (comp, v.name.decode()): v.type for comp in {c for c, _ in signals} for v in execution.slave_variables(index[comp])
+    }
+    # Grouped by slave and type (libcosim: 0 Real, 1 Integer), one observer call per group and step.
+    by_slave: dict[tuple[int, int], list[tuple[int, int]]] = {}
     for k, (comp, var) in enumerate(signals):
         slave, ref = refs[(comp, var)]
-        by_slave.setdefault(slave, []).append((k, ref))
+        by_slave.setdefault((slave, found_types[(comp, var)]), []).append((k, ref))
+    readers = {0: observer.last_real_values, 1: observer.last_integer_values}
     out = np.empty((n_steps, len(signals)))
     for i in range(n_steps):
         if not execution.step():
             raise RuntimeError(f"libcosim stopped at step {i + 1} of {n_steps}: {execution.status()}")
-        for slave, cols in by_slave.items():
-            values = observer.last_real_values(slave, [r for _, r in cols])
+        for (slave, kind), cols in by_slave.items():
+            values = readers[kind](slave, [r for _, r in cols])
             for (k, _), v in zip(cols, values):
                 out[i, k] = v
     result = {"time": (np.arange(1, n_steps + 1) * h_ns) / NS}
@@ -149,9 +146,10 @@ def simulate(system_dir: Path, stop: float | None = None, signals=SIGNALS) -> di
     return result
 
 
-def verdict(result: dict, vehicle: str) -> dict:
+def verdict(result: dict, vehicle: str, labels: dict[int, str]) -> dict:
     last = {k: float(v[-1]) for k, v in result.items() if k.startswith("VehicleRide.comfort.")}
-    level, label = reaction(last["VehicleRide.comfort.overall"])
+    level = int(last.pop("VehicleRide.comfort.reactionCode"))
+    label = labels[level]
     return {
         "vehicle": vehicle,
         "stop_time_s": float(result["time"][-1]),
@@ -182,15 +180,12 @@ def main(argv=None) -> int:
         start = time.perf_counter()
         result = simulate(system, a.stop)
         wall = time.perf_counter() - start
-        ssv = (system / "parameters" / f"{a.vehicle}.ssv").read_text(encoding="utf-8")
+        labels = reaction_labels(system)
     a.out.mkdir(parents=True, exist_ok=True)
     stem = a.out / f"ride-on-measured-road-{a.vehicle}"
     write_csv(result, stem.with_suffix(".csv"))
-    v = verdict(result, a.vehicle)
+    v = verdict(result, a.vehicle, labels)
     v["wall_time_s"] = round(wall, 2)
-    if 'name="road.generator"' in ssv:
-        v["note"] = LIBCOSIM_ENUM_NOTE
-        print(f"note: {LIBCOSIM_ENUM_NOTE}", file=sys.stderr)
     stem.with_suffix(".json").write_text(json.dumps(v, indent=2) + "\n")
     print(f"{stem.with_suffix('.csv')}\n{stem.with_suffix('.json')}\n{v['verdict']}, {v['distance_m']:.1f} m, "
           f"{len(result['time'])} steps in {wall:.1f} s")

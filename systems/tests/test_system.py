@@ -3,13 +3,13 @@
 How libcosim's fixed-step algorithm moves values (Jacobi): every unit steps from t_i with the inputs it was given,
 then the outputs are read and passed on for the next step. So VehicleRide's step i uses DriveCycle's speed at t_i
 and road.heightInput = RoadProfile.height after step i-1, which RoadProfile computed from the distance it was given
-for that step, VehicleRide's distance at t_(i-1): the road reaches the wheel two communication steps late
-(2 h v = 3.3 cm at 60 km/h and h = 1 ms), the price of the loop VehicleRide -> RoadProfile -> VehicleRide.
-The reference loops below feed the same values at the same points, so they must agree bit for bit.
+for that step, VehicleRide's distance at t_(i-1): the height fed at t_i is the profile one communication step
+behind the distance at t_i (h v = 1.7 cm at 60 km/h and h = 1 ms; at t_0 and t_1 both at the initial distance),
+the price of the loop VehicleRide -> RoadProfile -> VehicleRide. The reference loops below feed the same values at
+the same points, so they must agree bit for bit.
 
-libcosim ignores FMI 2.0 Enumerations: road.generator = External in the parameter set is skipped (warning), so in
-the libcosim runs VehicleRide rides its default Spectral road and road.heightInput has no effect. The road path is
-therefore also run with fmpy as the master (test_external_road_path_*), where road.generator can be set.
+libcosim ignores FMI 2.0 Enumerations, so the parameter sets choose the External road by the Integer twin
+road.generatorCode = 4, which libcosim applies; the single-FMU references set the same parameter set.
 """
 
 from __future__ import annotations
@@ -40,8 +40,9 @@ VEHICLE = [
     "comfort.overall",
 ]
 SIGNALS = (
-    [("DriveCycle", "speed"), ("DriveCycle", "distance"), ("RoadProfile", "height")]
+    [("DriveCycle", "speed"), ("DriveCycle", "distance"), ("RoadProfile", "distance"), ("RoadProfile", "height")]
     + [("VehicleRide", v) for v in VEHICLE]
+    + [("VehicleRide", "comfort.reactionCode")]
 )
 
 
@@ -89,9 +90,11 @@ def single_fmu_loop(slave, build, params, speeds, n_steps, profile=None, lag=Tru
         s.fmu.doStep(i * H, H)
         out[i] = s.fmu.getReal([vr[n] for n in VEHICLE])
         distance.append(out[i, 1])
+    reaction = s.get("comfort.reaction")
     s.close()
     res = {f"VehicleRide.{n}": out[:, k] for k, n in enumerate(VEHICLE)}
     res["fed"] = fed
+    res["reaction"] = reaction
     return res
 
 
@@ -142,17 +145,35 @@ def test_the_system_run_equals_a_single_fmu_run_fed_the_same_profile(build, slav
     sysrun = system(build, tmp_path, vehicle)
     # The speeds libcosim passed: DriveCycle's output at t_i (at t_0 after initialisation: the table's first row).
     speeds = np.concatenate([[first_speed("accelerate-cruise-brake.csv")], sysrun["DriveCycle.speed"][:-1]])
-    params = {k: v for k, v in vehicle_parameters(build, vehicle).items() if k != "road.generator"}
+    params = vehicle_parameters(build, vehicle)
+    assert params["road.generatorCode"] == 4  # External, in the single-FMU run as in the system
     ref = single_fmu_loop(slave, build, params, speeds, n)
     assert np.array_equal(sysrun["VehicleRide.vehicle.speed"], speeds)
     # RoadProfile in the system computed, and libcosim fed, exactly what the Python loop computed and fed.
     assert np.array_equal(sysrun["VehicleRide.road.heightInput"], ref["fed"])
     # RoadProfile.height after step i is the profile at VehicleRide's distance at t_i, fed for step i + 1.
     assert np.array_equal(sysrun["RoadProfile.height"][:-1], ref["fed"][1:])
-    diffs = {k: float(np.max(np.abs(sysrun[k] - ref[k]))) for k in ref if k != "fed"}
+    diffs = {k: float(np.max(np.abs(sysrun[k] - ref[k]))) for k in ref if k.startswith("VehicleRide.")}
     print(vehicle, diffs)
     for k, d in diffs.items():
         assert d == 0.0, (k, d)
+    # The verdict libcosim read (the Integer twin) is the single-FMU run's Enumeration.
+    assert sysrun["VehicleRide.comfort.reactionCode"][-1] == ref["reaction"]
+
+
+def test_under_libcosim_the_vehicle_rides_roadprofiles_profile(build, tmp_path):
+    """The exact check: VehicleRide's front road height during step i is RoadProfile.height after step i-1, the
+    profile (the External rule in numpy) at VehicleRide's distance of t_(i-1); nothing of the Spectral road."""
+    sysrun = system(build, tmp_path, stop=10.0)
+    front, height = sysrun["VehicleRide.road.front.height"], sysrun["RoadProfile.height"]
+    assert np.array_equal(front[1:], height[:-1])
+    assert np.array_equal(front, sysrun["VehicleRide.road.heightInput"])
+    xs, hs = table(PROFILES / "iso8608-class-c.csv")
+    distance = sysrun["VehicleRide.vehicle.distance"]
+    assert np.array_equal(sysrun["RoadProfile.distance"][1:], distance[:-1])
+    assert np.array_equal(front[2:], external_height(xs, hs, distance[:-2]))
+    # Not a flat or constant road either: the profile moves the wheel by centimetres over these 10 s (≈ 70 m).
+    assert np.ptp(front) > 0.01, np.ptp(front)
 
 
 def test_a_constant_speed_cycle_reproduces_the_constant_speed_run(build, slave, tmp_path):
@@ -160,17 +181,11 @@ def test_a_constant_speed_cycle_reproduces_the_constant_speed_run(build, slave, 
     assert first_speed(cycle) == 60.0 / 3.6  # the FMU's default speed, to the bit
     sysrun = system(build, tmp_path, cycle=cycle)
     n = len(sysrun["time"])
-    s = slave(build / "VehicleRide.fmu")
-    s.start()  # the family car is the default vehicle; its set only writes the defaults out
-    names = [f"VehicleRide.{v}" for v in VEHICLE if v != "road.heightInput"]
-    vr = [s.vr(k.removeprefix("VehicleRide.")) for k in names]
-    out = np.empty((n, len(vr)))
-    for i in range(n):
-        s.fmu.doStep(i * H, H)
-        out[i] = s.fmu.getReal(vr)
-    s.close()
-    for k, name in enumerate(names):
-        assert np.array_equal(sysrun[name], out[:, k]), (name, np.max(np.abs(sysrun[name] - out[:, k])))
+    # The single-FMU run at the constant 60 km/h (not the speeds the system recorded), on the same profile.
+    ref = single_fmu_loop(slave, build, vehicle_parameters(build, "family-car"), np.full(n, 60.0 / 3.6), n)
+    assert np.all(sysrun["VehicleRide.vehicle.speed"] == 60.0 / 3.6)
+    for name in (k for k in ref if k.startswith("VehicleRide.")):
+        assert np.array_equal(sysrun[name], ref[name]), (name, np.max(np.abs(sysrun[name] - ref[name])))
 
 
 def test_a_braking_cycle_ends_at_rest_with_the_tables_distance(build, tmp_path):
@@ -191,7 +206,9 @@ def test_a_braking_cycle_ends_at_rest_with_the_tables_distance(build, tmp_path):
     assert got == pytest.approx(riemann, abs=1e-9)
 
 
-def test_the_verdict_is_the_fmus_own_comfort_reaction(build, slave):
+def test_the_verdicts_integer_twin_is_the_fmus_comfort_reaction(build):
+    """comfort.reactionCode, which system-run reports, equals the Enumeration comfort.reaction over several bands,
+    and system-run names the levels by the packaged FMU's ComfortReaction items."""
     import fmpy
 
     seen = set()
@@ -201,17 +218,19 @@ def test_the_verdict_is_the_fmus_own_comfort_reaction(build, slave):
             start_values={"road.class": road_class},
             stop_time=4.0,
             output_interval=4.0,
-            output=["comfort.overall", "comfort.reaction"],
+            output=["comfort.overall", "comfort.reaction", "comfort.reactionCode"],
         )
-        level, _ = ride_system.reaction(float(r["comfort.overall"][-1]))
-        assert level == int(r["comfort.reaction"][-1]), (road_class, r["comfort.overall"][-1])
-        seen.add(level)
+        code, enum = int(r["comfort.reactionCode"][-1]), int(r["comfort.reaction"][-1])
+        assert code == enum, (road_class, r["comfort.overall"][-1], code, enum)
+        seen.add(code)
     assert len(seen) >= 4, seen  # the check covers several bands, not one
+    labels = ride_system.reaction_labels(build / "ride-on-measured-road.ssp")
+    assert labels[1] == "not uncomfortable" and labels[3] == "fairly uncomfortable" and sorted(labels) == [1, 2, 3, 4, 5, 6]
 
 
 def fmpy_master(slave, build, params, cycle, n_steps) -> dict:
     """The three FMUs under a Python master with libcosim's schedule (all step from t_i, then outputs are passed
-    on), in fmpy, where road.generator = External can be set."""
+    on), in fmpy, with the same parameter set (road.generatorCode = 4, External)."""
     dc, rp, vr = slave(build / "DriveCycle.fmu"), slave(build / "RoadProfile.fmu"), slave(build / "VehicleRide.fmu")
     dc.start(**{"cycle.file": cycle})
     rp.start()
@@ -240,11 +259,11 @@ def fmpy_master(slave, build, params, cycle, n_steps) -> dict:
 def test_external_road_path_equals_the_single_fmu_run_and_the_lag_is_measured(build, slave):
     n = 20_000
     params = vehicle_parameters(build, "family-car")
-    assert params["road.generator"] == 4
+    assert params["road.generatorCode"] == 4
     master = fmpy_master(slave, build, params, "accelerate-cruise-brake.csv", n)
     ref = single_fmu_loop(slave, build, params, master["speeds"], n)
     for k in ref:
-        if k != "fed":
+        if k.startswith("VehicleRide."):
             assert np.array_equal(master[k], ref[k]), (k, np.max(np.abs(master[k] - ref[k])))
     # External: the front wheel's road is the height fed at the step's start.
     assert np.array_equal(ref["VehicleRide.road.front.height"], ref["fed"])
