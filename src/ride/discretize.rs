@@ -125,26 +125,27 @@ struct Reach {
 }
 
 impl Reach {
+    /// By bit sets (one `u32` of reached states per state) and Warshall's closure: a few thousand operations, so
+    /// a parameter change, which discretises again, does not pay for the structure.
     fn of(ss: &StateSpace) -> Self {
-        let closure = |seed: [bool; NX]| {
-            let mut r = seed;
-            loop {
-                let mut grown = false;
-                for i in 0..NX {
-                    if !r[i] && (0..NX).any(|k| r[k] && ss.a[(i, k)] != 0.0) {
-                        r[i] = true;
-                        grown = true;
-                    }
-                }
-                if !grown {
-                    return r;
+        const { assert!(NX <= 32) };
+        // drives[k]: the states state k drives directly, and itself.
+        let mut reach: [u32; NX] =
+            std::array::from_fn(|k| (0..NX).filter(|&i| ss.a[(i, k)] != 0.0).fold(1 << k, |m, i| m | 1 << i));
+        for k in 0..NX {
+            for j in 0..NX {
+                if reach[j] & 1 << k != 0 {
+                    reach[j] |= reach[k];
                 }
             }
-        };
-        let state = std::array::from_fn(|j| closure(std::array::from_fn(|i| i == j)));
-        let input = closure(std::array::from_fn(|i| (0..NU).any(|k| ss.b[(i, k)] != 0.0 || ss.bw[(i, k)] != 0.0)));
-        let constant = closure(std::array::from_fn(|i| ss.c0[i] != 0.0));
-        Self { state, input, constant }
+        }
+        let from = |seed: u32| (0..NX).filter(|&k| seed & 1 << k != 0).fold(0, |m, k| m | reach[k]);
+        let bits = |m: u32| -> [bool; NX] { std::array::from_fn(|i| m & 1 << i != 0) };
+        let input_seed = (0..NX)
+            .filter(|&i| (0..NU).any(|k| ss.b[(i, k)] != 0.0 || ss.bw[(i, k)] != 0.0))
+            .fold(0, |m, i| m | 1 << i);
+        let constant_seed = (0..NX).filter(|&i| ss.c0[i] != 0.0).fold(0, |m, i| m | 1 << i);
+        Self { state: reach.map(bits), input: bits(from(input_seed)), constant: bits(from(constant_seed)) }
     }
 }
 
