@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{f3af85ed-7aa1-5b4b-8c53-3f2db4a5c8e0}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{a80a5583-2433-518b-80fd-a65d5390722c}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -203,6 +203,24 @@
     <ScalarVariable name="suspension.rear.reboundTravel" valueReference="32" description="Free extension travel of the rear suspension from static to the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.reboundRatio" valueReference="34" description="Rebound / compression damping rate of the front damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.reboundRatio" valueReference="35" description="Rebound / compression damping rate of the rear damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.kneeVelocity" valueReference="36" description="Knee of the front damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.kneeVelocity" valueReference="37" description="Knee of the rear damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.highSpeedRatio" valueReference="38" description="Slope of the front damper curve above the knee / slope below it (below 1: digressive)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.highSpeedRatio" valueReference="39" description="Slope of the rear damper curve above the knee / slope below it (below 1: digressive)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="suspension.stopStiffness" valueReference="33" description="Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0" start="250000"/>
     </ScalarVariable>
@@ -308,6 +326,12 @@
     <ScalarVariable name="suspension.rear.stopForce" valueReference="125" description="Force of the rear bump (+) or rebound (-) stop" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.damperForce" valueReference="126" description="Force of the front damper, compression positive (its curve at the travel's rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.damperForce" valueReference="127" description="Force of the rear damper, compression positive (its curve at the travel's rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="road.front.height" valueReference="119" description="Road height under the front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -359,33 +383,30 @@
     <ScalarVariable name="suspension.stopContactCount" valueReference="7" description="Bump or rebound stop engagements of either axle since the start" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.damperSwitchCount" valueReference="8" description="Moves of either damper onto another piece of its curve since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="45" dependencies=""/>
-      <Unknown index="46" dependencies=""/>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
       <Unknown index="51" dependencies=""/>
       <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies="44"/>
+      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
-      <Unknown index="62" dependencies="44"/>
-      <Unknown index="63" dependencies=""/>
+      <Unknown index="62" dependencies=""/>
+      <Unknown index="63" dependencies="50"/>
       <Unknown index="64" dependencies=""/>
       <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
-      <Unknown index="68" dependencies="44"/>
+      <Unknown index="68" dependencies="50"/>
       <Unknown index="69" dependencies=""/>
       <Unknown index="70" dependencies=""/>
       <Unknown index="71" dependencies=""/>
@@ -393,7 +414,7 @@
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
       <Unknown index="75" dependencies=""/>
-      <Unknown index="76" dependencies=""/>
+      <Unknown index="76" dependencies="50"/>
       <Unknown index="77" dependencies=""/>
       <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
@@ -402,17 +423,20 @@
       <Unknown index="82" dependencies=""/>
       <Unknown index="83" dependencies=""/>
       <Unknown index="84" dependencies=""/>
+      <Unknown index="85" dependencies=""/>
+      <Unknown index="86" dependencies=""/>
+      <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="40" dependencies="18 19 20"/>
-      <Unknown index="41" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="42" dependencies="22 37"/>
-      <Unknown index="45"/>
-      <Unknown index="46"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
+      <Unknown index="46" dependencies="18 19 20"/>
+      <Unknown index="47" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="48" dependencies="22 43"/>
       <Unknown index="51"/>
       <Unknown index="52"/>
       <Unknown index="53"/>
@@ -447,6 +471,15 @@
       <Unknown index="82"/>
       <Unknown index="83"/>
       <Unknown index="84"/>
+      <Unknown index="85"/>
+      <Unknown index="86"/>
+      <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

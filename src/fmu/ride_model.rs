@@ -180,6 +180,10 @@ impl RideModel {
         self.sim.as_ref().map_or(0, |sim| clamp_count(sim.stop_contact_count()))
     }
 
+    pub fn damper_switch_count(&self) -> i32 {
+        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.damper_switch_count()))
+    }
+
     /// A fixed Boolean of the vehicle (contact or stops on or off).
     pub fn set_limit_flag(&mut self, name: &str, apply: impl FnOnce(&mut VehicleParams)) -> ModelResult {
         self.set_vehicle(name, apply)

@@ -161,6 +161,13 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     vehicle_parameter!("suspension.rear.bumpTravel", 30, Fixed, M, None, ZERO, "Free compression travel of the rear suspension from static to the bump stop", limits.bump_travel[1]),
     vehicle_parameter!("suspension.front.reboundTravel", 31, Fixed, M, None, ZERO, "Free extension travel of the front suspension from static to the rebound stop", limits.rebound_travel[0]),
     vehicle_parameter!("suspension.rear.reboundTravel", 32, Fixed, M, None, ZERO, "Free extension travel of the rear suspension from static to the rebound stop", limits.rebound_travel[1]),
+    // Damper curves (spec section 9): the defaults r = 1, h = 1 are the linear damper.
+    vehicle_parameter!("suspension.front.reboundRatio", 34, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the front damper below the knee (model spec section 9)", dampers[0].rebound_ratio),
+    vehicle_parameter!("suspension.rear.reboundRatio", 35, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the rear damper below the knee (model spec section 9)", dampers[1].rebound_ratio),
+    vehicle_parameter!("suspension.front.kneeVelocity", 36, Tunable, Some("m/s"), None, ZERO, "Knee of the front damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity", dampers[0].knee_velocity),
+    vehicle_parameter!("suspension.rear.kneeVelocity", 37, Tunable, Some("m/s"), None, ZERO, "Knee of the rear damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity", dampers[1].knee_velocity),
+    vehicle_parameter!("suspension.front.highSpeedRatio", 38, Tunable, Some("1"), None, ZERO, "Slope of the front damper curve above the knee / slope below it (below 1: digressive)", dampers[0].high_speed_ratio),
+    vehicle_parameter!("suspension.rear.highSpeedRatio", 39, Tunable, Some("1"), None, ZERO, "Slope of the rear damper curve above the knee / slope below it (below 1: digressive)", dampers[1].high_speed_ratio),
     vehicle_parameter!("suspension.stopStiffness", 33, Tunable, N_PER_M, None, ZERO, "Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop", limits.stop_stiffness),
     Variable {
         name: "tire.unilateralContact",
@@ -324,6 +331,8 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
         get: |m: &RideModel| m.airborne_time(1)),
     output!("suspension.front.stopForce", 124, Some("N"), "Force of the front bump (+) or rebound (-) stop", FrontStopForce),
     output!("suspension.rear.stopForce", 125, Some("N"), "Force of the rear bump (+) or rebound (-) stop", RearStopForce),
+    output!("suspension.front.damperForce", 126, Some("N"), "Force of the front damper, compression positive (its curve at the travel's rate)", FrontDamperForce),
+    output!("suspension.rear.damperForce", 127, Some("N"), "Force of the rear damper, compression positive (its curve at the travel's rate)", RearDamperForce),
     output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0), depends_on: EXTERNAL_ROAD),
     output!("road.rear.height", 120, M, "Road height under the rear wheel", get: |m: &RideModel| m.road_height(1)),
     output!("vehicle.distance", 121, M, "Distance travelled by the front wheel", get: |m: &RideModel| m.distance()),
@@ -370,6 +379,8 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     discrete_output!("tire.liftOffCount", 6, "Lift-offs of either tyre since the start", Integer, |m: &RideModel| m.lift_off_count()),
     discrete_output!("suspension.stopContactCount", 7, "Bump or rebound stop engagements of either axle since the start", Integer,
         |m: &RideModel| m.stop_contact_count()),
+    discrete_output!("suspension.damperSwitchCount", 8, "Moves of either damper onto another piece of its curve since the start", Integer,
+        |m: &RideModel| m.damper_switch_count()),
 ];
 
 const fn base(kg: i8, m: i8, s: i8, rad: i8) -> [i8; 8] {

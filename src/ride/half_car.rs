@@ -56,7 +56,8 @@ pub struct Matrices {
     pub kq: Mat5x2,
     pub cq: Mat5x2,
     /// Constant generalised forces of the mode (N, N·m): minus the static load on an airborne axle, the preload
-    /// of an engaged stop (spec §8). Zero in the linear model.
+    /// of an engaged stop (spec §8), the offset of a damper piece that does not pass through 0 (spec §9). Zero in the
+    /// linear model.
     pub f0: Vec5,
 }
 
@@ -67,6 +68,17 @@ pub fn suspension_row(axle: usize, p: &VehicleParams) -> Vec5 {
     } else {
         Vec5::from([1.0, -p.rear_axle, 0.0, 0.0, -1.0])
     }
+}
+
+/// The damper of `axle` in `mode` as the line `F = rate·v + offset` (N·s/m, N) of its piece of the curve (spec §9);
+/// on the default curve's first piece exactly `(c, 0)`.
+pub fn damper_line(p: &VehicleParams, mode: Mode, axle: usize) -> (f64, f64) {
+    let curve = &p.dampers[axle];
+    let (slope, offset) = mode.axles[axle].damper.line(curve.rebound_ratio, curve.high_speed_ratio);
+    let c = p.damping(axle);
+    let rate = if slope == 1.0 { c } else { c * slope };
+    let offset = if offset == 0.0 { 0.0 } else { c * offset * curve.knee_velocity };
+    (rate, offset)
 }
 
 /// Assemble `K` (or `C`) from the element values: the same pattern for stiffness and damping (spec §1).
@@ -113,7 +125,8 @@ impl Matrices {
             p.rear_axle_mass,
         ]));
         let k = assemble(spring(0, p.front_stiffness), spring(1, p.rear_stiffness), p.mount_stiffness, ktf, ktr, p);
-        let c = assemble(p.front_damping, p.rear_damping, p.mount_damping, ctf, ctr, p);
+        let damper = |axle: usize| damper_line(p, mode, axle);
+        let c = assemble(damper(0).0, damper(1).0, p.mount_damping, ctf, ctr, p);
         let mut kq = Mat5x2::zeros();
         kq[(dof::FRONT, 0)] = ktf;
         kq[(dof::REAR, 1)] = ktr;
@@ -133,6 +146,11 @@ impl Matrices {
                 StopState::Free => {}
                 StopState::Bump => f0 -= d * (kstop * p.limits.bump_travel[axle]),
                 StopState::Rebound => f0 += d * (kstop * p.limits.rebound_travel[axle]),
+            }
+            // A compression force F between body and axle is the generalised force F·d (as the stop's above).
+            let offset = damper(axle).1;
+            if offset != 0.0 {
+                f0 += d * offset;
             }
         }
         Self { m, c, k, kq, cq, f0 }
@@ -299,6 +317,9 @@ pub enum Quantity {
     /// Force of the front / rear bump (+) or rebound (−) stop, N.
     FrontStopForce,
     RearStopForce,
+    /// Force of the front / rear damper, compression +, N (spec §9).
+    FrontDamperForce,
+    RearDamperForce,
 }
 
 /// The output maps of a vehicle in one mode.
@@ -310,6 +331,8 @@ pub struct Outputs {
     stop_stiffness: f64,
     bump_travel: [f64; 2],
     rebound_travel: [f64; 2],
+    /// The damper line `(rate, offset)` of each axle in this mode.
+    damper_lines: [(f64, f64); 2],
     seat: f64,
     a: f64,
     b: f64,
@@ -353,6 +376,7 @@ impl Outputs {
             stop_stiffness: p.limits.stop_stiffness,
             bump_travel: p.limits.bump_travel,
             rebound_travel: p.limits.rebound_travel,
+            damper_lines: [0, 1].map(|axle| damper_line(p, mode, axle)),
             seat: p.seat,
             a: p.front_axle,
             b: p.rear_axle,
@@ -391,7 +415,18 @@ impl Outputs {
             Quantity::WeightedPitch => self.weighted_pitch.clone(),
             Quantity::FrontStopForce => self.stop_force(0, self.map(Quantity::FrontTravel)),
             Quantity::RearStopForce => self.stop_force(1, self.map(Quantity::RearTravel)),
+            // The travel's rate: the same combination of the velocities.
+            Quantity::FrontDamperForce => self
+                .damper_force(0, OutputMap::combine(&[(-1.0, &vel(BODY)), (-self.a, &vel(PITCH)), (1.0, &vel(FRONT))])),
+            Quantity::RearDamperForce => self
+                .damper_force(1, OutputMap::combine(&[(-1.0, &vel(BODY)), (self.b, &vel(PITCH)), (1.0, &vel(REAR))])),
         }
+    }
+
+    /// `rate·v + offset` of the damper's piece, `v` the travel's rate.
+    fn damper_force(&self, axle: usize, velocity: OutputMap) -> OutputMap {
+        let (rate, offset) = self.damper_lines[axle];
+        OutputMap::combine(&[(rate, &velocity), (offset, &OutputMap::constant(1.0))])
     }
 
     /// `kstop (s − bump travel)` on the bump stop, `kstop (s + rebound travel)` on the rebound stop, else 0.

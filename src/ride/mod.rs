@@ -7,7 +7,7 @@ pub use error::InvalidParameter;
 mod discretize;
 mod half_car;
 mod mode;
-pub use mode::{AxleMode, Boundary, Event, EventKind, Mode, StopState, Watch};
+pub use mode::{AxleMode, Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 mod params;
 
 pub use discretize::{augmented, augmented_affine, Augmented, AugmentedAffine, Discrete, DiscreteCache, NA, NA1};
@@ -15,7 +15,9 @@ pub use half_car::{
     dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace,
     NQ, NU, NX, N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
 };
-pub use params::{EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ};
+pub use params::{
+    DamperCurve, EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ,
+};
 mod ramp;
 mod simulation;
 

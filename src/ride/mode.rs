@@ -1,5 +1,6 @@
 //! The linear modes of spec §8: per axle, the tyre on or off the road and the suspension free, on its bump stop or
-//! on its rebound stop. Each mode is one affine system `ẋ = A x + B u + Bw u̇ + c`.
+//! on its rebound stop, and its damper on one piece of its curve (spec §9). Each mode is one affine system
+//! `ẋ = A x + B u + Bw u̇ + c`.
 
 use serde::{Deserialize, Serialize};
 
@@ -15,12 +16,41 @@ pub enum StopState {
     Rebound,
 }
 
+/// The piece of the damper curve an axle is on (spec §9). Where the curve does not bend, the neighbouring pieces
+/// are one line and the run stays on the first of them: with r = 1 the rebound side is `CompressionLow` /
+/// `CompressionHigh`'s mirror `ReboundHigh`, with h = 1 the low pieces extend without end.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
+pub enum DamperRegion {
+    /// 0 ≤ v ≤ vk (and the whole line where the curve does not bend): F = c·v.
+    #[default]
+    CompressionLow,
+    /// v > vk: F = c·vk + c·h·(v − vk).
+    CompressionHigh,
+    /// −vk ≤ v < 0: F = c·r·v.
+    ReboundLow,
+    /// v < −vk: F = −c·r·vk + c·r·h·(v + vk).
+    ReboundHigh,
+}
+
+impl DamperRegion {
+    /// `(slope factor, force at v = 0 of the piece's line / (c·vk))`: F = c·(slope·v + offset·vk).
+    pub fn line(self, r: f64, h: f64) -> (f64, f64) {
+        match self {
+            DamperRegion::CompressionLow => (1.0, 0.0),
+            DamperRegion::CompressionHigh => (h, 1.0 - h),
+            DamperRegion::ReboundLow => (r, 0.0),
+            DamperRegion::ReboundHigh => (r * h, -r * (1.0 - h)),
+        }
+    }
+}
+
 /// The mode of one axle.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub struct AxleMode {
     /// The tyre has left the road.
     pub airborne: bool,
     pub stop: StopState,
+    pub damper: DamperRegion,
 }
 
 /// The mode of the vehicle: one [`AxleMode`] per axle (front, rear).
@@ -31,14 +61,17 @@ pub struct Mode {
 
 impl Mode {
     /// Both tyres on the road, both suspensions free: the linear model of spec §1.
-    pub const BASE: Mode = Mode { axles: [AxleMode { airborne: false, stop: StopState::Free }; 2] };
-    /// Number of modes: (2 tyre × 3 stop states)² = 36.
-    pub const COUNT: usize = 36;
+    pub const BASE: Mode =
+        Mode { axles: [AxleMode { airborne: false, stop: StopState::Free, damper: DamperRegion::CompressionLow }; 2] };
+    /// Modes per axle: 2 tyre × 3 stop × 4 damper states.
+    pub const PER_AXLE: usize = 24;
+    /// Number of modes: 24² = 576.
+    pub const COUNT: usize = Self::PER_AXLE * Self::PER_AXLE;
 
     /// A dense index in `0..COUNT` (0 for [`Mode::BASE`]).
     pub fn index(&self) -> usize {
-        let axle = |a: &AxleMode| usize::from(a.airborne) + 2 * a.stop as usize;
-        axle(&self.axles[0]) + 6 * axle(&self.axles[1])
+        let axle = |a: &AxleMode| usize::from(a.airborne) + 2 * a.stop as usize + 6 * a.damper as usize;
+        axle(&self.axles[0]) + Self::PER_AXLE * axle(&self.axles[1])
     }
 
     pub fn is_base(&self) -> bool {
@@ -46,12 +79,16 @@ impl Mode {
     }
 }
 
-/// One boundary a mode can cross, per axle: the tyre's contact, the bump stop's, the rebound stop's.
+/// One boundary a mode can cross, per axle: the tyre's contact, the bump stop's, the rebound stop's, and the damper
+/// curve's bends at v = 0, v = +vk and v = −vk (spec §9).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Boundary {
     Tyre,
     Bump,
     Rebound,
+    DamperZero,
+    CompressionKnee,
+    ReboundKnee,
 }
 
 /// A boundary of one axle.
@@ -62,7 +99,8 @@ pub struct Watch {
     pub boundary: Boundary,
 }
 
-/// A physical event located inside a step.
+/// A physical event located inside a step (a damper moving to another piece of its curve is counted, not listed:
+/// with r ≠ 1 it happens every half engine period).
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct Event {
     /// Time of the switch, s.
@@ -91,11 +129,18 @@ mod tests {
     #[test]
     fn indices_are_dense_and_unique() {
         let mut seen = [false; Mode::COUNT];
-        for f in 0..6 {
-            for r in 0..6 {
+        let regions = [
+            DamperRegion::CompressionLow,
+            DamperRegion::CompressionHigh,
+            DamperRegion::ReboundLow,
+            DamperRegion::ReboundHigh,
+        ];
+        for f in 0..Mode::PER_AXLE {
+            for r in 0..Mode::PER_AXLE {
                 let axle = |k: usize| AxleMode {
                     airborne: k % 2 == 1,
-                    stop: [StopState::Free, StopState::Bump, StopState::Rebound][k / 2],
+                    stop: [StopState::Free, StopState::Bump, StopState::Rebound][(k / 2) % 3],
+                    damper: regions[k / 6],
                 };
                 let m = Mode { axles: [axle(f), axle(r)] };
                 assert!(!seen[m.index()]);

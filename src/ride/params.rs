@@ -5,6 +5,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::mode::DamperRegion;
 use super::InvalidParameter;
 
 /// Standard gravity (m/s²), for static loads and the tyre law's kgf.
@@ -162,6 +163,69 @@ pub struct VehicleParams {
     pub engine: EngineParams,
     /// Unilateral tyre contact and suspension stops (spec §8).
     pub limits: LimitParams,
+    /// Damper curves [front, rear] (spec §9); the defaults are the linear damper.
+    pub dampers: [DamperCurve; 2],
+}
+
+/// The force–velocity curve of one axle's damper (spec §9), relative to its low-speed compression rate `c`:
+/// compression `c·v` up to the knee, rebound `r·c·v`, and `h` times those slopes beyond `±vk`.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct DamperCurve {
+    /// r: rebound rate / compression rate below the knee (default 1).
+    pub rebound_ratio: f64,
+    /// vk: knee velocity, m/s (default 0.1).
+    pub knee_velocity: f64,
+    /// h: slope above the knee / slope below it (default 1).
+    pub high_speed_ratio: f64,
+}
+
+impl Default for DamperCurve {
+    fn default() -> Self {
+        Self { rebound_ratio: 1.0, knee_velocity: 0.1, high_speed_ratio: 1.0 }
+    }
+}
+
+impl DamperCurve {
+    /// The curve bends at v = 0 (r ≠ 1).
+    pub fn bends_at_zero(&self) -> bool {
+        self.rebound_ratio != 1.0
+    }
+
+    /// The curve bends at v = ±vk (h ≠ 1).
+    pub fn bends_at_knee(&self) -> bool {
+        self.high_speed_ratio != 1.0
+    }
+
+    /// Whether the curve is anything but one straight line.
+    pub fn is_curved(&self) -> bool {
+        self.bends_at_zero() || self.bends_at_knee()
+    }
+
+    /// Whether `piece` is a piece of its own on this curve (where the curve does not bend, neighbouring pieces are
+    /// one line, run as the first of them).
+    pub fn has_piece(&self, piece: DamperRegion) -> bool {
+        match piece {
+            DamperRegion::CompressionLow => true,
+            DamperRegion::ReboundLow => self.bends_at_zero(),
+            DamperRegion::CompressionHigh | DamperRegion::ReboundHigh => self.bends_at_knee(),
+        }
+    }
+
+    /// Damper force (compression +), N, at compression velocity `v` (m/s) for the low-speed rate `c` (N·s/m).
+    pub fn force(&self, c: f64, v: f64) -> f64 {
+        let (r, vk, h) = (self.rebound_ratio, self.knee_velocity, self.high_speed_ratio);
+        if v >= 0.0 {
+            if v <= vk {
+                c * v
+            } else {
+                c * vk + c * h * (v - vk)
+            }
+        } else if v >= -vk {
+            c * r * v
+        } else {
+            -c * r * vk + c * r * h * (v + vk)
+        }
+    }
 }
 
 /// Unilateral tyre contact and bump/rebound stops (spec §8); both off is the linear model of §1.
@@ -224,6 +288,7 @@ impl Default for VehicleParams {
             tire: TireParams::default(),
             engine: EngineParams::default(),
             limits: LimitParams::default(),
+            dampers: [DamperCurve::default(); 2],
         }
     }
 }
@@ -234,10 +299,11 @@ pub const MAX_ENGINE_FREQUENCY_HZ: f64 = 500.0;
 
 impl VehicleParams {
     /// Every scalar with its interface name and rule.
-    pub fn rules(&self) -> [(&'static str, f64, Rule); 25] {
+    pub fn rules(&self) -> [(&'static str, f64, Rule); 31] {
         let t = &self.tire;
         let e = &self.engine;
         let l = &self.limits;
+        let [df, dr] = &self.dampers;
         [
             ("body.mass", self.body_mass, Rule::Positive),
             ("body.pitchInertia", self.pitch_inertia, Rule::Positive),
@@ -264,6 +330,12 @@ impl VehicleParams {
             ("suspension.front.reboundTravel", l.rebound_travel[0], Rule::Positive),
             ("suspension.rear.reboundTravel", l.rebound_travel[1], Rule::Positive),
             ("suspension.stopStiffness", l.stop_stiffness, Rule::Positive),
+            ("suspension.front.reboundRatio", df.rebound_ratio, Rule::Positive),
+            ("suspension.rear.reboundRatio", dr.rebound_ratio, Rule::Positive),
+            ("suspension.front.kneeVelocity", df.knee_velocity, Rule::Positive),
+            ("suspension.rear.kneeVelocity", dr.knee_velocity, Rule::Positive),
+            ("suspension.front.highSpeedRatio", df.high_speed_ratio, Rule::NonNegative),
+            ("suspension.rear.highSpeedRatio", dr.high_speed_ratio, Rule::NonNegative),
         ]
     }
 
@@ -308,6 +380,16 @@ impl VehicleParams {
             r.check(n, v)?;
         }
         self.check_engine()
+    }
+
+    /// Whether the run switches between linear modes at all: contact, stops or a curved damper.
+    pub fn switches(&self) -> bool {
+        self.limits.any() || self.dampers.iter().any(DamperCurve::is_curved)
+    }
+
+    /// Low-speed compression damping rate of axle 0 (front) or 1 (rear), N·s/m.
+    pub fn damping(&self, axle: usize) -> f64 {
+        [self.front_damping, self.rear_damping][axle]
     }
 
     /// Wheelbase L = a + b, m.

@@ -17,7 +17,7 @@ use super::discretize::Discrete;
 use super::half_car::{
     dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
 };
-use super::mode::{Boundary, Event, EventKind, Mode, StopState, Watch};
+use super::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 use super::params::VehicleParams;
 use super::ramp::Ramp;
 use super::road::{Generator, Road, RoadParams};
@@ -49,10 +49,12 @@ pub enum Signal {
     WeightedPitch,
     FrontStopForce,
     RearStopForce,
+    FrontDamperForce,
+    RearDamperForce,
 }
 
 impl Signal {
-    pub const ALL: [Signal; 23] = [
+    pub const ALL: [Signal; 25] = [
         Signal::BodyHeave,
         Signal::BodyHeaveVelocity,
         Signal::BodyHeaveAcceleration,
@@ -76,6 +78,8 @@ impl Signal {
         Signal::WeightedPitch,
         Signal::FrontStopForce,
         Signal::RearStopForce,
+        Signal::FrontDamperForce,
+        Signal::RearDamperForce,
     ];
 
     pub fn quantity(self) -> Quantity {
@@ -105,6 +109,8 @@ impl Signal {
             Signal::WeightedPitch => Q::WeightedPitch,
             Signal::FrontStopForce => Q::FrontStopForce,
             Signal::RearStopForce => Q::RearStopForce,
+            Signal::FrontDamperForce => Q::FrontDamperForce,
+            Signal::RearDamperForce => Q::RearDamperForce,
         }
     }
 }
@@ -292,10 +298,26 @@ struct AxleSignals {
     /// kt·δ (N) and its rate.
     ktd: f64,
     dktd: f64,
-    /// Suspension travel, compression + (m), and its rate.
+    /// Suspension travel, compression + (m), its rate (the damper's velocity v, m/s) and v's rate (m/s²).
     s: f64,
     ds: f64,
+    dds: f64,
 }
+
+/// Where the damper curve of one axle bends (spec §9), for the switch search.
+#[derive(Clone, Copy, Debug)]
+struct CurveBends {
+    /// At v = 0 (r ≠ 1).
+    zero: bool,
+    /// At v = ±vk (h ≠ 1).
+    knee: bool,
+    /// vk, m/s.
+    vk: f64,
+}
+
+/// Half-width of the band around v = 0 inside which the damper keeps its piece, m/s: a run at rest (v ≡ 0) does
+/// not sit on its switching surface. Both pieces give 0 N there, so the force is the curve's to this velocity.
+const DAMPER_ZERO_BAND: f64 = 1e-15;
 
 /// What the switch search needs of the parameters.
 #[derive(Clone, Copy, Debug)]
@@ -309,6 +331,9 @@ struct Limits {
     rebound: [f64; 2],
     a: f64,
     b: f64,
+    curves: [CurveBends; 2],
+    /// Some damper curve bends: the switch search needs the suspension accelerations.
+    curved: bool,
 }
 
 impl Limits {
@@ -323,12 +348,23 @@ impl Limits {
             rebound: p.limits.rebound_travel,
             a: p.front_axle,
             b: p.rear_axle,
+            curves: p.dampers.map(|c| CurveBends {
+                zero: c.bends_at_zero(),
+                knee: c.bends_at_knee(),
+                vk: c.knee_velocity,
+            }),
+            curved: p.dampers.iter().any(|c| c.is_curved()),
         }
     }
 
-    /// From positions/velocities `y` (block state), the axle accelerations `acc` (only used with tyre damping),
-    /// road `u` and its rate `w`.
-    fn axle(&self, axle: usize, y: &[f64], acc: f64, u: &Input, w: &Input) -> AxleSignals {
+    /// Whether the switching functions' rates need the accelerations.
+    fn needs_accelerations(&self) -> bool {
+        self.ct != 0.0 || self.curved
+    }
+
+    /// From positions/velocities `y` (block state), the accelerations `acc` of the coordinates (only used with tyre
+    /// damping or a curved damper), road `u` and its rate `w`.
+    fn axle(&self, axle: usize, y: &[f64], acc: &[f64; NQ], u: &Input, w: &Input) -> AxleSignals {
         let i = [dof::FRONT, dof::REAR][axle];
         let (z, zd) = (y[i], y[NQ + i]);
         let ktd = self.static_loads[axle] + self.kt * (u[axle] - z);
@@ -338,11 +374,12 @@ impl Limits {
         let arm = if axle == 0 { -self.a } else { self.b };
         AxleSignals {
             g: ktd + self.ct * (w[axle] - zd),
-            dg: dktd - self.ct * acc,
+            dg: dktd - self.ct * acc[i],
             ktd,
             dktd,
             s: -zb + arm * th + z,
             ds: -zbd + arm * thd + zd,
+            dds: -acc[dof::BODY] + arm * acc[dof::PITCH] + acc[i],
         }
     }
 
@@ -353,7 +390,20 @@ impl Limits {
             let tyre = self.contact.then_some(Boundary::Tyre);
             let bump = (self.stops && am.stop != StopState::Rebound).then_some(Boundary::Bump);
             let rebound = (self.stops && am.stop != StopState::Bump).then_some(Boundary::Rebound);
-            [tyre, bump, rebound].into_iter().flatten().map(move |boundary| Watch { axle, boundary })
+            let c = self.curves[axle];
+            // The bends next to the piece the damper is on (spec §9: only where the curve really bends).
+            let (zero, comp_knee, reb_knee) = match am.damper {
+                DamperRegion::CompressionLow => (c.zero, c.knee, c.knee && !c.zero),
+                DamperRegion::CompressionHigh => (false, true, false),
+                DamperRegion::ReboundLow => (true, false, c.knee),
+                DamperRegion::ReboundHigh => (false, false, true),
+            };
+            let damper = [
+                zero.then_some(Boundary::DamperZero),
+                comp_knee.then_some(Boundary::CompressionKnee),
+                reb_knee.then_some(Boundary::ReboundKnee),
+            ];
+            [tyre, bump, rebound].into_iter().chain(damper).flatten().map(move |boundary| Watch { axle, boundary })
         })
     }
 
@@ -371,6 +421,17 @@ impl Limits {
             Boundary::Bump => (bump - s.s, -s.ds),
             Boundary::Rebound if am.stop == StopState::Rebound => (-rebound - s.s, -s.ds),
             Boundary::Rebound => (s.s + rebound, s.ds),
+            // Damper: φ is the velocity's distance to the bend, positive on the piece's own side.
+            Boundary::DamperZero if am.damper == DamperRegion::ReboundLow => (DAMPER_ZERO_BAND - s.ds, -s.dds),
+            Boundary::DamperZero => (s.ds + DAMPER_ZERO_BAND, s.dds),
+            Boundary::CompressionKnee if am.damper == DamperRegion::CompressionHigh => {
+                (s.ds - self.curves[watch.axle].vk, s.dds)
+            }
+            Boundary::CompressionKnee => (self.curves[watch.axle].vk - s.ds, -s.dds),
+            Boundary::ReboundKnee if am.damper == DamperRegion::ReboundHigh => {
+                (-self.curves[watch.axle].vk - s.ds, -s.dds)
+            }
+            Boundary::ReboundKnee => (s.ds + self.curves[watch.axle].vk, s.dds),
         }
     }
 }
@@ -445,6 +506,8 @@ pub struct Simulation {
     flight_start: [f64; 2],
     lift_off_count: u64,
     stop_contact_count: u64,
+    /// Moves of either damper onto another piece of its curve since the start (spec §9).
+    damper_switch_count: u64,
     /// Events since the last [`Simulation::take_events`].
     #[serde(skip)]
     events: Vec<Event>,
@@ -504,6 +567,7 @@ impl Simulation {
             flight_start: [t0; 2],
             lift_off_count: 0,
             stop_contact_count: 0,
+            damper_switch_count: 0,
             events: Vec::new(),
             rate_only: false,
             comfort_start: t0,
@@ -534,11 +598,9 @@ impl Simulation {
             .chain(self.w.iter().copied())
             .all(f64::is_finite);
         let l = &self.params.limits;
-        let mode_possible = self
-            .mode
-            .axles
-            .iter()
-            .all(|a| (l.unilateral_contact || !a.airborne) && (l.stops || a.stop == StopState::Free));
+        let mode_possible = self.mode.axles.iter().zip(&self.params.dampers).all(|(a, c)| {
+            (l.unilateral_contact || !a.airborne) && (l.stops || a.stop == StopState::Free) && c.has_piece(a.damper)
+        });
         if !finite
             || !mode_possible
             || self.airborne_time.iter().any(|t| *t < 0.0)
@@ -657,6 +719,7 @@ impl Simulation {
             flight_start: self.flight_start,
             lift_off_count: self.lift_off_count,
             stop_contact_count: self.stop_contact_count,
+            damper_switch_count: self.damper_switch_count,
             events: Vec::new(),
             rate_only: true,
             comfort_start: self.comfort_start,
@@ -809,6 +872,11 @@ impl Simulation {
         self.stop_contact_count
     }
 
+    /// Moves of either damper onto another piece of its curve since the start (spec §9).
+    pub fn damper_switch_count(&self) -> u64 {
+        self.damper_switch_count
+    }
+
     /// The events located since the last call, oldest first.
     pub fn take_events(&mut self) -> Vec<Event> {
         std::mem::take(&mut self.events)
@@ -865,7 +933,7 @@ impl Simulation {
                 };
                 // The input runs on a straight line from its value now to the next grid sample.
                 let w = (u_next - self.u_t) / if full { self.h } else { t_grid - self.t };
-                if self.params.limits.any() {
+                if self.params.switches() {
                     self.integrate_switching(dt, full, &w);
                 } else {
                     let (x, u_t) = (self.x, self.u_t);
@@ -1036,8 +1104,22 @@ impl Simulation {
                 self.stop_contact_count += 1;
                 EventKind::StopContact { bump: false }
             }
+            Boundary::DamperZero | Boundary::CompressionKnee | Boundary::ReboundKnee => {
+                use DamperRegion::*;
+                am.damper = match (watch.boundary, am.damper) {
+                    (Boundary::DamperZero, ReboundLow) => CompressionLow,
+                    (Boundary::DamperZero, _) => ReboundLow,
+                    (Boundary::CompressionKnee, CompressionHigh) => CompressionLow,
+                    (Boundary::CompressionKnee, _) => CompressionHigh,
+                    (Boundary::ReboundKnee, ReboundHigh) if limits.curves[axle].zero => ReboundLow,
+                    (Boundary::ReboundKnee, ReboundHigh) => CompressionLow,
+                    _ => ReboundHigh,
+                };
+                self.damper_switch_count += 1;
+                self.just_switched = Some(watch);
+                return;
+            }
         };
-        let _ = limits;
         self.just_switched = Some(watch);
         self.events.push(Event { time: t, axle, kind });
     }
@@ -1045,7 +1127,13 @@ impl Simulation {
     /// Make the mode fit the state now (at the start, after an input jump or a parameter change): every boundary
     /// already crossed is switched at the current time.
     fn settle(&mut self) {
-        if !self.params.limits.any() {
+        // A curve made straighter has lost pieces: start again from the first, the search below finds the right one.
+        for (a, c) in self.mode.axles.iter_mut().zip(&self.params.dampers) {
+            if !c.has_piece(a.damper) {
+                a.damper = DamperRegion::CompressionLow;
+            }
+        }
+        if !self.params.switches() {
             return;
         }
         let (p, h) = (&self.params, self.h);
@@ -1054,9 +1142,9 @@ impl Simulation {
             let mode = self.mode;
             let (p, h) = (&self.params, self.h);
             let md = self.derived.get_or_insert_with(|| Derived::new(p, h)).mode(p, h, mode);
-            let acc = axle_accelerations(&md.block, &self.x, &self.u_t, &self.w, limits.ct);
+            let acc = accelerations(&md.block, &self.x, &self.u_t, &self.w, &limits);
             let crossed = limits.watches(mode).find(|wt| {
-                let sig = limits.axle(wt.axle, self.x.as_slice(), acc[wt.axle], &self.u_t, &self.w);
+                let sig = limits.axle(wt.axle, self.x.as_slice(), &acc, &self.u_t, &self.w);
                 Some(*wt) != self.just_switched && limits.phi(*wt, mode, &sig).0 <= 0.0
             });
             match crossed {
@@ -1115,13 +1203,14 @@ fn add_airborne(total: &mut [f64; 2], mode: Mode, dt: f64) {
     }
 }
 
-/// Axle accelerations (needed only with tyre damping, where the tyre force's rate depends on them).
-fn axle_accelerations(b: &Block, x: &State, u: &Input, w: &Input, ct: f64) -> [f64; 2] {
-    if ct == 0.0 {
-        return [0.0; 2];
+/// Accelerations of the coordinates (needed only with tyre damping or a curved damper, where the switching
+/// functions' rates depend on them; else zeros).
+fn accelerations(b: &Block, x: &State, u: &Input, w: &Input, limits: &Limits) -> [f64; NQ] {
+    if !limits.needs_accelerations() {
+        return [0.0; NQ];
     }
     let y = x.fixed_rows::<NB>(0);
-    [dof::FRONT, dof::REAR].map(|i| {
+    std::array::from_fn(|i| {
         let r = NQ + i;
         (b.a.row(r) * y)[0] + (b.b.row(r) * u)[0] + (b.bw.row(r) * w)[0] + b.c0[r]
     })
@@ -1144,10 +1233,10 @@ fn find_switch(
     just_switched: Option<Watch>,
 ) -> Option<(f64, Watch)> {
     let u1 = u0 + w * t_piece;
-    let acc0 = axle_accelerations(block, x, u0, w, limits.ct);
-    let acc1 = axle_accelerations(block, x1, &u1, w, limits.ct);
-    let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), acc0[a], u0, w));
-    let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), acc1[a], &u1, w));
+    let acc0 = accelerations(block, x, u0, w, limits);
+    let acc1 = accelerations(block, x1, &u1, w, limits);
+    let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), &acc0, u0, w));
+    let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), &acc1, &u1, w));
     let mut series = None;
     let mut best: Option<(f64, Watch)> = None;
     for watch in limits.watches(mode) {
@@ -1162,8 +1251,8 @@ fn find_switch(
         let f = |tau: f64| {
             let (y, dy) = series_at(d, tau);
             let u = u0 + w * tau;
-            let acc = [dy[NQ + dof::FRONT], dy[NQ + dof::REAR]];
-            let sig = limits.axle(watch.axle, y.as_slice(), acc[watch.axle], &u, w);
+            let acc = std::array::from_fn(|i| dy[NQ + i]);
+            let sig = limits.axle(watch.axle, y.as_slice(), &acc, &u, w);
             limits.phi(watch, mode, &sig)
         };
         let limit = best.map_or(t_piece, |b| b.0);

@@ -872,7 +872,7 @@ def test_deserialize_other_version_and_other_fmu(new, blob):
     """A blob with another format version, or of another FMU (another GUID), with a consistent CRC: refused with
     a sentence naming the version / the GUID."""
     i = new()
-    for v in (0, 1, 3, 0xFFFFFFFF):  # this FMU writes version 2 (issue 9: contact and stop modes)
+    for v in (0, 1, 2, 4, 0xFFFFFFFF):  # this FMU writes version 3 (issue 15: damper curves and pieces)
         data = fix_crc(blob[:4] + struct.pack("<I", v) + blob[8:])
         _deserialize_bad(i, data, "deserialize other version", "version", str(v))
     glen = struct.unpack_from("<I", blob, 8)[0]

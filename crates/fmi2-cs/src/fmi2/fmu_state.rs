@@ -23,8 +23,8 @@ use super::state_table::State;
 /// First four bytes of every serialized FMU state.
 pub const MAGIC: [u8; 4] = *b"VRFS";
 /// Version of the layout above; bumped on any change to it or to [`Snapshot`] (2: the run carries its contact
-/// and stop mode, airborne times and event counters).
-pub const FORMAT_VERSION: u32 = 2;
+/// and stop mode, airborne times and event counters; 3: the damper curves and each damper's piece of its curve).
+pub const FORMAT_VERSION: u32 = 3;
 /// Marks a live [`FmuState`] (a best-effort check of pointers handed back by the importer).
 pub(crate) const LIVE_TAG: u64 = 0x4652_4553_5441_5445; // "FRESTATE"
 
