@@ -209,7 +209,8 @@ fn the_damper_force_output_is_the_curve_at_the_suspension_velocity() {
 /// r ≤ 0, vk ≤ 0, h < 0 and NaN are refused with the sentence naming the variable, the value and the rule.
 #[test]
 fn bad_curve_values_are_refused() {
-    let cases: [(&str, fn(&mut DamperCurve, f64), f64); 7] = [
+    type Case = (&'static str, fn(&mut DamperCurve, f64), f64);
+    let cases: [Case; 7] = [
         ("suspension.front.reboundRatio", |c, v| c.rebound_ratio = v, 0.0),
         ("suspension.front.reboundRatio", |c, v| c.rebound_ratio = v, -1.0),
         ("suspension.front.reboundRatio", |c, v| c.rebound_ratio = v, f64::NAN),
