@@ -105,6 +105,10 @@ DEFAULT_VARIABLES = [  # name, lower, upper (defaults of the FMU inside: 45000, 
     ("suspension.rear.damping", 1000.0, 4500.0),
     ("tire.pressure", 180000.0, 320000.0),
 ]
+# Bounds a damper-curve variable takes when --var names it without any (model spec §9; FMU defaults r = 1, vk = 0.1,
+# h = 1): rebound from linear to 3.5× compression, the knee over the usual valving range, digressive to linear.
+CURVE_BOUNDS = {f"suspension.{a}.{p}": b for a in ("front", "rear") for p, b in
+                (("reboundRatio", (1.0, 3.5)), ("kneeVelocity", (0.03, 0.3)), ("highSpeedRatio", (0.2, 1.0)))}
 DEFAULT_OBJECTIVES = ("aw", "tyre_load")
 # travel RMS 20 mm leaves 4 σ to the 80 mm bump stop; no stop contact; tyres off the road at most 0.1 % of the time
 DEFAULT_CONSTRAINTS = (("travel", 20.0), ("stop_contacts", 0.0), ("airborne", 0.1))
@@ -213,7 +217,11 @@ def _float(text, what):
 
 
 def parse_variable(text: str, fmuvars: dict) -> Variable:
-    """'NAME=LO:HI' → Variable, checked against the model description (exists, Real parameter, within min/max)."""
+    """'NAME=LO:HI' → Variable, checked against the model description (exists, Real parameter, within min/max);
+    a damper-curve parameter may come as NAME alone, with its CURVE_BOUNDS."""
+    if text.strip() in CURVE_BOUNDS:
+        lo, hi = CURVE_BOUNDS[text.strip()]
+        text = f"{text.strip()}={lo!r}:{hi!r}"
     if "=" not in text or ":" not in text.split("=", 1)[1]:
         raise OptionError(f"--var {text!r}: expected NAME=LOWER:UPPER")
     name, b = (s.strip() for s in text.split("=", 1))

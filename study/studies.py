@@ -300,6 +300,11 @@ FACTORS = [  # factor, label, levels (label, start-value builder), baseline leve
     ("damping", "suspension damping", [("×0.75", 0.75), ("×1", 1.0), ("×1.25", 1.25)]),
     ("pressure", "tyre pressure", [("0.20 MPa", 0.20e6), ("0.25 MPa", 0.25e6), ("0.30 MPa", 0.30e6)]),
     ("speed", "speed", [("50 km/h", 50.0), ("60 km/h", 60.0), ("70 km/h", 70.0)]),
+    # Damper curves (model spec §9; "damping" above scales the whole curve). The baseline damper is linear (r = 1,
+    # h = 1), so the rebound ratio goes ±25 % about it, and the knee levels carry the typical digressive slope
+    # h = 0.4 (a knee has no effect on a straight line: the linear baseline is the knee at infinity).
+    ("rebound", "damper rebound ratio", [("r = 0.75", 0.75), ("r = 1", 1.0), ("r = 1.25", 1.25)]),
+    ("knee", "damper knee (h = 0.4)", [("vk = 0.05 m/s", 0.05), ("linear", None), ("vk = 0.2 m/s", 0.2)]),
 ]
 
 # spec §7 derived seat a_w, cut-off road, class B, 60 km/h; ×2 for class C (a_w ∝ √Gd). Reference only.
@@ -314,6 +319,11 @@ def _factor_values(factor, x):
         return {"suspension.front.damping": 3400.0 * x, "suspension.rear.damping": 2500.0 * x}
     if factor == "pressure":
         return {"tire.pressure": x}
+    if factor == "rebound":
+        return {f"suspension.{a}.reboundRatio": x for a in ("front", "rear")}
+    if factor == "knee":
+        return {f"suspension.{a}.{p}": v for a in ("front", "rear") for p, v in (("kneeVelocity", x),
+                                                                                  ("highSpeedRatio", 0.4))}
     return {"vehicle.speed": x * KMH}
 
 
@@ -404,8 +414,8 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
                 vals = [m[k] for m in ms if m[k] is not None]
                 row[name] = float(np.mean(vals)) if vals and len(vals) == len(ms) else None
             row["level shown"] = lab + (f" {LIFTOFF_MARK}" if n_lift else "")
-            ref = SPEC_AW_B["base"] if li == 1 else SPEC_AW_B[(factor, li)]
-            row["spec §7 a_w (class C, cut-off road)"] = 2 * ref if road_class == 3 else None
+            ref = SPEC_AW_B["base"] if li == 1 else SPEC_AW_B.get((factor, li))
+            row["spec §7 a_w (class C, cut-off road)"] = 2 * ref if road_class == 3 and ref is not None else None
             table.append(row)
     cols = ["factor", "level", "seeds ok"] + [k for k, _ in METRICS] + [k + "_sd" for k, _ in METRICS] + [
         "tyre lift-off", "runs with lift-off", "airborne F, s", "airborne R, s", "lift-offs per run",
@@ -480,7 +490,7 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
         fig.tight_layout()
         figs.append((save_figure(fig, out / f"parametric_{factor}.png"), flabel))
 
-    fig, ax = plt.subplots(figsize=(10, 4))
+    fig, ax = plt.subplots(figsize=(4 + 1.5 * len(FACTORS), 4))
     xs, labels, k = [], [], 0
     for factor, flabel, levels in FACTORS:
         rows = [r for r in table if r["factor"] == flabel]
@@ -488,7 +498,8 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
         ax.errorbar(pos, [r["aw"] for r in rows], yerr=[r["aw_sd"] for r in rows], fmt="o-", capsize=4,
                     color="tab:blue", label="simulated (mean ± SD over seeds)" if k == 0 else None)
         if road_class == 3:
-            ax.plot(pos, [r["spec §7 a_w (class C, cut-off road)"] for r in rows], "k_", ms=16, mew=2,
+            spec = [r["spec §7 a_w (class C, cut-off road)"] for r in rows]
+            ax.plot(pos, [np.nan if v is None else v for v in spec], "k_", ms=16, mew=2,
                     label="spec §7 exact (cut-off road)" if k == 0 else None)
         ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
         xs += list(pos)
@@ -508,7 +519,8 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
     rep = Report("Parametric study (second paper, Figs 9–17)", out)
     rep.p(f"Default vehicle on an ISO 8608 class {'ABCDEFGH'[road_class - 1]} road (Spectral generator), 60 km/h and "
           f"0.25 MPa unless varied; engine {'running' if engine else 'off (engine.unbalance = 0: road excitation only, as in the paper)'}. "
-          f"Springs and dampers are scaled front and rear together. {seeds} road seeds × {duration:g} s per level; the "
+          f"Springs and dampers are scaled front and rear together (damping scales the whole damper curve; the rebound ratio "
+          f"and the knee, with the digressive slope h = 0.4, are the curve's own factors, model spec §9). {seeds} road seeds × {duration:g} s per level; the "
           f"same seeds at every level (the same road, paired comparison). {st.welch_text(1 / st.interval)}")
     show = ["factor", "level shown", "aw", "aw_psd", "body_rms", "travel_f", "travel_r", "load_f", "load_r", "peak_main",
             "f_main", "f_hop", "runs with lift-off"] + (

@@ -288,6 +288,20 @@ def test_bad_options_give_one_line_and_write_nothing(fmu, tmp_path, extra, words
     assert not out.exists()
 
 
+def test_damper_curve_variables_take_their_default_bounds(model_description, variables):
+    """A damper-curve parameter (model spec §9) may be named without bounds and gets CURVE_BOUNDS, inside the FMU's
+    range; explicit bounds still win; any other parameter still needs its bounds."""
+    from study.optimize import CURVE_BOUNDS
+    if "suspension.front.reboundRatio" not in variables:
+        pytest.skip("this FMU has no damper curves (issue 15)")
+    p = build_problem(model_description, variables=["suspension.front.reboundRatio",
+                                                    "suspension.rear.kneeVelocity=0.05:0.2"])
+    got = {v.name: (v.lower, v.upper) for v in p.variables}
+    assert got == {"suspension.front.reboundRatio": CURVE_BOUNDS["suspension.front.reboundRatio"],
+                   "suspension.rear.kneeVelocity": (0.05, 0.2)}
+    assert all(0 < lo < hi for lo, hi in CURVE_BOUNDS.values())
+
+
 def test_missing_contact_outputs_are_named(fmu, model_description, has_contact, tmp_path):
     """Without the contact outputs the default airborne and stop constraints are left out with a note, and asking
     for one explicitly is a one-line error; with them, they are in the problem."""
