@@ -1320,22 +1320,56 @@ fn extremum(f: &impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64) -> f64 {
     0.5 * (a + b)
 }
 
-/// The crossing in `[a, b]` with f(a) > 0 ≥ f(b), by bisection to the last representable time: the returned τ
-/// has f(τ) ≤ 0, so the new mode starts on its own side.
+/// The crossing in `[a, b]` with f(a) > 0 ≥ f(b), located to [`CROSSING_TOLERANCE`] (below the finest dyadic step)
+/// by Newton steps on f's exact rate, kept inside the bracket (a bisection where a step leaves it): a handful of
+/// series evaluations per switch instead of fifty. The returned τ has f(τ) ≤ 0, so the new mode starts on its own
+/// side.
 fn bisect(f: &impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64) -> f64 {
+    let tol = CROSSING_TOLERANCE * b.abs().max(f64::MIN_POSITIVE);
+    let (mut fa, mut fb) = (f(a), f(b));
     for _ in 0..200 {
-        let m = 0.5 * (a + b);
-        if m <= a || m >= b {
+        let width = b - a;
+        if width <= tol {
             break;
         }
-        if f(m).0 > 0.0 {
-            a = m;
+        // Newton from the end nearer the root; a step of less than tol is made tol long so the bracket closes.
+        let (x0, (f0, d0)) = if fa.0.abs() < fb.0.abs() { (a, fa) } else { (b, fb) };
+        let mut x = x0 - f0 / d0;
+        if !(x > a && x < b) || !x.is_finite() {
+            x = 0.5 * (a + b);
+        } else if x - a < 0.5 * tol {
+            x = a + 0.5 * tol;
+        } else if b - x < 0.5 * tol {
+            x = b - 0.5 * tol;
+        }
+        if x <= a || x >= b {
+            break;
+        }
+        let fx = f(x);
+        if fx.0 > 0.0 {
+            (a, fa) = (x, fx);
         } else {
-            b = m;
+            (b, fb) = (x, fx);
+        }
+        // A Newton step that did not halve the bracket: halve it, so the worst case stays a bisection.
+        if b - a > 0.5 * width {
+            let m = 0.5 * (a + b);
+            if m <= a || m >= b {
+                break;
+            }
+            let fm = f(m);
+            if fm.0 > 0.0 {
+                (a, fa) = (m, fm);
+            } else {
+                (b, fb) = (m, fm);
+            }
         }
     }
     b
 }
+
+/// Relative width (of the piece's time) to which a crossing is located: 2⁻⁴⁴, finer than the dyadic quantum 2⁻³⁶·h.
+const CROSSING_TOLERANCE: f64 = 1.0 / (1u64 << 44) as f64;
 
 /// Grid indices stay exact (and t0 + n·h advances) far below 2^53.
 pub const MAX_GRID_STEPS: f64 = (1u64 << 50) as f64;
