@@ -1335,7 +1335,7 @@ fn bisect(f: &impl Fn(f64) -> (f64, f64), mut a: f64, mut b: f64) -> f64 {
         // Newton from the end nearer the root; a step of less than tol is made tol long so the bracket closes.
         let (x0, (f0, d0)) = if fa.0.abs() < fb.0.abs() { (a, fa) } else { (b, fb) };
         let mut x = x0 - f0 / d0;
-        if !(x > a && x < b) || !x.is_finite() {
+        if !(x > a && x < b && x.is_finite()) {
             x = 0.5 * (a + b);
         } else if x - a < 0.5 * tol {
             x = a + 0.5 * tol;
