@@ -16,9 +16,9 @@ pub enum StopState {
     Rebound,
 }
 
-/// The piece of the damper curve an axle is on (spec §9). Where the curve does not bend, the neighbouring pieces
-/// are one line and the run stays on the first of them: with r = 1 the rebound side is `CompressionLow` /
-/// `CompressionHigh`'s mirror `ReboundHigh`, with h = 1 the low pieces extend without end.
+/// The piece of the damper curve an axle is on (spec §9). Where the curve does not bend, neighbouring pieces are one
+/// line and the run stays on the first: with r = 1, `CompressionLow` reaches down to −vk (then `ReboundHigh`); with
+/// h = 1 the low pieces extend without end; with both, `CompressionLow` is the whole line.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum DamperRegion {
     /// 0 ≤ v ≤ vk (and the whole line where the curve does not bend): F = c·v.
