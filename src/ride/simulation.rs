@@ -157,6 +157,36 @@ impl Derived {
     fn modes_built(&self) -> usize {
         self.modes.iter().filter(|m| m.is_some()).count()
     }
+
+    /// A copy with the linear mode and `mode` only, without their dyadic sub-steps: what a view that is read, never
+    /// stepped, needs (a rough drive builds hundreds of modes of up to 37 discretisations each).
+    fn for_reading(&self, mode: Mode) -> Self {
+        let lean = |md: &ModeData| {
+            Box::new(ModeData {
+                ss: md.ss.clone(),
+                discrete: md.discrete.clone(),
+                outputs: md.outputs.clone(),
+                block: md.block.clone(),
+                max_piece: md.max_piece,
+                dyadic: (0..=DYADIC_LEVELS).map(|_| None).collect(),
+            })
+        };
+        let mut modes: Vec<Option<Box<ModeData>>> = (0..Mode::COUNT).map(|_| None).collect();
+        for i in [0, mode.index()] {
+            modes[i] = self.modes[i].as_deref().map(lean);
+        }
+        Self { modes, ..self.clone_without_modes() }
+    }
+
+    fn clone_without_modes(&self) -> Self {
+        Self {
+            front_tire: self.front_tire.clone(),
+            rear_tire: self.rear_tire.clone(),
+            static_loads: self.static_loads,
+            modes: Vec::new(),
+            limits: self.limits,
+        }
+    }
 }
 
 /// One linear mode: its state space, exact discretisations, output maps and what the switch search needs.
@@ -691,7 +721,10 @@ impl Simulation {
     /// comfort statistics, which change only at grid samples, read 0. The rate of the road input is that of
     /// the cell just integrated (a left derivative at grid points).
     pub fn rate_view(&self) -> Simulation {
-        let mut derived = self.derived.clone().unwrap_or_else(|| Derived::new(&self.params, self.h));
+        let mut derived = match &self.derived {
+            Some(d) => d.for_reading(self.mode),
+            None => Derived::new(&self.params, self.h),
+        };
         let ss = &derived.mode(&self.params, self.h, self.mode).ss;
         let x_rate = ss.a * self.x + ss.b * self.u_t + ss.bw * self.w + ss.c0;
         let airborne_rate = self.mode.axles.map(|a| if a.airborne { 1.0 } else { 0.0 });
