@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{8f5347c2-cf62-50a6-9f63-9846eac76593}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{54c6f848-9e7d-5eb2-97c2-4a9b090bcb3f}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -203,6 +203,24 @@
     <ScalarVariable name="suspension.rear.reboundTravel" valueReference="32" description="Free extension travel of the rear suspension from static to the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.reboundRatio" valueReference="34" description="Rebound / compression damping rate of the front damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.reboundRatio" valueReference="35" description="Rebound / compression damping rate of the rear damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.kneeVelocity" valueReference="36" description="Knee of the front damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.kneeVelocity" valueReference="37" description="Knee of the rear damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="m/s" min="0" start="0.1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.front.highSpeedRatio" valueReference="38" description="Slope of the front damper curve above the knee / slope below it (below 1: digressive)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.highSpeedRatio" valueReference="39" description="Slope of the rear damper curve above the knee / slope below it (below 1: digressive)" causality="parameter" variability="tunable" initial="exact">
+      <Real unit="1" min="0" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="suspension.stopStiffness" valueReference="33" description="Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0" start="250000"/>
     </ScalarVariable>
@@ -221,10 +239,10 @@
     <ScalarVariable name="road.generator" valueReference="3" description="How the road profile is made (model spec section 4)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RoadGenerator" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="road.classCode" valueReference="8" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.classCode" valueReference="11" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="9" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="road.generatorCode" valueReference="9" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.generatorCode" valueReference="12" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">
@@ -314,6 +332,12 @@
     <ScalarVariable name="suspension.rear.stopForce" valueReference="125" description="Force of the rear bump (+) or rebound (-) stop" causality="output" variability="continuous" initial="calculated">
       <Real unit="N"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.front.damperForce" valueReference="126" description="Force of the front damper, compression positive (its curve at the travel's rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="suspension.rear.damperForce" valueReference="127" description="Force of the rear damper, compression positive (its curve at the travel's rate)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
     <ScalarVariable name="road.front.height" valueReference="119" description="Road height under the front wheel" causality="output" variability="continuous" initial="calculated">
       <Real unit="m"/>
     </ScalarVariable>
@@ -350,7 +374,7 @@
     <ScalarVariable name="comfort.reaction" valueReference="5" description="Likely comfort reaction to comfort.overall (ISO 2631-1 Annex C; overlapping bands split at their geometric means)" causality="output" variability="discrete" initial="calculated">
       <Enumeration declaredType="ComfortReaction"/>
     </ScalarVariable>
-    <ScalarVariable name="comfort.reactionCode" valueReference="10" description="comfort.reaction as an Integer, for importers without Enumerations: 1 not uncomfortable … 6 extremely uncomfortable" causality="output" variability="discrete" initial="calculated">
+    <ScalarVariable name="comfort.reactionCode" valueReference="13" description="comfort.reaction as an Integer, for importers without Enumerations: 1 not uncomfortable … 6 extremely uncomfortable" causality="output" variability="discrete" initial="calculated">
       <Integer min="1" max="6"/>
     </ScalarVariable>
     <ScalarVariable name="tire.liftOff" valueReference="1" description="A tyre has left the road at some time during the run (with tire.unilateralContact = false: its dynamic load has reached minus its static load, where the linear tyre would pull)" causality="output" variability="discrete" initial="calculated">
@@ -368,33 +392,30 @@
     <ScalarVariable name="suspension.stopContactCount" valueReference="7" description="Bump or rebound stop engagements of either axle since the start" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="suspension.damperSwitchCount" valueReference="8" description="Moves of either damper onto another piece of its curve since the start" causality="output" variability="discrete" initial="calculated">
+      <Integer min="0"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="47" dependencies=""/>
-      <Unknown index="48" dependencies=""/>
-      <Unknown index="49" dependencies=""/>
-      <Unknown index="50" dependencies=""/>
-      <Unknown index="51" dependencies=""/>
-      <Unknown index="52" dependencies=""/>
       <Unknown index="53" dependencies=""/>
       <Unknown index="54" dependencies=""/>
       <Unknown index="55" dependencies=""/>
       <Unknown index="56" dependencies=""/>
       <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
-      <Unknown index="59" dependencies="46"/>
+      <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
       <Unknown index="61" dependencies=""/>
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
-      <Unknown index="64" dependencies="46"/>
-      <Unknown index="65" dependencies=""/>
+      <Unknown index="64" dependencies=""/>
+      <Unknown index="65" dependencies="52"/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies="46"/>
+      <Unknown index="70" dependencies="52"/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
@@ -402,7 +423,7 @@
       <Unknown index="75" dependencies=""/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies=""/>
+      <Unknown index="78" dependencies="52"/>
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
@@ -412,17 +433,20 @@
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
       <Unknown index="87" dependencies=""/>
+      <Unknown index="88" dependencies=""/>
+      <Unknown index="89" dependencies=""/>
+      <Unknown index="90" dependencies=""/>
+      <Unknown index="91" dependencies=""/>
+      <Unknown index="92" dependencies=""/>
+      <Unknown index="93" dependencies=""/>
+      <Unknown index="94" dependencies=""/>
+      <Unknown index="95" dependencies=""/>
+      <Unknown index="96" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="42" dependencies="18 19 20"/>
-      <Unknown index="43" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="44" dependencies="22 37"/>
-      <Unknown index="47"/>
-      <Unknown index="48"/>
-      <Unknown index="49"/>
-      <Unknown index="50"/>
-      <Unknown index="51"/>
-      <Unknown index="52"/>
+      <Unknown index="48" dependencies="18 19 20"/>
+      <Unknown index="49" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="50" dependencies="22 43"/>
       <Unknown index="53"/>
       <Unknown index="54"/>
       <Unknown index="55"/>
@@ -458,6 +482,15 @@
       <Unknown index="85"/>
       <Unknown index="86"/>
       <Unknown index="87"/>
+      <Unknown index="88"/>
+      <Unknown index="89"/>
+      <Unknown index="90"/>
+      <Unknown index="91"/>
+      <Unknown index="92"/>
+      <Unknown index="93"/>
+      <Unknown index="94"/>
+      <Unknown index="95"/>
+      <Unknown index="96"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>
