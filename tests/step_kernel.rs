@@ -3,24 +3,36 @@
 //!
 //! - The entries set to zero are rounding in the matrix exponential computed densely (≤ 1e-15 of the block's size),
 //!   so the structure found from `A`'s graph is the true one.
-//! - In every mode of spec §8 and for parameter sets that change the couplings (tyre damping, engine off), the
-//!   kernel runs by blocks, and one step equals the dense step within the bound on reordering a sum of 31
+//! - In every mode of spec §8 and for parameter sets that change the couplings (tyre damping, engine off, a curved
+//!   damper), the kernel runs by blocks, and one step equals the dense step within the bound on reordering a sum of 31
 //!   products (2·31·ε of the sum of their magnitudes).
 //! - Over 200 000 steps (200 s at 1 ms) on a road of many wavelengths, in modes with the tyres on the road, the two
 //!   trajectories stay within 1e-12 of each state's range: rounding differences do not grow (every mode there but
 //!   the engine oscillator decays, and the oscillator's block is the same in both).
 
 use vehicle_ride::ride::{
-    augmented, augmented_affine, AxleMode, Discrete, Input, Matrices, Mode, State, StateSpace, StopState,
-    VehicleParams, NA, NA1, NU, NX,
+    augmented, augmented_affine, AxleMode, DamperCurve, DamperRegion, Discrete, Input, Matrices, Mode, State,
+    StateSpace, StopState, VehicleParams, NA, NA1, NU, NX,
 };
 
+/// The tyre and stop modes of spec §8 on the straight damper, and each piece of a curved damper (§9) on the front
+/// axle against each on the rear.
 fn all_modes() -> Vec<Mode> {
     let axle = |k: usize| AxleMode {
         airborne: k % 2 == 1,
         stop: [StopState::Free, StopState::Bump, StopState::Rebound][k / 2],
+        damper: DamperRegion::default(),
     };
-    (0..36).map(|i| Mode { axles: [axle(i % 6), axle(i / 6)] }).collect()
+    let pieces = [
+        DamperRegion::CompressionLow,
+        DamperRegion::CompressionHigh,
+        DamperRegion::ReboundLow,
+        DamperRegion::ReboundHigh,
+    ];
+    let damper = |d| AxleMode { damper: d, ..AxleMode::default() };
+    let contact_and_stops = (0..36).map(|i| Mode { axles: [axle(i % 6), axle(i / 6)] });
+    let curves = pieces.iter().flat_map(|&f| pieces.iter().map(move |&r| Mode { axles: [damper(f), damper(r)] }));
+    contact_and_stops.chain(curves).collect()
 }
 
 fn variants() -> Vec<VehicleParams> {
@@ -29,7 +41,9 @@ fn variants() -> Vec<VehicleParams> {
     damped_tyre.tire.damping = 300.0;
     let mut no_engine = d.clone();
     no_engine.engine.unbalance = 0.0;
-    vec![d, damped_tyre, no_engine]
+    let mut curved = d.clone();
+    curved.dampers = [DamperCurve { rebound_ratio: 2.5, knee_velocity: 0.1, high_speed_ratio: 0.4 }; 2];
+    vec![d, damped_tyre, no_engine, curved]
 }
 
 /// A state with every component of its own scale, deterministic.
@@ -121,8 +135,9 @@ fn long_runs_stay_together() {
     for p in variants() {
         // Modes with both tyres on the road, where the motion decays to the road's forcing (a vehicle in free
         // flight drifts, and so does any difference between two roundings of it).
-        let stops =
-            |f, r| Mode { axles: [AxleMode { airborne: false, stop: f }, AxleMode { airborne: false, stop: r }] };
+        let stops = |f, r| Mode {
+            axles: [AxleMode { stop: f, ..AxleMode::default() }, AxleMode { stop: r, ..AxleMode::default() }],
+        };
         for mode in [Mode::BASE, stops(StopState::Bump, StopState::Free), stops(StopState::Rebound, StopState::Bump)] {
             let ss = StateSpace::new(&Matrices::for_mode(&p, mode), &p);
             let d = Discrete::new(&ss, h);
