@@ -169,6 +169,7 @@ impl Derived {
                 block: md.block.clone(),
                 max_piece: md.max_piece,
                 dyadic: (0..=DYADIC_LEVELS).map(|_| None).collect(),
+                watches: md.watches.clone(),
             })
         };
         let mut modes: Vec<Option<Box<ModeData>>> = (0..Mode::COUNT).map(|_| None).collect();
@@ -204,6 +205,8 @@ struct ModeData {
     /// Exact steps of `h/2ᵏ`, k = 1 … [`DYADIC_LEVELS`], built on first use: any time inside a step is reached
     /// by at most that many of them, so a located switch costs mat-vecs, not matrix exponentials.
     dyadic: Vec<Option<Box<Discrete>>>,
+    /// The boundaries this mode can cross ([`Limits::watches`]), listed once: the search checks them every piece.
+    watches: Vec<Watch>,
 }
 
 /// Finest dyadic step `h/2³⁶` (1.5e-14 s at 1 ms): switching instants are resolved to it.
@@ -286,7 +289,8 @@ impl ModeData {
         let rho = block.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max);
         let max_piece = if rho > 0.0 { 0.5 / rho } else { f64::INFINITY };
         let dyadic = (0..=DYADIC_LEVELS).map(|_| None).collect();
-        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, block, max_piece, dyadic }
+        let watches = Limits::new(p).watches(mode).collect();
+        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, block, max_piece, dyadic, watches }
     }
 }
 
@@ -394,6 +398,7 @@ impl Limits {
 
     /// From positions/velocities `y` (block state), the accelerations `acc` of the coordinates (only used with tyre
     /// damping or a curved damper), road `u` and its rate `w`.
+    #[inline(always)]
     fn axle(&self, axle: usize, y: &[f64], acc: &[f64; NQ], u: &Input, w: &Input) -> AxleSignals {
         let i = [dof::FRONT, dof::REAR][axle];
         let (z, zd) = (y[i], y[NQ + i]);
@@ -414,6 +419,7 @@ impl Limits {
     }
 
     /// The boundaries `mode` can cross.
+    #[inline]
     fn watches(&self, mode: Mode) -> impl Iterator<Item = Watch> + '_ {
         (0..2).flat_map(move |axle| {
             let am = mode.axles[axle];
@@ -438,6 +444,7 @@ impl Limits {
     }
 
     /// Switching function φ of `watch` in `mode` and its rate: the switch happens where φ falls to 0 or below.
+    #[inline(always)]
     fn phi(&self, watch: Watch, mode: Mode, s: &AxleSignals) -> (f64, f64) {
         let am = mode.axles[watch.axle];
         let (bump, rebound) = (self.bump[watch.axle], self.rebound[watch.axle]);
@@ -1026,7 +1033,7 @@ impl Simulation {
         let first = {
             let mode = self.mode;
             let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-            let ModeData { ss, discrete, block, max_piece, dyadic, .. } = md;
+            let ModeData { ss, discrete, block, max_piece, dyadic, watches, .. } = md;
             let pieces = (dt / *max_piece).ceil().max(1.0);
             let piece = dt / pieces;
             let d: &Discrete = if full && pieces == 1.0 { &discrete.full } else { discrete.partial(ss, piece) };
@@ -1035,7 +1042,7 @@ impl Simulation {
                 let offset = k as f64 * piece;
                 let u0 = u_start + w * offset;
                 let x1 = d.step(&x, &u0, w);
-                match find_switch(&limits, mode, block, &x, &x1, &u0, w, piece, self.just_switched) {
+                match find_switch(&limits, mode, watches, block, &x, &x1, &u0, w, piece, self.just_switched) {
                     None => {
                         x = x1;
                         add_airborne(&mut self.airborne_time, mode, piece);
@@ -1061,14 +1068,14 @@ impl Simulation {
                 let mode = self.mode;
                 let (p, h) = (&self.params, self.h);
                 let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-                let ModeData { ss, block, max_piece, dyadic, .. } = md;
+                let ModeData { ss, block, max_piece, dyadic, watches, .. } = md;
                 let mut hit = None;
                 for level in dyadic_pieces(dt - done, h, *max_piece) {
                     let len = h / (1u64 << level) as f64;
                     let u0 = u_start + w * done;
                     let x1 = dyadic_discrete(ss, dyadic, h, level).step(&x, &u0, w);
                     let found = if switches < MAX_SWITCHES_PER_STEP {
-                        find_switch(&limits, mode, block, &x, &x1, &u0, w, len, self.just_switched)
+                        find_switch(&limits, mode, watches, block, &x, &x1, &u0, w, len, self.just_switched)
                     } else {
                         None
                     };
@@ -1257,6 +1264,7 @@ fn accelerations(b: &Block, x: &State, u: &Input, w: &Input, limits: &Limits) ->
 fn find_switch(
     limits: &Limits,
     mode: Mode,
+    watches: &[Watch],
     block: &Block,
     x: &State,
     x1: &State,
@@ -1270,9 +1278,38 @@ fn find_switch(
     let acc1 = accelerations(block, x1, &u1, w, limits);
     let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), &acc0, u0, w));
     let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), &acc1, &u1, w));
+    let near = |watch: Watch| {
+        let (f0, d0) = limits.phi(watch, mode, &sig0[watch.axle]);
+        let (f1, d1) = limits.phi(watch, mode, &sig1[watch.axle]);
+        just_switched == Some(watch) || f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t_piece
+    };
+    // Almost every piece is far from every boundary: that answer stays in this small function, and the search
+    // with its Taylor series (kilobytes of stack) is entered only for a piece that needs it.
+    if !watches.iter().copied().any(near) {
+        return None;
+    }
+    search_switch(limits, mode, watches, block, x, u0, w, t_piece, just_switched, &sig0, &sig1)
+}
+
+/// [`find_switch`]'s search on the exact solution, for a piece near or across a boundary.
+#[inline(never)]
+#[allow(clippy::too_many_arguments)]
+fn search_switch(
+    limits: &Limits,
+    mode: Mode,
+    watches: &[Watch],
+    block: &Block,
+    x: &State,
+    u0: &Input,
+    w: &Input,
+    t_piece: f64,
+    just_switched: Option<Watch>,
+    sig0: &[AxleSignals; 2],
+    sig1: &[AxleSignals; 2],
+) -> Option<(f64, Watch)> {
     let mut series = None;
     let mut best: Option<(f64, Watch)> = None;
-    for watch in limits.watches(mode) {
+    for &watch in watches {
         let (f0, d0) = limits.phi(watch, mode, &sig0[watch.axle]);
         let (f1, d1) = limits.phi(watch, mode, &sig1[watch.axle]);
         let entered = just_switched == Some(watch);
