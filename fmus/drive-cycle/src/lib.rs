@@ -152,17 +152,8 @@ const fn output(
     display_unit: Option<&'static str>,
     get: fn(&DriveCycle) -> f64,
 ) -> Variable<DriveCycle> {
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality: Causality::Output,
-        variability: Variability::Continuous,
-        initial: None,
-        kind: Kind::Real { unit: Some(unit), display_unit, min: None, max: None, get, set: None },
-        initial_dependencies: None,
-        dependencies: &[],
-    }
+    Variable::real(name, value_reference, description, Causality::Output, Variability::Continuous, get, None)
+        .with_unit(unit, display_unit)
 }
 
 /// The one table of variables.

@@ -10,8 +10,8 @@
 use std::sync::OnceLock;
 
 use fmi2_cs::fmi2::{
-    Capabilities, Causality, DefaultExperiment, Experiment, Initial, Kind, Log, Model, ModelError, ModelInfo,
-    ModelResult, Unit, Variability, Variable,
+    Capabilities, Causality, DefaultExperiment, Experiment, Initial, Log, Model, ModelError, ModelInfo, ModelResult,
+    Unit, Variability, Variable,
 };
 use serde::{Deserialize, Serialize};
 
@@ -123,16 +123,12 @@ const fn real(
         Causality::Parameter => (Variability::Fixed, Some(Initial::Exact)),
         _ => (Variability::Continuous, None),
     };
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality,
-        variability,
-        initial,
-        kind: Kind::Real { unit: Some(unit), display_unit: None, min: None, max: None, get, set },
-        initial_dependencies: None,
-        dependencies,
+    let v = Variable::real(name, value_reference, description, causality, variability, get, set)
+        .with_unit(unit, None)
+        .depending_on(dependencies);
+    match initial {
+        Some(i) => v.with_initial(i),
+        None => v,
     }
 }
 

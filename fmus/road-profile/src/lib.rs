@@ -118,17 +118,9 @@ const fn real(
         Causality::CalculatedParameter => Variability::Fixed,
         _ => Variability::Continuous,
     };
-    Variable {
-        name,
-        value_reference,
-        description,
-        causality,
-        variability,
-        initial: None,
-        kind: Kind::Real { unit: Some("m"), display_unit: None, min: None, max: None, get, set },
-        initial_dependencies: None,
-        dependencies,
-    }
+    Variable::real(name, value_reference, description, causality, variability, get, set)
+        .with_unit("m", None)
+        .depending_on(dependencies)
 }
 
 /// The one table of variables.

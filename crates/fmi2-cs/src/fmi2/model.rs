@@ -154,6 +154,51 @@ pub enum BaseType {
 }
 
 impl<M> Variable<M> {
+    /// A Real variable without unit, range, `initial` or dependencies, for a model's own table (refined with
+    /// [`Variable::with_unit`], [`Variable::with_initial`], [`Variable::depending_on`]), so that no model writes
+    /// out the whole row for each of its Reals.
+    pub const fn real(
+        name: &'static str,
+        value_reference: u32,
+        description: &'static str,
+        causality: Causality,
+        variability: Variability,
+        get: fn(&M) -> f64,
+        set: Option<fn(&mut M, f64) -> ModelResult>,
+    ) -> Self {
+        Variable {
+            name,
+            value_reference,
+            description,
+            causality,
+            variability,
+            initial: None,
+            kind: Kind::Real { unit: None, display_unit: None, min: None, max: None, get, set },
+            initial_dependencies: None,
+            dependencies: &[],
+        }
+    }
+
+    /// The unit (and display unit) of a Real; other kinds have none and are returned unchanged.
+    pub const fn with_unit(mut self, unit: &'static str, display: Option<&'static str>) -> Self {
+        if let Kind::Real { unit: u, display_unit: d, .. } = &mut self.kind {
+            *u = Some(unit);
+            *d = display;
+        }
+        self
+    }
+
+    pub const fn with_initial(mut self, initial: Initial) -> Self {
+        self.initial = Some(initial);
+        self
+    }
+
+    /// The inputs an output depends on directly (`ModelStructure/Outputs`).
+    pub const fn depending_on(mut self, dependencies: &'static [&'static str]) -> Self {
+        self.dependencies = dependencies;
+        self
+    }
+
     pub fn base_type(&self) -> BaseType {
         match self.kind {
             Kind::Real { .. } => BaseType::Real,
