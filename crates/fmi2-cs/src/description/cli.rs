@@ -9,7 +9,6 @@
 use super::{documentation_html, guid, model_description_xml};
 use crate::fmi2::Model;
 use std::collections::BTreeMap;
-use std::io::Write as _;
 use std::path::{Path, PathBuf};
 use std::process::ExitCode;
 
@@ -246,7 +245,9 @@ pub fn add_tree(files: &mut BTreeMap<String, Vec<u8>>, prefix: &str, dir: &Path)
 
 /// A reproducible zip of `files`: in the map's (sorted) order, deflated, regular files only, mode 0644,
 /// a fixed timestamp (1980-01-01 00:00, the zip epoch) and Unix as the creating system.
+#[cfg(feature = "package")]
 pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
+    use std::io::Write as _;
     use zip::write::SimpleFileOptions;
     let options = SimpleFileOptions::default()
         .compression_method(zip::CompressionMethod::Deflated)
@@ -266,6 +267,7 @@ pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
 /// FMU (`--lib`: the library of the platform this tool runs on; `--binary`: one of any platform), refusing when
 /// the committed description (default [`DEFAULT_DESCRIPTION_PATH`]) differs from the generated one.
 /// Prints the FMU's absolute path.
+#[cfg(feature = "package")]
 pub fn package_main<M: Model>() -> ExitCode {
     const P: &str = "fmu-package";
     const USAGE: &str = "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... [--resources DIR] --out PATH [--description PATH]\n\
