@@ -7,9 +7,7 @@ impl<M: Model> Instance<M> {
     pub(super) fn variable(&self, base: BaseType, vr: u32) -> Result<&'static Variable<M>, Failure> {
         match self.index.find(base, vr) {
             Some(i) => Ok(&M::variables()[i]),
-            None => {
-                Err(Failure::error(format!("value reference {vr} is unknown: no {} variable has it.", base_name(base))))
-            }
+            None => Err(unknown_value_reference(base, vr)),
         }
     }
 
@@ -33,8 +31,10 @@ impl<M: Model> Instance<M> {
             let vr = vr?;
             let value = value?;
             Self::check_lengths(vr, value.len())?;
+            // The look-up table of the base type and the variable table, fetched once for the whole array.
+            let (lookup, variables) = (s.index.lookup(base), M::variables());
             for (&r, out) in vr.iter().zip(value.iter_mut()) {
-                let v = s.variable(base, r)?;
+                let v = &variables[lookup.find(r).ok_or_else(|| unknown_value_reference(base, r))?];
                 *out = read(&v.kind, &s.model).ok_or_else(|| {
                     Failure::error(format!("{} (value reference {r}) cannot be read as {}.", v.name, base_name(base)))
                 })?;
@@ -182,6 +182,11 @@ impl<M: Model> Instance<M> {
             _ => Err(Failure::error(format!("{} cannot be set as String.", v.name))),
         })
     }
+}
+
+#[cold]
+fn unknown_value_reference(base: BaseType, vr: u32) -> Failure {
+    Failure::error(format!("value reference {vr} is unknown: no {} variable has it.", base_name(base)))
 }
 
 /// The declared min/max of a Real or Integer variable, with the one sentence naming variable, value and rule.
