@@ -230,6 +230,8 @@ pub struct Instance<M: Model> {
     resource_location: Option<String>,
     context: InstantiationContext,
     index: VarIndex,
+    /// [`Model::prepare_reads`] was called and no other call followed: the next `fmi2Get*` needs no new one.
+    reads_prepared: bool,
     /// The C strings the last `fmi2GetString` handed out (FMI: valid until the next call on the instance).
     strings: Vec<std::ffi::CString>,
 }
@@ -292,6 +294,7 @@ impl<M: Model> Instance<M> {
             resource_location: args.resource_location,
             context,
             index,
+            reads_prepared: false,
             strings: Vec::new(),
         });
         instance.event(&format!("fmi2Instantiate: instance created in state {}.", instance.state));
@@ -331,11 +334,20 @@ impl<M: Model> Instance<M> {
     // The prologue
     // -----------------------------------------------------------------------------------------------------
 
-    /// The state-table check, the body, and the failure handling, for every FMI function.
+    /// The state-table check, [`Model::prepare_reads`] before the first `fmi2Get*` after any other call, the
+    /// body, and the failure handling, for every FMI function.
     pub fn call(&mut self, func: Func, body: impl FnOnce(&mut Self) -> CallResult) -> Status {
+        let reads = func.reads_values();
+        if !reads {
+            self.reads_prepared = false;
+        }
         if !func.allowed_in(self.state) {
             let message = func.not_allowed_message(self.state);
             return self.fail_with(Failure::error(message));
+        }
+        if reads && !self.reads_prepared {
+            self.model.prepare_reads();
+            self.reads_prepared = true;
         }
         match body(self) {
             Ok(status) => status,

@@ -329,6 +329,16 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
         Ok(())
     }
 
+    /// Called by the layer before the first `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean` or `fmi2GetString`
+    /// that follows any other call on the instance (decided in `Instance::call`), so that a model can evaluate all
+    /// its outputs at once and answer its getters from what it stored. Default: nothing.
+    ///
+    /// The layer calls nothing on the model between this hook and the getters, but it is called on the instance's
+    /// own model only, never on a [`Model::rate_view`], a probe or a snapshot, and a direct Rust caller may never
+    /// call it: a model that stores values must make every `&mut` path that changes what the getters read drop
+    /// them, so that its getters answer the same with and without the store.
+    fn prepare_reads(&mut self) {}
+
     /// `fmi2SetRealInputDerivatives` (first order): the Real input `name` changes at `rate` per second from
     /// the current communication point on, until it (or its rate) is set again. Default: not interpolated.
     fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {

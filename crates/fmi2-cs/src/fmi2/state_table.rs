@@ -144,6 +144,12 @@ functions! {
 }
 
 impl Func {
+    /// `fmi2GetReal`, `fmi2GetInteger`, `fmi2GetBoolean`, `fmi2GetString`: the calls that read values through the
+    /// model's getters (before the first of a run of them the layer calls `Model::prepare_reads`).
+    pub const fn reads_values(self) -> bool {
+        matches!(self, Func::GetReal | Func::GetInteger | Func::GetBoolean | Func::GetString)
+    }
+
     pub const fn allowed_in(self, state: State) -> bool {
         self.allowed().contains(state)
     }
