@@ -279,6 +279,7 @@ impl OutputMap {
         out
     }
 
+    #[inline]
     pub fn eval(&self, x: &State, u: &Input, w: &Input) -> f64 {
         let y = self.eval_linear(x, u, w);
         // Added only when there is one, so the linear model's values stay bit for bit (−0 + 0 would be +0).
@@ -290,23 +291,128 @@ impl OutputMap {
     }
 
     /// The linear part alone (the map's rate: applied to `(ẋ, u̇, 0)` it gives the output's time derivative).
+    #[inline]
     pub fn eval_linear(&self, x: &State, u: &Input, w: &Input) -> f64 {
-        dot(self.cx.as_slice(), x.as_slice()) + (self.du * u)[0] + (self.dw * w)[0]
+        // `du·u` and `dw·w` spelt out as nalgebra's 1×2 product forms them (its terms are exact products, summed once),
+        // without its general-product call.
+        let cx: &[f64; NX] = self.cx.as_slice().try_into().expect("a row of NX");
+        dot(cx, &x.data.0[0]) + (self.du[0] * u[0] + self.du[1] * u[1]) + (self.dw[0] * w[0] + self.dw[1] * w[1])
     }
 }
 
-/// `a · b` with four running sums, which the compiler keeps in one vector register (a 1×26 by 26×1 `Mul` goes
-/// through nalgebra's general product and cost 14 % of a run's profile).
-#[inline]
-fn dot(a: &[f64], b: &[f64]) -> f64 {
-    let mut s = [0.0; 4];
-    let (ca, cb) = (a.chunks_exact(4), b.chunks_exact(4));
-    let tail: f64 = ca.remainder().iter().zip(cb.remainder()).map(|(p, q)| p * q).sum();
-    for (p, q) in ca.zip(cb) {
-        for k in 0..4 {
-            s[k] += p[k] * q[k];
+/// The output maps of one mode as one matrix, a row `[cx | du | dw | d0]` per output: [`OutputMatrix::eval`] evaluates
+/// one row by [`OutputMap::eval`]; [`OutputMatrix::eval_all`] evaluates every row in one pass, [`LANES`] rows at a time
+/// in the lanes of vector registers (rows interleaved in memory), each lane with the arithmetic of
+/// [`OutputMap::eval_linear`] in the same order, so a value read alone and read with the others has the same bits.
+#[derive(Clone, Debug, PartialEq)]
+pub struct OutputMatrix {
+    rows: Vec<OutputMap>,
+    /// Rows `LANES·i …` interleaved (the last group filled up with zero rows).
+    groups: Vec<RowGroup>,
+}
+
+/// Rows evaluated side by side by [`OutputMatrix::eval_all`]: two SSE2 or one AVX2 register.
+const LANES: usize = 4;
+
+/// [`LANES`] output rows, element by element side by side.
+#[derive(Clone, Debug, PartialEq)]
+struct RowGroup {
+    cx: [[f64; LANES]; NX],
+    du: [[f64; LANES]; NU],
+    dw: [[f64; LANES]; NU],
+    d0: [f64; LANES],
+}
+
+impl RowGroup {
+    fn new(rows: &[OutputMap]) -> Self {
+        let zero = OutputMap::constant(0.0);
+        let row = |r: usize| rows.get(r).unwrap_or(&zero);
+        Self {
+            cx: std::array::from_fn(|j| std::array::from_fn(|r| row(r).cx[j])),
+            du: std::array::from_fn(|j| std::array::from_fn(|r| row(r).du[j])),
+            dw: std::array::from_fn(|j| std::array::from_fn(|r| row(r).dw[j])),
+            d0: std::array::from_fn(|r| row(r).d0),
         }
     }
+}
+
+/// [`OutputMap::eval_linear`] of every row of `g`: lane `r` adds the same products in the same order as [`dot`] and
+/// `eval_linear` do for row `r`. Compiled also for AVX-512 and AVX2, chosen at run time; no FMA, so every path gives
+/// the same bits.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &mut [[f64; LANES]]) {
+    const GROUPS: usize = NX / 4;
+    for (g, y) in groups.iter().zip(out) {
+        let mut s = [[0.0; LANES]; 4];
+        for j in 0..GROUPS {
+            for (k, sk) in s.iter_mut().enumerate() {
+                for (acc, c) in sk.iter_mut().zip(&g.cx[4 * j + k]) {
+                    *acc += c * x[4 * j + k];
+                }
+            }
+        }
+        let (c, du, dw) = (&g.cx, &g.du, &g.dw);
+        for r in 0..LANES {
+            let tail = c[4 * GROUPS][r] * x[4 * GROUPS] + c[4 * GROUPS + 1][r] * x[4 * GROUPS + 1];
+            y[r] = (s[0][r] + s[1][r])
+                + (s[2][r] + s[3][r])
+                + tail
+                + (du[0][r] * u[0] + du[1][r] * u[1])
+                + (dw[0][r] * w[0] + dw[1][r] * w[1]);
+        }
+    }
+}
+
+impl OutputMatrix {
+    pub fn new(rows: Vec<OutputMap>) -> Self {
+        let groups: Vec<RowGroup> = rows.chunks(LANES).map(RowGroup::new).collect();
+        assert!(groups.len() <= MAX_GROUPS, "at most {} output rows", MAX_GROUPS * LANES);
+        Self { rows, groups }
+    }
+
+    /// Output `i`: [`OutputMap::eval`], or with `linear_only` [`OutputMap::eval_linear`].
+    #[inline]
+    pub fn eval(&self, i: usize, x: &State, u: &Input, w: &Input, linear_only: bool) -> f64 {
+        let map = &self.rows[i];
+        if linear_only {
+            map.eval_linear(x, u, w)
+        } else {
+            map.eval(x, u, w)
+        }
+    }
+
+    /// Every output into `out` (as long as the matrix), each with the bits [`OutputMatrix::eval`] gives it.
+    pub fn eval_all(&self, x: &State, u: &Input, w: &Input, linear_only: bool, out: &mut [f64]) {
+        assert_eq!(out.len(), self.rows.len(), "one value per output row");
+        let mut lanes = [[0.0; LANES]; MAX_GROUPS];
+        let lanes = &mut lanes[..self.groups.len()];
+        eval_groups(&self.groups, &x.data.0[0], u, w, lanes);
+        for ((y, v), g) in out.chunks_mut(LANES).zip(lanes.iter()).zip(&self.groups) {
+            for r in 0..y.len() {
+                // As in `OutputMap::eval`: d0 added only when there is one.
+                y[r] = if linear_only || g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] };
+            }
+        }
+    }
+}
+
+/// Row groups an [`OutputMatrix`] may have (the run's 25 signals need 7).
+const MAX_GROUPS: usize = 8;
+
+/// `a · b` with four running sums, which the compiler keeps in vector registers (a 1×26 by 26×1 `Mul` goes through
+/// nalgebra's general product and cost 14 % of a run's profile): lane `k` sums the products `4j + k`, the lanes are
+/// added pairwise, then the two products past the last group of four, as one sum.
+#[inline(always)]
+fn dot(a: &[f64; NX], b: &[f64; NX]) -> f64 {
+    const GROUPS: usize = NX / 4;
+    const _: () = assert!(NX - 4 * GROUPS == 2, "the tail below is two products");
+    let mut s = [0.0; 4];
+    for j in 0..GROUPS {
+        for k in 0..4 {
+            s[k] += a[4 * j + k] * b[4 * j + k];
+        }
+    }
+    let tail = a[4 * GROUPS] * b[4 * GROUPS] + a[4 * GROUPS + 1] * b[4 * GROUPS + 1];
     (s[0] + s[1]) + (s[2] + s[3]) + tail
 }
 

@@ -12,8 +12,8 @@ mod params;
 
 pub use discretize::{augmented, augmented_affine, Augmented, AugmentedAffine, Discrete, DiscreteCache, NA, NA1};
 pub use half_car::{
-    dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, Outputs, Quantity, State, StateMatrix, StateSpace,
-    NQ, NU, NX, N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
+    dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateMatrix,
+    StateSpace, NQ, NU, NX, N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
 };
 pub use params::{
     DamperCurve, EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ,

@@ -15,7 +15,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::discretize::Discrete;
 use super::half_car::{
-    dof, Input, Matrices, OutputMap, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
+    dof, Input, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
 };
 use super::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 use super::params::VehicleParams;
@@ -195,7 +195,8 @@ impl Derived {
 struct ModeData {
     ss: StateSpace,
     discrete: DiscreteCache,
-    outputs: Vec<OutputMap>,
+    /// Row `i`: signal `i` of [`Signal::ALL`].
+    outputs: OutputMatrix,
     /// The vehicle and engine-oscillator block (the first 12 states, on which no filter state acts): its Taylor
     /// series gives the exact solution anywhere inside a step, for locating switches.
     block: Block,
@@ -279,7 +280,7 @@ impl ModeData {
         let mats = Matrices::for_mode(p, mode);
         let ss = StateSpace::new(&mats, p);
         let outs = Outputs::for_mode(&ss, p, mode);
-        let outputs = Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect();
+        let outputs = OutputMatrix::new(Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect());
         let block = Block {
             a: ss.a.fixed_view::<NB, NB>(0, 0).into_owned(),
             b: ss.b.fixed_view::<NB, NU>(0, 0).into_owned(),
@@ -854,12 +855,29 @@ impl Simulation {
     /// The value of `signal` now.
     pub fn output(&self, signal: Signal) -> f64 {
         // `Signal::ALL` lists the signals in declaration order (checked by a test).
-        self.with_mode_data(|md| self.evaluate(md, signal as usize))
+        let i = signal as usize;
+        self.with_mode_data(|md| {
+            let y = md.outputs.eval(i, &self.x, &self.u_t, &self.w, self.rate_only);
+            match self.tire_load_floor(i) {
+                Some(floor) => y.max(floor),
+                None => y,
+            }
+        })
     }
 
-    /// All signals now, in [`Signal::ALL`] order.
+    /// All signals now, in [`Signal::ALL`] order, in one pass over the mode's output matrix: each has the bits
+    /// [`Simulation::output`] gives it.
     pub fn outputs(&self) -> [f64; Signal::ALL.len()] {
-        self.with_mode_data(|md| std::array::from_fn(|i| self.evaluate(md, i)))
+        self.with_mode_data(|md| {
+            let mut y = [0.0; Signal::ALL.len()];
+            md.outputs.eval_all(&self.x, &self.u_t, &self.w, self.rate_only, &mut y);
+            for i in [Signal::FrontTireLoad as usize, Signal::RearTireLoad as usize] {
+                if let Some(floor) = self.tire_load_floor(i) {
+                    y[i] = y[i].max(floor);
+                }
+            }
+            y
+        })
     }
 
     fn with_mode_data<T>(&self, f: impl FnOnce(&ModeData) -> T) -> T {
@@ -869,22 +887,17 @@ impl Simulation {
         }
     }
 
-    /// Signal `i` of [`Signal::ALL`] in the mode `md`.
+    /// For signal `i` of [`Signal::ALL`], if it is a tyre load of unilateral contact: its least value. A tyre never
+    /// pulls: right at a located switch the contact mode's value can read a hair below. Rates are not floored.
     #[inline]
-    fn evaluate(&self, md: &ModeData, i: usize) -> f64 {
-        let map = &md.outputs[i];
-        if self.rate_only {
-            return map.eval_linear(&self.x, &self.u_t, &self.w);
-        }
-        let y = map.eval(&self.x, &self.u_t, &self.w);
-        if self.params.limits.unilateral_contact {
-            // A tyre never pulls: right at a located switch the contact mode's value can read a hair below.
-            if i == Signal::FrontTireLoad as usize || i == Signal::RearTireLoad as usize {
-                let axle = usize::from(i == Signal::RearTireLoad as usize);
-                return y.max(-self.params.static_axle_loads()[axle]);
-            }
-        }
-        y
+    fn tire_load_floor(&self, i: usize) -> Option<f64> {
+        let axle = match i {
+            _ if self.rate_only || !self.params.limits.unilateral_contact => return None,
+            i if i == Signal::FrontTireLoad as usize => 0,
+            i if i == Signal::RearTireLoad as usize => 1,
+            _ => return None,
+        };
+        Some(-self.params.static_axle_loads()[axle])
     }
 
     /// The mode of spec §8 now.
