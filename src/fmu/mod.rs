@@ -3,10 +3,12 @@
 //! two (the table names `RideModel`'s accessors; `impl Model` hands the table to the layer).
 
 mod ride_model;
+mod run;
 pub mod variables;
 
 pub use ride_model::*;
 use ride_model::{describe_event, model_error};
+use run::Run;
 
 use std::sync::OnceLock;
 
@@ -29,12 +31,13 @@ impl Model for RideModel {
 
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;
-        self.sim = Some(self.start(experiment.start_time).map_err(model_error)?);
+        let sim = self.start(experiment.start_time).map_err(model_error)?;
+        self.sim.start(sim);
         Ok(())
     }
 
     fn do_step(&mut self, _current_time: f64, step: f64, log: &mut dyn Log) -> ModelResult {
-        let sim = self.sim.as_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
+        let sim = self.sim.get_mut().ok_or_else(|| ModelError::new("the run has not been initialised"))?;
         // From the run's own time: the layer accepted current_time within its tolerance of it, and a host that
         // accumulates t += h drifts from the grid by more than the grid's snap, which would cost a partial step
         // (a matrix exponential) per call.
@@ -82,11 +85,11 @@ impl Model for RideModel {
     }
 
     fn time(&self) -> f64 {
-        self.sim.as_ref().map_or(self.start_time, Simulation::time)
+        self.sim.get().map_or(self.start_time, Simulation::time)
     }
 
     fn set_input_rate(&mut self, name: &'static str, rate: f64) -> ModelResult {
-        match (name, &mut self.sim) {
+        match (name, self.sim.get_mut()) {
             ("vehicle.speed", Some(sim)) => sim.set_speed_rate(rate).map_err(model_error),
             ("vehicle.speed", None) => {
                 self.speed_rate = rate;
@@ -103,7 +106,7 @@ impl Model for RideModel {
 
     fn rate_view(&self) -> Option<Self> {
         // Before the run (an error during initialisation): the rates at the start, like the getters' values.
-        let view = match &self.sim {
+        let view = match self.sim.get() {
             Some(sim) => sim.rate_view(),
             None => self.start(self.start_time).ok()?.rate_view(),
         };
@@ -118,8 +121,12 @@ impl Model for RideModel {
             speed_rate: self.speed_rate,
             height_rate: self.height_rate,
             start_time: self.start_time,
-            sim: Some(view),
+            sim: Run::started(view),
         })
+    }
+
+    fn prepare_reads(&mut self) {
+        self.sim.prepare_reads();
     }
 
     fn after_deserialize(&mut self) -> ModelResult {
@@ -136,7 +143,7 @@ impl Model for RideModel {
         {
             return Err(ModelError::new("the FMU state is corrupt: a time or input rate is not a finite number."));
         }
-        if let Some(sim) = &mut self.sim {
+        if let Some(sim) = self.sim.get_mut() {
             sim.validate().map_err(model_error)?;
             sim.rebuild();
         }

@@ -2,6 +2,7 @@
 
 use serde::{Deserialize, Serialize};
 
+use super::run::Run;
 use crate::fmi2::{ModelError, ModelResult};
 use crate::ride::comfort::ComfortReaction;
 use crate::ride::{
@@ -28,7 +29,8 @@ pub struct RideModel {
     pub(super) speed_rate: f64,
     pub(super) height_rate: f64,
     pub(super) start_time: f64,
-    pub(super) sim: Option<Simulation>,
+    /// The run, after initialisation, with what [`crate::fmi2::Model::prepare_reads`] stored of it.
+    pub(super) sim: Run,
 }
 
 impl Default for RideModel {
@@ -43,7 +45,7 @@ impl Default for RideModel {
             speed_rate: 0.0,
             height_rate: 0.0,
             start_time: 0.0,
-            sim: None,
+            sim: Run::default(),
         }
     }
 }
@@ -64,7 +66,7 @@ impl RideModel {
         let mut candidate = self.vehicle.clone();
         apply(&mut candidate);
         candidate.check_one(name).map_err(model_error)?;
-        if let Some(sim) = &mut self.sim {
+        if let Some(sim) = self.sim.get_mut() {
             sim.set_params(&candidate).map_err(model_error)?;
         }
         self.vehicle = candidate;
@@ -87,7 +89,7 @@ impl RideModel {
 
     pub fn set_speed(&mut self, v: f64) -> ModelResult {
         check_speed(v).map_err(model_error)?;
-        if let Some(sim) = &mut self.sim {
+        if let Some(sim) = self.sim.get_mut() {
             sim.set_speed(v).map_err(model_error)?;
         }
         self.speed = v;
@@ -97,7 +99,7 @@ impl RideModel {
 
     pub fn set_height_input(&mut self, h: f64) -> ModelResult {
         check_height(h).map_err(model_error)?;
-        if let Some(sim) = &mut self.sim {
+        if let Some(sim) = self.sim.get_mut() {
             sim.set_height_input(h).map_err(model_error)?;
         }
         self.height_input = h;
@@ -133,12 +135,15 @@ impl RideModel {
     }
 
     pub fn comfort(&self) -> Option<ComfortFigures> {
-        self.sim.as_ref().map(Simulation::comfort)
+        match self.sim.reads() {
+            Some(reads) => Some(reads.comfort),
+            None => self.sim.get().map(Simulation::comfort),
+        }
     }
 
     /// The run, or, before it starts (initialisation mode), what it would be at the start time.
     fn with_sim<T>(&self, f: impl FnOnce(&Simulation) -> T, otherwise: T) -> T {
-        match &self.sim {
+        match self.sim.get() {
             Some(sim) => f(sim),
             None => match self.start(self.start_time) {
                 Ok(sim) => f(&sim),
@@ -148,7 +153,10 @@ impl RideModel {
     }
 
     pub fn signal(&self, s: Signal) -> f64 {
-        self.with_sim(|sim| sim.output(s), f64::NAN)
+        match self.sim.reads() {
+            Some(reads) => reads.signals[s as usize],
+            None => self.with_sim(|sim| sim.output(s), f64::NAN),
+        }
     }
 
     pub fn road_height(&self, wheel: usize) -> f64 {
@@ -156,11 +164,11 @@ impl RideModel {
     }
 
     pub fn distance(&self) -> f64 {
-        self.sim.as_ref().map_or(0.0, Simulation::distance)
+        self.sim.get().map_or(0.0, Simulation::distance)
     }
 
     pub fn lift_off(&self) -> bool {
-        self.sim.as_ref().is_some_and(Simulation::lift_off)
+        self.sim.get().is_some_and(Simulation::lift_off)
     }
 
     /// Whether the front (0) or rear (1) tyre touches the road now (true before the run).
@@ -169,19 +177,19 @@ impl RideModel {
     }
 
     pub fn airborne_time(&self, axle: usize) -> f64 {
-        self.sim.as_ref().map_or(0.0, |sim| sim.airborne_time(axle))
+        self.sim.get().map_or(0.0, |sim| sim.airborne_time(axle))
     }
 
     pub fn lift_off_count(&self) -> i32 {
-        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.lift_off_count()))
+        self.sim.get().map_or(0, |sim| clamp_count(sim.lift_off_count()))
     }
 
     pub fn stop_contact_count(&self) -> i32 {
-        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.stop_contact_count()))
+        self.sim.get().map_or(0, |sim| clamp_count(sim.stop_contact_count()))
     }
 
     pub fn damper_switch_count(&self) -> i32 {
-        self.sim.as_ref().map_or(0, |sim| clamp_count(sim.damper_switch_count()))
+        self.sim.get().map_or(0, |sim| clamp_count(sim.damper_switch_count()))
     }
 
     /// A fixed Boolean of the vehicle (contact or stops on or off).
@@ -189,8 +197,14 @@ impl RideModel {
         self.set_vehicle(name, apply)
     }
 
+    /// Whether the getters answer from values stored by [`crate::fmi2::Model::prepare_reads`] (dropped by every
+    /// change of the run; clones have none).
+    pub fn has_stored_reads(&self) -> bool {
+        self.sim.reads().is_some()
+    }
+
     pub fn simulation(&self) -> Option<&Simulation> {
-        self.sim.as_ref()
+        self.sim.get()
     }
 
     /// A comfort figure, or 0 before the run has samples.
