@@ -524,3 +524,104 @@ fn output_derivatives_after_reads_are_those_of_an_instance_that_did_not_read() {
     assert_ne!(rates[..8], values[..8], "test premise: rates are not the values");
     assert_eq!(a.outputs(), values, "the derivatives left the values as they were");
 }
+
+// -------------------------------------------------------------------------------------------------------------
+// Before the run: the start probe; small reads
+// -------------------------------------------------------------------------------------------------------------
+
+/// All outputs through one `fmi2GetReal`, `fmi2GetInteger` and `fmi2GetBoolean` of `Instance`, as bits.
+fn instance_outputs(i: &mut Instance<RideModel>) -> Vec<u64> {
+    let (reals, ints, bools) =
+        (outputs_of(BaseType::Real), outputs_of(BaseType::Integer), outputs_of(BaseType::Boolean));
+    let (mut r, mut n, mut b) = (vec![0.0; reals.len()], vec![0; ints.len()], vec![0 as fmi2Boolean; bools.len()]);
+    assert_eq!(i.get_real(Ok(&reals), Ok(&mut r)), Status::Ok);
+    assert_eq!(i.get_integer(Ok(&ints), Ok(&mut n)), Status::Ok);
+    assert_eq!(i.get_boolean(Ok(&bools), Ok(&mut b)), Status::Ok);
+    r.iter().map(|v| v.to_bits()).chain(n.iter().map(|&v| v as u64)).chain(b.iter().map(|&v| v as u64)).collect()
+}
+
+fn set(i: &mut Instance<RideModel>, name: &str, v: f64) {
+    assert_eq!(i.set_real(Ok(&[vr(name)]), Ok(&[v])), Status::Ok, "{name}");
+}
+
+/// In initialisation mode the outputs come from the start simulation built by the first read; after each
+/// parameter set they are those of an instance given the same values before it read anything, and of the
+/// table's getters on a copy (which builds its own start for every output). The road's seed and class change
+/// the heights at the start, so a probe left stale would be seen.
+#[test]
+fn reads_in_initialisation_mode_follow_every_set() {
+    type Change = (&'static str, fn(&mut Instance<RideModel>));
+    let changes: [Change; 4] = [
+        ("road.seed", |i| assert_eq!(i.set_integer(Ok(&[vr("road.seed")]), Ok(&[7])), Status::Ok)),
+        ("vehicle.speed", |i| set(i, "vehicle.speed", 25.0)),
+        ("road.class", |i| assert_eq!(i.set_integer(Ok(&[vr("road.class")]), Ok(&[RoadClass::E as i32])), Status::Ok)),
+        ("suspension.front.bumpTravel", |i| set(i, "suspension.front.bumpTravel", 0.02)),
+    ];
+    let mut a = instance();
+    assert_eq!(a.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(a.enter_initialization_mode(), Status::Ok);
+    let mut reads = vec![instance_outputs(&mut a)];
+    for k in 0..changes.len() {
+        (changes[k].1)(&mut a);
+        reads.push(instance_outputs(&mut a));
+        let mut b = instance();
+        for (_, change) in &changes[..=k] {
+            change(&mut b);
+        }
+        assert_eq!(b.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(b.enter_initialization_mode(), Status::Ok);
+        assert_eq!(reads[k + 1], instance_outputs(&mut b), "after setting {}", changes[k].0);
+        let copy = a.model().clone();
+        for (&r, &v) in outputs_of(BaseType::Real).iter().zip(&reads[k + 1]) {
+            assert_eq!(v, real_getter(r)(&copy).to_bits(), "value reference {r} after setting {}", changes[k].0);
+        }
+    }
+    assert_ne!(reads[0], reads[1], "the seed changes the road at the start");
+    assert_ne!(reads[2], reads[3], "the class changes the road at the start");
+}
+
+/// The run starts from the start simulation the reads in initialisation mode built: it is the start built afresh,
+/// to the bit, over a rough stretch with contact and stops.
+#[test]
+fn a_run_whose_start_was_read_is_the_run_started_afresh() {
+    let start = |read_first: bool| {
+        let mut i = instance();
+        assert_eq!(i.set_integer(Ok(&[vr("road.class")]), Ok(&[RoadClass::E as i32])), Status::Ok);
+        set(&mut i, "suspension.front.bumpTravel", 0.02);
+        assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+        assert_eq!(i.enter_initialization_mode(), Status::Ok);
+        if read_first {
+            instance_outputs(&mut i);
+        }
+        assert_eq!(i.exit_initialization_mode(), Status::Ok);
+        i
+    };
+    let (mut a, mut b) = (start(true), start(false));
+    for k in 0..300 {
+        assert_eq!(instance_outputs(&mut a), instance_outputs(&mut b), "t = {}", k as f64 * 0.01);
+        for i in [&mut a, &mut b] {
+            assert!(matches!(i.do_step(k as f64 * 0.01, 0.01, true), Status::Ok | Status::Warning));
+        }
+    }
+    assert_eq!(a.model().simulation().unwrap().state(), b.model().simulation().unwrap().state());
+}
+
+/// A get of one or two values evaluates only those (nothing is stored); a get of all of them stores the batch.
+#[test]
+fn only_gets_of_several_values_store_the_batch() {
+    let mut i = instance();
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    let reals = outputs_of(BaseType::Real);
+    assert_eq!(i.do_step(0.0, 0.5, true), Status::Ok);
+    let mut one = [0.0];
+    assert_eq!(i.get_real(Ok(&reals[..1]), Ok(&mut one)), Status::Ok);
+    assert!(!i.model().has_stored_reads());
+    assert_eq!(i.do_step(0.5, 0.5, true), Status::Ok);
+    let mut all = vec![0.0; reals.len()];
+    assert_eq!(i.get_real(Ok(&reals), Ok(&mut all)), Status::Ok);
+    assert!(i.model().has_stored_reads());
+    assert_eq!(i.get_real(Ok(&reals[..1]), Ok(&mut one)), Status::Ok);
+    assert_eq!(one[0].to_bits(), all[0].to_bits());
+}

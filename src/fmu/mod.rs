@@ -4,10 +4,16 @@
 
 mod ride_model;
 mod run;
+mod start_probe;
 pub mod variables;
 
 pub use ride_model::*;
 use ride_model::{describe_event, model_error};
+use start_probe::StartProbe;
+
+/// Gets of at least this many values evaluate every output at once (callgrind: all 25 signals and the comfort
+/// figures cost about as much as four outputs read one by one).
+const BATCH_READS_FROM: usize = 4;
 use run::Run;
 
 use std::sync::OnceLock;
@@ -31,7 +37,11 @@ impl Model for RideModel {
 
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;
-        let sim = self.start(experiment.start_time).map_err(model_error)?;
+        // Outputs read in initialisation mode built this start already (for the same inputs, or it is not taken).
+        let sim = match StartProbe::take(self) {
+            Some(sim) => sim,
+            None => self.start(experiment.start_time).map_err(model_error)?,
+        };
         self.sim.start(sim);
         Ok(())
     }
@@ -122,11 +132,16 @@ impl Model for RideModel {
             height_rate: self.height_rate,
             start_time: self.start_time,
             sim: Run::started(view),
+            probe: StartProbe::default(),
         })
     }
 
-    fn prepare_reads(&mut self) {
-        self.sim.prepare_reads();
+    fn prepare_reads(&mut self, values: usize) {
+        if self.sim.get().is_none() {
+            StartProbe::prepare(self);
+        } else if values >= BATCH_READS_FROM {
+            self.sim.prepare_reads();
+        }
     }
 
     fn after_deserialize(&mut self) -> ModelResult {

@@ -3,6 +3,7 @@
 use serde::{Deserialize, Serialize};
 
 use super::run::Run;
+use super::start_probe::StartProbe;
 use crate::fmi2::{ModelError, ModelResult};
 use crate::ride::comfort::ComfortReaction;
 use crate::ride::{
@@ -31,6 +32,9 @@ pub struct RideModel {
     pub(super) start_time: f64,
     /// The run, after initialisation, with what [`crate::fmi2::Model::prepare_reads`] stored of it.
     pub(super) sim: Run,
+    /// Before the run: the simulation it would start as, for the getters (built by `prepare_reads`).
+    #[serde(skip)]
+    pub(super) probe: StartProbe,
 }
 
 impl Default for RideModel {
@@ -46,6 +50,7 @@ impl Default for RideModel {
             height_rate: 0.0,
             start_time: 0.0,
             sim: Run::default(),
+            probe: StartProbe::default(),
         }
     }
 }
@@ -143,9 +148,9 @@ impl RideModel {
 
     /// The run, or, before it starts (initialisation mode), what it would be at the start time.
     fn with_sim<T>(&self, f: impl FnOnce(&Simulation) -> T, otherwise: T) -> T {
-        match self.sim.get() {
-            Some(sim) => f(sim),
-            None => match self.start(self.start_time) {
+        match (self.sim.get(), self.probe.get(self)) {
+            (Some(sim), _) | (None, Some(sim)) => f(sim),
+            (None, None) => match self.start(self.start_time) {
                 Ok(sim) => f(&sim),
                 Err(_) => otherwise,
             },

@@ -14,6 +14,8 @@ struct Decay {
     x: f64,
     t: f64,
     prepares: u32,
+    /// The `values` of the last prepare_reads.
+    hint: usize,
 }
 
 const VR_GAIN: u32 = 0;
@@ -116,8 +118,9 @@ impl Model for Decay {
     fn time(&self) -> f64 {
         self.t
     }
-    fn prepare_reads(&mut self) {
+    fn prepare_reads(&mut self, values: usize) {
         self.prepares += 1;
+        self.hint = values;
     }
 }
 
@@ -184,4 +187,17 @@ fn a_refused_read_does_not_prepare() {
     let mut v = [0.0];
     assert_eq!(i.get_real(Ok(&[VR_Y]), Ok(&mut v)), Status::Error, "values cannot be read in Instantiated");
     assert_eq!(i.model().prepares, 0);
+}
+
+#[test]
+fn the_hook_is_told_how_many_values_the_first_read_asks_for() {
+    let mut i = instance();
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    let mut v = [0.0; 3];
+    assert_eq!(i.get_real(Ok(&[VR_GAIN, VR_Y, VR_GAIN]), Ok(&mut v)), Status::Ok);
+    assert_eq!((i.model().prepares, i.model().hint), (1, 3));
+    assert_eq!(i.exit_initialization_mode(), Status::Ok);
+    assert_eq!(y(&mut i), 0.0);
+    assert_eq!((i.model().prepares, i.model().hint), (2, 1));
 }

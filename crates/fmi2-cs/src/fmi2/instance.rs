@@ -337,6 +337,11 @@ impl<M: Model> Instance<M> {
     /// The state-table check, [`Model::prepare_reads`] before the first `fmi2Get*` after any other call, the
     /// body, and the failure handling, for every FMI function.
     pub fn call(&mut self, func: Func, body: impl FnOnce(&mut Self) -> CallResult) -> Status {
+        self.call_reading(func, 0, body)
+    }
+
+    /// [`Instance::call`] for a get of `values` values: the number [`Model::prepare_reads`] is told.
+    pub fn call_reading(&mut self, func: Func, values: usize, body: impl FnOnce(&mut Self) -> CallResult) -> Status {
         let reads = func.reads_values();
         if !reads {
             self.reads_prepared = false;
@@ -346,7 +351,7 @@ impl<M: Model> Instance<M> {
             return self.fail_with(Failure::error(message));
         }
         if reads && !self.reads_prepared {
-            self.model.prepare_reads();
+            self.model.prepare_reads(values);
             self.reads_prepared = true;
         }
         match body(self) {

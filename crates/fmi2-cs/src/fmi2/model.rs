@@ -337,7 +337,12 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     /// own model only, never on a [`Model::rate_view`], a probe or a snapshot, and a direct Rust caller may never
     /// call it: a model that stores values must make every `&mut` path that changes what the getters read drop
     /// them, so that its getters answer the same with and without the store.
-    fn prepare_reads(&mut self) {}
+    ///
+    /// `values` is how many values the first of those gets asks for (0 if its array is NULL): a host reading one
+    /// or two outputs per step gains nothing from evaluating all of them, and a model may skip the work then.
+    fn prepare_reads(&mut self, values: usize) {
+        let _ = values;
+    }
 
     /// `fmi2SetRealInputDerivatives` (first order): the Real input `name` changes at `rate` per second from
     /// the current communication point on, until it (or its rate) is set again. Default: not interpolated.

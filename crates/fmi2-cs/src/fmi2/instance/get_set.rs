@@ -27,7 +27,8 @@ impl<M: Model> Instance<M> {
         value: Arg<&mut [T]>,
         read: impl Fn(&Kind<M>, &M) -> Option<T>,
     ) -> Status {
-        self.call(func, |s| {
+        let values = vr.as_ref().map_or(0, |vr| vr.len());
+        self.call_reading(func, values, |s| {
             let vr = vr?;
             let value = value?;
             Self::check_lengths(vr, value.len())?;
@@ -70,7 +71,8 @@ impl<M: Model> Instance<M> {
     /// `fmi2GetString`: the pointers stay valid until the next `fmi2GetString` on this instance (FMI asks the
     /// importer to copy them before its next call).
     pub fn get_string(&mut self, vr: Arg<&[u32]>, value: Arg<&mut [fmi2String]>) -> Status {
-        self.call(Func::GetString, |s| {
+        let values = vr.as_ref().map_or(0, |vr| vr.len());
+        self.call_reading(Func::GetString, values, |s| {
             let vr = vr?;
             let value = value?;
             Self::check_lengths(vr, value.len())?;
