@@ -429,6 +429,27 @@ fn bench_io(c: &mut Criterion) {
             record("io/set_inputs", iters, 1, start.elapsed())
         })
     });
+    // What a libcosim-like host pays: the first get after another call evaluates every output (Model::prepare_reads);
+    // repeated gets above answer from what it stored.
+    g.bench_function("set_inputs_then_get_all_outputs", |b| {
+        b.iter_custom(|iters| {
+            let start = Instant::now();
+            for _ in 0..iters {
+                let s = unsafe {
+                    vehicle_ride::exports::fmi2SetReal(
+                        fmu.0,
+                        in_vrs.as_ptr(),
+                        in_vrs.len(),
+                        black_box(in_vals.as_ptr()),
+                    )
+                };
+                assert_eq!(s, capi::OK);
+                fmu.get_reals(black_box(&vrs), &mut out);
+            }
+            black_box(&out);
+            record("io/set_inputs_then_get_all_outputs", iters, 1, start.elapsed())
+        })
+    });
     g.finish();
     println!("io/get_all_outputs reads {} Real outputs per call", vrs.len());
 }
@@ -498,7 +519,12 @@ fn summary(test_mode: bool) {
     );
     println!("fmi2ExitInitializationMode, 60 km drive: {init:.3} ms (60 m: {init60m:.3} ms; whole lifecycle {whole:.3} ms) (target < 50 ms): {}", verdict(init < 50.0));
     println!("parameter change (fmi2SetReal stiffness → rebuild): {set:.2} µs; with one 1 ms step {set_step:.2} µs (step alone {step1:.0} ns)");
-    println!("fmi2GetReal of all {n_out} Real outputs: {get:.0} ns ({:.1} ns per value)", get / n_out as f64);
+    let first = m("io/set_inputs_then_get_all_outputs") - m("io/set_inputs");
+    println!(
+        "fmi2GetReal of all {n_out} Real outputs after another call (every value evaluated): {first:.0} ns \
+         ({:.1} ns per value); again, from the stored values: {get:.0} ns",
+        first / n_out as f64
+    );
 }
 
 fn main() {
