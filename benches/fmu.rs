@@ -412,19 +412,17 @@ fn bench_io(c: &mut Criterion) {
     });
     let in_vrs = [vr("vehicle.speed"), vr("road.heightInput")];
     let in_vals = [DEFAULT_SPEED, 0.0];
+    let set_inputs = || {
+        let s = unsafe {
+            vehicle_ride::exports::fmi2SetReal(fmu.0, in_vrs.as_ptr(), in_vrs.len(), black_box(in_vals.as_ptr()))
+        };
+        assert_eq!(s, capi::OK);
+    };
     g.bench_function("set_inputs", |b| {
         b.iter_custom(|iters| {
             let start = Instant::now();
             for _ in 0..iters {
-                let s = unsafe {
-                    vehicle_ride::exports::fmi2SetReal(
-                        fmu.0,
-                        in_vrs.as_ptr(),
-                        in_vrs.len(),
-                        black_box(in_vals.as_ptr()),
-                    )
-                };
-                assert_eq!(s, capi::OK);
+                set_inputs();
             }
             record("io/set_inputs", iters, 1, start.elapsed())
         })
@@ -435,15 +433,7 @@ fn bench_io(c: &mut Criterion) {
         b.iter_custom(|iters| {
             let start = Instant::now();
             for _ in 0..iters {
-                let s = unsafe {
-                    vehicle_ride::exports::fmi2SetReal(
-                        fmu.0,
-                        in_vrs.as_ptr(),
-                        in_vrs.len(),
-                        black_box(in_vals.as_ptr()),
-                    )
-                };
-                assert_eq!(s, capi::OK);
+                set_inputs();
                 fmu.get_reals(black_box(&vrs), &mut out);
             }
             black_box(&out);
