@@ -2,6 +2,9 @@
 //! independent answer: outputs that are each other's derivatives, exact integrals of ramps, and the
 //! model's own stiffness, mass and tyre law.
 
+mod common;
+use common::vr;
+
 use std::ptr::{null, null_mut};
 
 use vehicle_ride::exports::*;
@@ -11,10 +14,6 @@ use vehicle_ride::fmu::RideModel;
 use vehicle_ride::ride::{Generator, VehicleParams};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
-
-fn vr(name: &str) -> u32 {
-    RideModel::variables().iter().find(|v| v.name == name).unwrap_or_else(|| panic!("{name}")).value_reference
-}
 
 struct Fmu(fmi2Component);
 

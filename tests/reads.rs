@@ -4,6 +4,9 @@
 //! parameter or input is set, a state restored or deserialized, a reset and a new initialisation, reads equal those
 //! of a fresh instance driven the same way without the reads in between.
 
+mod common;
+use common::vr;
+
 use std::ffi::CString;
 use std::ptr::{null, null_mut};
 
@@ -184,14 +187,6 @@ fn batch_equals_single_on_the_pieces_of_curved_dampers() {
 // -------------------------------------------------------------------------------------------------------------
 // Through the layer (Rust API): the stored values are the single evaluations
 // -------------------------------------------------------------------------------------------------------------
-
-fn vr(name: &str) -> u32 {
-    RideModel::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 fn outputs_of(base: BaseType) -> Vec<u32> {
     RideModel::variables()

@@ -5,6 +5,9 @@
 //!
 //! Uses the safe `vehicle_ride::fmi2::Instance` API (the C exports are thin wrappers around it).
 
+mod common;
+use common::vr;
+
 use std::sync::{Arc, Barrier};
 use std::thread;
 
@@ -16,14 +19,6 @@ use vehicle_ride::fmu::RideModel;
 const THREADS: usize = 8;
 const STEPS: usize = 3000;
 const H: f64 = 0.001;
-
-fn vr(name: &str) -> u32 {
-    RideModel::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
-}
 
 fn real_outputs() -> Vec<u32> {
     RideModel::variables()

@@ -15,11 +15,7 @@ pub const OK: fmi2Status = fmi2Status::fmi2OK;
 
 /// Value reference of a variable by name.
 pub fn vr(name: &str) -> u32 {
-    RideModel::variables()
-        .iter()
-        .find(|v| v.name == name)
-        .unwrap_or_else(|| panic!("no variable {name}"))
-        .value_reference
+    RideModel::variable_named(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
 }
 
 /// Value references of every Real output, in table order.

@@ -314,14 +314,7 @@ static INFO: ModelInfo = ModelInfo {
     author: "",
     version: "1",
     license: "",
-    capabilities: Capabilities {
-        can_handle_variable_communication_step_size: true,
-        can_interpolate_inputs: false,
-        max_output_derivative_order: 0,
-        can_get_and_set_fmu_state: true,
-        can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
-    },
+    capabilities: Capabilities::LAYER,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 10.0, step_size: 0.1 },
     units: &[],
     enum_types: &[EnumType {

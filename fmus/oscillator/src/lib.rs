@@ -213,14 +213,7 @@ pub static INFO: ModelInfo = ModelInfo {
     version: env!("CARGO_PKG_VERSION"),
     license: "MIT OR Apache-2.0",
     generation_tool: concat!(env!("CARGO_PKG_NAME"), " ", env!("CARGO_PKG_VERSION")),
-    capabilities: Capabilities {
-        can_handle_variable_communication_step_size: true,
-        can_interpolate_inputs: false,
-        max_output_derivative_order: 0,
-        can_get_and_set_fmu_state: true,
-        can_serialize_fmu_state: true,
-        provides_directional_derivative: false,
-    },
+    capabilities: Capabilities::LAYER,
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 5.0, step_size: 0.01 },
     units: &[
         unit("N", 1, 1, -2),

@@ -250,6 +250,19 @@ pub struct Capabilities {
     pub provides_directional_derivative: bool,
 }
 
+impl Capabilities {
+    /// What the layer gives every model: variable communication steps, and FMU states got, set and serialized
+    /// (from the model's `Clone` and serde); no input interpolation, output or directional derivatives.
+    pub const LAYER: Capabilities = Capabilities {
+        can_handle_variable_communication_step_size: true,
+        can_interpolate_inputs: false,
+        max_output_derivative_order: 0,
+        can_get_and_set_fmu_state: true,
+        can_serialize_fmu_state: true,
+        provides_directional_derivative: false,
+    };
+}
+
 /// `DefaultExperiment`.
 #[derive(Clone, Copy, Debug)]
 pub struct DefaultExperiment {
@@ -306,6 +319,11 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     /// (derived from the description's content by `crate::description::guid`).
     fn guid() -> &'static str;
     fn variables() -> &'static [Variable<Self>];
+
+    /// The variable called `name` in [`Model::variables`] (for scripts, tests and benchmarks that go by name).
+    fn variable_named(name: &str) -> Option<&'static Variable<Self>> {
+        Self::variables().iter().find(|v| v.name == name)
+    }
 
     /// Called by `fmi2ExitInitializationMode`: check all parameters together, build what the run needs and
     /// set the initial state at `experiment.start_time`.

@@ -1,0 +1,9 @@
+//! Helpers shared by the integration tests (each test crate includes this module: `mod common;`).
+
+use vehicle_ride::fmi2::Model;
+use vehicle_ride::fmu::RideModel;
+
+/// The value reference of the variable `name` in the FMU's table.
+pub fn vr(name: &str) -> u32 {
+    RideModel::variable_named(name).unwrap_or_else(|| panic!("no variable {name}")).value_reference
+}
