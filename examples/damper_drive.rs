@@ -20,15 +20,21 @@ struct Drive {
     damper_switches: u64,
     lift_offs: u64,
     stop_contacts: u64,
+    /// FNV-1a over the bits of all signals at every communication point: equal means bit-identical runs.
+    fingerprint: u64,
 }
 
 fn drive(p: &VehicleParams, road: &RoadParams, kmh: f64, seconds: f64) -> Drive {
     let mut sim = Simulation::new(p, road, H, 0.0, kmh / 3.6, 0.0).expect("valid settings");
     let n = (seconds / COMM).round() as u64;
+    let mut fingerprint = 0xcbf2_9ce4_8422_2325_u64;
     let start = Instant::now();
     for k in 1..=n {
         sim.advance_to(k as f64 * COMM);
         sim.take_events();
+        for v in sim.outputs() {
+            fingerprint = (fingerprint ^ v.to_bits()).wrapping_mul(0x100_0000_01b3);
+        }
     }
     Drive {
         wall: start.elapsed().as_secs_f64(),
@@ -37,6 +43,7 @@ fn drive(p: &VehicleParams, road: &RoadParams, kmh: f64, seconds: f64) -> Drive 
         damper_switches: sim.damper_switch_count(),
         lift_offs: sim.lift_off_count(),
         stop_contacts: sim.stop_contact_count(),
+        fingerprint,
     }
 }
 
@@ -81,13 +88,14 @@ fn main() {
         };
         println!(
             "{name:>22}: {:.3} s wall, {ns:.0} ns/step, {} modes built, {} damper switches ({:.1}/s), {} lift-offs, \
-             {} stop contacts{per_switch}",
+             {} stop contacts{per_switch}; fingerprint {:016x}",
             d.wall,
             d.modes,
             d.damper_switches,
             d.damper_switches as f64 / seconds,
             d.lift_offs,
-            d.stop_contacts
+            d.stop_contacts,
+            d.fingerprint
         );
     }
 }

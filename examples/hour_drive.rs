@@ -102,6 +102,8 @@ fn drive(hours: f64, comm: f64, outputs: bool, accumulate: bool, setting: &Setti
     let vrs = real_output_vrs();
     let mut out = vec![0.0; vrs.len()];
     let mut checksum = 0.0;
+    // FNV-1a over the bits of every output read: equal fingerprints mean bit-identical runs.
+    let mut fingerprint = 0xcbf2_9ce4_8422_2325_u64;
     let t_run = Instant::now();
     let mut t = 0.0;
     for k in 0..n_comm {
@@ -110,6 +112,9 @@ fn drive(hours: f64, comm: f64, outputs: bool, accumulate: bool, setting: &Setti
         if outputs {
             fmu.get_reals(&vrs, &mut out);
             checksum += out[0];
+            for v in &out {
+                fingerprint = (fingerprint ^ v.to_bits()).wrapping_mul(0x100_0000_01b3);
+            }
         }
     }
     let run = t_run.elapsed().as_secs_f64();
@@ -151,7 +156,11 @@ fn drive(hours: f64, comm: f64, outputs: bool, accumulate: bool, setting: &Setti
     );
     println!(
         "  comfort.seat.aw       {aw:.4} m/s²{}",
-        if outputs { format!("  (checksum {checksum:.3e})") } else { String::new() }
+        if outputs {
+            format!("  (checksum {checksum:.3e}, fingerprint of all reads {fingerprint:016x})")
+        } else {
+            String::new()
+        }
     );
     if !setting.linear {
         println!(

@@ -12,6 +12,7 @@
  */
 #include <dlfcn.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -189,6 +190,8 @@ int main(int argc, char **argv) {
     GetReal(c, &h_vr, 1, &h);
     double *values = malloc(sizeof(double) * (n_out ? n_out : 1));
     double checksum = 0;
+    // FNV-1a over the bits of every output read: equal fingerprints mean bit-identical runs.
+    uint64_t fingerprint = 1469598103934665603ull;
     double t0 = now();
     for (long k = 0; k < n_comm; k++) {
         fmi2Status s = DoStep(c, k * comm, comm, 1);
@@ -201,6 +204,11 @@ int main(int argc, char **argv) {
             return 1;
         }
         checksum += values[0];
+        for (size_t i = 0; i < n_out; i++) {
+            uint64_t bits;
+            memcpy(&bits, &values[i], sizeof bits);
+            fingerprint = (fingerprint ^ bits) * 1099511628211ull;
+        }
     }
     double run = now() - t0;
     double aw = NAN;
@@ -226,5 +234,6 @@ int main(int argc, char **argv) {
     printf("  floor 26x26+26x4 mat-vec  %.1f ns   ratio per step / floor = %.2f\n", f26, per_step / f26);
     printf("  peak RSS                  %.1f MB\n", ru.ru_maxrss / 1024.0);
     printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", aw, checksum);
+    printf("  fingerprint of all reads  %016llx  (aw %a)\n", (unsigned long long)fingerprint, aw);
     return 0;
 }
