@@ -75,3 +75,35 @@ fn comfort_start_time_excludes_the_samples_before_it() {
     let c = counted.comfort();
     assert!((c.aw - aw).abs() <= 1e-12 * aw, "{} vs {aw}", c.aw);
 }
+
+/// The running statistics take, at every grid point, exactly the weighted signals a reader gets: the figures equal
+/// those of the same statistics fed from `output(WeightedSeat / WeightedPitch)` after each step, bit for bit, on a
+/// class E drive that lifts the wheels and hits the stops (so the samples come from many modes).
+#[test]
+fn statistics_take_the_weighted_signals_a_reader_gets() {
+    use vehicle_ride::ride::comfort::RunningStatistics;
+    use vehicle_ride::ride::RoadClass;
+    let p = VehicleParams::default();
+    let road = RoadParams { class: RoadClass::E, ..RoadParams::default() };
+    let h = 0.001;
+    let mut sim = Simulation::new(&p, &road, h, 0.0, 80.0 / 3.6, 0.0).unwrap();
+    let (mut seat, mut pitch) = (RunningStatistics::new(h), RunningStatistics::new(h));
+    for k in 1..=20_000 {
+        sim.advance_to(k as f64 * h);
+        seat.push(sim.output(Signal::WeightedSeat));
+        pitch.push(sim.output(Signal::WeightedPitch));
+    }
+    assert!(sim.lift_off_count() > 0 && sim.stop_contact_count() > 0, "the drive switches modes");
+    let c = sim.comfort();
+    let pairs = [
+        (c.aw, seat.aw()),
+        (c.vdv, seat.vdv()),
+        (c.mtvv, seat.mtvv()),
+        (c.crest_factor, seat.crest_factor()),
+        (c.running_rms, seat.running_rms()),
+        (c.pitch_aw, pitch.aw()),
+    ];
+    for (run, reader) in pairs {
+        assert_eq!(run.to_bits(), reader.to_bits(), "{run} vs {reader}");
+    }
+}

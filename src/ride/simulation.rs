@@ -15,7 +15,8 @@ use nalgebra::{SMatrix, SVector};
 
 use super::discretize::Discrete;
 use super::half_car::{
-    dof, Input, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
+    dof, eval_pair, Input, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateSpace, NQ, NU, NX,
+    OSC_COS, OSC_SIN,
 };
 use super::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 use super::params::VehicleParams;
@@ -166,10 +167,10 @@ impl Derived {
                 ss: md.ss.clone(),
                 discrete: md.discrete.clone(),
                 outputs: md.outputs.clone(),
-                block: md.block.clone(),
+                weighted: md.weighted.clone(),
                 max_piece: md.max_piece,
                 dyadic: (0..=DYADIC_LEVELS).map(|_| None).collect(),
-                watches: md.watches.clone(),
+                switching: md.switching.clone(),
             })
         };
         let mut modes: Vec<Option<Box<ModeData>>> = (0..Mode::COUNT).map(|_| None).collect();
@@ -197,18 +198,32 @@ struct ModeData {
     discrete: DiscreteCache,
     /// Row `i`: signal `i` of [`Signal::ALL`].
     outputs: OutputMatrix,
-    /// The vehicle and engine-oscillator block (the first 12 states, on which no filter state acts): its Taylor
-    /// series gives the exact solution anywhere inside a step, for locating switches.
-    block: Block,
+    /// The two maps the running comfort statistics take every grid point ([`WEIGHTED`]): the same as those rows of
+    /// `outputs`.
+    weighted: [OutputMap; 2],
     /// Longest piece the switch search takes at once: ρ·T ≤ 1/2 with ρ the largest |eigenvalue| of the block,
     /// so that no switching function can turn twice unseen between its samples.
     max_piece: f64,
     /// Exact steps of `h/2ᵏ`, k = 1 … [`DYADIC_LEVELS`], built on first use: any time inside a step is reached
     /// by at most that many of them, so a located switch costs mat-vecs, not matrix exponentials.
     dyadic: Vec<Option<Box<Discrete>>>,
-    /// The boundaries this mode can cross ([`Limits::watches`]), listed once: the search checks them every piece.
-    watches: Vec<Watch>,
+    switching: Switching,
 }
+
+/// What the switch search of one mode reads.
+#[derive(Clone, Debug)]
+struct Switching {
+    /// The vehicle and engine-oscillator block (the first 12 states, on which no filter state acts): its Taylor
+    /// series gives the exact solution anywhere inside a step, for locating switches.
+    block: Block,
+    /// The boundaries this mode can cross ([`Limits::watches`]), listed once: the search checks them.
+    watches: Vec<Watch>,
+    /// Their switching functions as the screen of every piece reads them.
+    screen: Screen,
+}
+
+/// The signals the comfort statistics take at every grid point, in [`Simulation::weighted_signals`]'s order.
+const WEIGHTED: [Signal; 2] = [Signal::WeightedSeat, Signal::WeightedPitch];
 
 /// Finest dyadic step `h/2³⁶` (1.5e-14 s at 1 ms): switching instants are resolved to it.
 const DYADIC_LEVELS: u32 = 36;
@@ -281,6 +296,7 @@ impl ModeData {
         let ss = StateSpace::new(&mats, p);
         let outs = Outputs::for_mode(&ss, p, mode);
         let outputs = OutputMatrix::new(Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect());
+        let weighted = WEIGHTED.map(|s| outs.map(s.quantity()));
         let block = Block {
             a: ss.a.fixed_view::<NB, NB>(0, 0).into_owned(),
             b: ss.b.fixed_view::<NB, NU>(0, 0).into_owned(),
@@ -290,8 +306,11 @@ impl ModeData {
         let rho = block.a.complex_eigenvalues().iter().map(|l| l.norm()).fold(0.0, f64::max);
         let max_piece = if rho > 0.0 { 0.5 / rho } else { f64::INFINITY };
         let dyadic = (0..=DYADIC_LEVELS).map(|_| None).collect();
-        let watches = Limits::new(p).watches(mode).collect();
-        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, block, max_piece, dyadic, watches }
+        let limits = Limits::new(p);
+        let watches: Vec<Watch> = limits.watches(mode).collect();
+        let screen = Screen::new(&limits, mode, &watches);
+        let switching = Switching { block, watches, screen };
+        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, weighted, max_piece, dyadic, switching }
     }
 }
 
@@ -471,6 +490,88 @@ impl Limits {
             }
             Boundary::ReboundKnee => (s.ds + self.curves[watch.axle].vk, s.dds),
         }
+    }
+}
+
+/// [`AxleSignals`] as the array the [`Screen`] indexes, in the field order.
+type SignalArray = [f64; 7];
+const G: usize = 0;
+const DG: usize = 1;
+const KTD: usize = 2;
+const DKTD: usize = 3;
+const S: usize = 4;
+const DS: usize = 5;
+const DDS: usize = 6;
+
+impl AxleSignals {
+    #[inline(always)]
+    fn values(&self) -> SignalArray {
+        [self.g, self.dg, self.ktd, self.dktd, self.s, self.ds, self.dds]
+    }
+}
+
+/// One switching function of a mode as the screen reads it: φ = sign·S[value] + offset, φ' = sign·S[rate], with
+/// S an axle's [`SignalArray`] and sign ±1: [`Limits::phi`]'s arithmetic (a − b is a + (−b) in IEEE), so the same
+/// values, decided without a match per boundary.
+#[derive(Clone, Copy, Debug, PartialEq)]
+struct ScreenRow {
+    axle: usize,
+    value: usize,
+    rate: usize,
+    sign: f64,
+    offset: f64,
+}
+
+/// The screen of one mode: a row per boundary on its list, two for a tyre in the air (its φ is the larger of
+/// −kt·δ and −(kt·δ + ct·δ̇), each with its own rate; a piece is near if either is).
+#[derive(Clone, Debug, PartialEq)]
+struct Screen {
+    rows: Vec<ScreenRow>,
+}
+
+impl Screen {
+    fn new(limits: &Limits, mode: Mode, watches: &[Watch]) -> Self {
+        let rows = watches.iter().flat_map(|&w| Self::rows_of(limits, mode, w)).collect();
+        Self { rows }
+    }
+
+    /// [`Limits::phi`] of `watch` in `mode` as rows.
+    fn rows_of(limits: &Limits, mode: Mode, watch: Watch) -> Vec<ScreenRow> {
+        let axle = watch.axle;
+        let am = mode.axles[axle];
+        let (bump, rebound, vk) = (limits.bump[axle], limits.rebound[axle], limits.curves[axle].vk);
+        let row = |value, rate, sign, offset| ScreenRow { axle, value, rate, sign, offset };
+        match watch.boundary {
+            Boundary::Tyre if !am.airborne => vec![row(G, DG, 1.0, 0.0)],
+            Boundary::Tyre => vec![row(KTD, DKTD, -1.0, 0.0), row(G, DG, -1.0, 0.0)],
+            Boundary::Bump if am.stop == StopState::Bump => vec![row(S, DS, 1.0, -bump)],
+            Boundary::Bump => vec![row(S, DS, -1.0, bump)],
+            Boundary::Rebound if am.stop == StopState::Rebound => vec![row(S, DS, -1.0, -rebound)],
+            Boundary::Rebound => vec![row(S, DS, 1.0, rebound)],
+            Boundary::DamperZero if am.damper == DamperRegion::ReboundLow => {
+                vec![row(DS, DDS, -1.0, DAMPER_ZERO_BAND)]
+            }
+            Boundary::DamperZero => vec![row(DS, DDS, 1.0, DAMPER_ZERO_BAND)],
+            Boundary::CompressionKnee if am.damper == DamperRegion::CompressionHigh => vec![row(DS, DDS, 1.0, -vk)],
+            Boundary::CompressionKnee => vec![row(DS, DDS, -1.0, vk)],
+            Boundary::ReboundKnee if am.damper == DamperRegion::ReboundHigh => vec![row(DS, DDS, -1.0, -vk)],
+            Boundary::ReboundKnee => vec![row(DS, DDS, 1.0, vk)],
+        }
+    }
+
+    /// Whether the piece of length `t` with signals `s0` at its start and `s1` at its end is far from every
+    /// boundary: for each row, min φ > 2·max|φ'|·t, [`find_switch`]'s test. A tyre in the air is near here whenever
+    /// it is near by its φ (for each end the larger value and that value's rate; if the rate with the larger
+    /// magnitude is one row's, that row's test holds), so the search is entered at least as often as the test on
+    /// φ itself asks.
+    #[inline]
+    fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
+        self.rows.iter().all(|r| {
+            let (a, b) = (&s0[r.axle], &s1[r.axle]);
+            let (f0, f1) = (r.sign * a[r.value] + r.offset, r.sign * b[r.value] + r.offset);
+            let (d0, d1) = (r.sign * a[r.rate], r.sign * b[r.rate]);
+            !(f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t)
+        })
     }
 }
 
@@ -880,6 +981,11 @@ impl Simulation {
         })
     }
 
+    /// [`WEIGHTED`] now, in one pass: the bits [`Simulation::output`] gives each.
+    fn weighted_signals(&self) -> [f64; 2] {
+        self.with_mode_data(|md| eval_pair(&md.weighted, &self.x, &self.u_t, &self.w, self.rate_only))
+    }
+
     fn with_mode_data<T>(&self, f: impl FnOnce(&ModeData) -> T) -> T {
         match self.derived.as_ref().and_then(|d| d.modes[self.mode.index()].as_deref()) {
             Some(md) => f(md),
@@ -1012,8 +1118,7 @@ impl Simulation {
                     report.lift_off = self.check_lift_off();
                 }
                 if t_grid >= self.comfort_start - snap {
-                    let seat = self.output(Signal::WeightedSeat);
-                    let pitch = self.output(Signal::WeightedPitch);
+                    let [seat, pitch] = self.weighted_signals();
                     self.seat_comfort.push(seat);
                     self.pitch_comfort.push(pitch);
                 }
@@ -1046,7 +1151,7 @@ impl Simulation {
         let first = {
             let mode = self.mode;
             let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-            let ModeData { ss, discrete, block, max_piece, dyadic, watches, .. } = md;
+            let ModeData { ss, discrete, max_piece, dyadic, switching, .. } = md;
             let pieces = (dt / *max_piece).ceil().max(1.0);
             let piece = dt / pieces;
             let d: &Discrete = if full && pieces == 1.0 { &discrete.full } else { discrete.partial(ss, piece) };
@@ -1055,7 +1160,7 @@ impl Simulation {
                 let offset = k as f64 * piece;
                 let u0 = u_start + w * offset;
                 let x1 = d.step(&x, &u0, w);
-                match find_switch(&limits, mode, watches, block, &x, &x1, &u0, w, piece, self.just_switched) {
+                match find_switch(&limits, mode, switching, &x, &x1, &u0, w, piece, self.just_switched) {
                     None => {
                         x = x1;
                         add_airborne(&mut self.airborne_time, mode, piece);
@@ -1081,14 +1186,14 @@ impl Simulation {
                 let mode = self.mode;
                 let (p, h) = (&self.params, self.h);
                 let md = self.derived.as_mut().expect("built above").mode(p, h, mode);
-                let ModeData { ss, block, max_piece, dyadic, watches, .. } = md;
+                let ModeData { ss, max_piece, dyadic, switching, .. } = md;
                 let mut hit = None;
                 for level in dyadic_pieces(dt - done, h, *max_piece) {
                     let len = h / (1u64 << level) as f64;
                     let u0 = u_start + w * done;
                     let x1 = dyadic_discrete(ss, dyadic, h, level).step(&x, &u0, w);
                     let found = if switches < MAX_SWITCHES_PER_STEP {
-                        find_switch(&limits, mode, watches, block, &x, &x1, &u0, w, len, self.just_switched)
+                        find_switch(&limits, mode, switching, &x, &x1, &u0, w, len, self.just_switched)
                     } else {
                         None
                     };
@@ -1195,7 +1300,7 @@ impl Simulation {
             let mode = self.mode;
             let (p, h) = (&self.params, self.h);
             let md = self.derived.get_or_insert_with(|| Derived::new(p, h)).mode(p, h, mode);
-            let acc = accelerations(&md.block, &self.x, &self.u_t, &self.w, &limits);
+            let acc = accelerations(&md.switching.block, &self.x, &self.u_t, &self.w, &limits);
             let crossed = limits.watches(mode).find(|wt| {
                 let sig = limits.axle(wt.axle, self.x.as_slice(), &acc, &self.u_t, &self.w);
                 Some(*wt) != self.just_switched && limits.phi(*wt, mode, &sig).0 <= 0.0
@@ -1277,8 +1382,7 @@ fn accelerations(b: &Block, x: &State, u: &Input, w: &Input, limits: &Limits) ->
 fn find_switch(
     limits: &Limits,
     mode: Mode,
-    watches: &[Watch],
-    block: &Block,
+    sw: &Switching,
     x: &State,
     x1: &State,
     u0: &Input,
@@ -1286,22 +1390,19 @@ fn find_switch(
     t_piece: f64,
     just_switched: Option<Watch>,
 ) -> Option<(f64, Watch)> {
+    let block = &sw.block;
     let u1 = u0 + w * t_piece;
     let acc0 = accelerations(block, x, u0, w, limits);
     let acc1 = accelerations(block, x1, &u1, w, limits);
     let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), &acc0, u0, w));
     let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), &acc1, &u1, w));
-    let near = |watch: Watch| {
-        let (f0, d0) = limits.phi(watch, mode, &sig0[watch.axle]);
-        let (f1, d1) = limits.phi(watch, mode, &sig1[watch.axle]);
-        just_switched == Some(watch) || f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t_piece
-    };
     // Almost every piece is far from every boundary: that answer stays in this small function, and the search
-    // with its Taylor series (kilobytes of stack) is entered only for a piece that needs it.
-    if !watches.iter().copied().any(near) {
+    // with its Taylor series (kilobytes of stack) is entered only for a piece that needs it. A boundary just
+    // crossed is always searched (it is on the mode's list, spec §8/§9).
+    if just_switched.is_none() && sw.screen.clear(&sig0.map(|s| s.values()), &sig1.map(|s| s.values()), t_piece) {
         return None;
     }
-    search_switch(limits, mode, watches, block, x, u0, w, t_piece, just_switched, &sig0, &sig1)
+    search_switch(limits, mode, &sw.watches, block, x, u0, w, t_piece, just_switched, &sig0, &sig1)
 }
 
 /// [`find_switch`]'s search on the exact solution, for a piece near or across a boundary.
@@ -1538,4 +1639,95 @@ pub fn engine_steady_state(ss: &StateSpace) -> Option<Vec<(usize, [f64; 2])>> {
         return None;
     }
     Some(rest.iter().enumerate().map(|(r, i)| (*i, [sol[r], sol[n + r]])).collect())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ride::params::DamperCurve;
+    use crate::ride::AxleMode;
+
+    /// Every mode of both axles (each axle's tyre, stop and damper states).
+    fn all_modes() -> impl Iterator<Item = Mode> {
+        let axle_modes: Vec<AxleMode> =
+            [false, true]
+                .into_iter()
+                .flat_map(|airborne| {
+                    [StopState::Free, StopState::Bump, StopState::Rebound].into_iter().flat_map(move |stop| {
+                        use DamperRegion::*;
+                        [CompressionLow, CompressionHigh, ReboundLow, ReboundHigh]
+                            .into_iter()
+                            .map(move |damper| AxleMode { airborne, stop, damper })
+                    })
+                })
+                .collect();
+        let pairs: Vec<Mode> =
+            axle_modes.iter().flat_map(|&f| axle_modes.iter().map(move |&r| Mode { axles: [f, r] })).collect();
+        pairs.into_iter()
+    }
+
+    /// Signals of every sign and magnitude, with exact ties (ktd = g, zeros) among them.
+    fn random_signals(seed: &mut u64) -> AxleSignals {
+        let mut next = || {
+            *seed ^= *seed << 13;
+            *seed ^= *seed >> 7;
+            *seed ^= *seed << 17;
+            let r = (*seed >> 11) as f64 / (1u64 << 53) as f64;
+            match *seed % 7 {
+                0 => 0.0,
+                1 => 0.08,
+                _ => (r - 0.5) * 10f64.powi((*seed % 9) as i32 - 4),
+            }
+        };
+        let (ktd, other, tie) = (next(), next(), next());
+        let g = if tie > 0.0 { ktd } else { other };
+        AxleSignals { g, dg: next(), ktd, dktd: next(), s: next(), ds: next(), dds: next() }
+    }
+
+    /// The screen asks for the search on every piece [`Limits::phi`]'s near test asks for it (and, but for a tyre in
+    /// the air, on no other), in every mode and for contact, stops, tyre damping and curved dampers alike.
+    #[test]
+    fn screen_decides_as_the_switching_functions() {
+        let curved = DamperCurve { rebound_ratio: 2.5, knee_velocity: 0.1, high_speed_ratio: 0.4 };
+        let mut damped = VehicleParams::default();
+        damped.tire.damping = 300.0;
+        let settings = [
+            VehicleParams::default(),
+            VehicleParams { dampers: [curved; 2], ..VehicleParams::default() },
+            VehicleParams { dampers: [curved; 2], ..damped.clone() },
+            damped,
+        ];
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        let (mut near_seen, mut far_seen) = (0, 0);
+        for p in &settings {
+            let limits = Limits::new(p);
+            for mode in all_modes() {
+                let watches: Vec<Watch> = limits.watches(mode).collect();
+                for &watch in &watches {
+                    let screen = Screen::new(&limits, mode, &[watch]);
+                    let airborne_tyre = watch.boundary == Boundary::Tyre && mode.axles[watch.axle].airborne;
+                    for _ in 0..40 {
+                        let s0 = [random_signals(&mut seed), random_signals(&mut seed)];
+                        let s1 = [random_signals(&mut seed), random_signals(&mut seed)];
+                        let t = 1e-3 * (seed % 5) as f64;
+                        let (f0, d0) = limits.phi(watch, mode, &s0[watch.axle]);
+                        let (f1, d1) = limits.phi(watch, mode, &s1[watch.axle]);
+                        let near = f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t;
+                        let clear = screen.clear(&s0.map(|s| s.values()), &s1.map(|s| s.values()), t);
+                        if airborne_tyre {
+                            assert!(!(near && clear), "{mode:?} {watch:?}: near by φ but screened out");
+                        } else {
+                            assert_eq!(near, !clear, "{mode:?} {watch:?}: φ ({f0}, {d0}) → ({f1}, {d1}) over {t}");
+                        }
+                        if near {
+                            near_seen += 1;
+                        } else {
+                            far_seen += 1;
+                        }
+                    }
+                }
+            }
+        }
+        assert!(near_seen > 1000 && far_seen > 1000, "both answers tested: {near_seen} near, {far_seen} far");
+    }
 }
