@@ -493,8 +493,9 @@ impl Limits {
     }
 }
 
-/// [`AxleSignals`] as the array the [`Screen`] indexes, in the field order.
-type SignalArray = [f64; 7];
+/// [`AxleSignals`] as the array the [`Screen`] indexes, in the field order (and a zero: eight, so that an index
+/// masked to 0…7 needs no bounds check).
+type SignalArray = [f64; 8];
 const G: usize = 0;
 const DG: usize = 1;
 const KTD: usize = 2;
@@ -506,7 +507,7 @@ const DDS: usize = 6;
 impl AxleSignals {
     #[inline(always)]
     fn values(&self) -> SignalArray {
-        [self.g, self.dg, self.ktd, self.dktd, self.s, self.ds, self.dds]
+        [self.g, self.dg, self.ktd, self.dktd, self.s, self.ds, self.dds, 0.0]
     }
 }
 
@@ -563,14 +564,19 @@ impl Screen {
     /// boundary: for each row, min φ > 2·max|φ'|·t, [`find_switch`]'s test. A tyre in the air is near here whenever
     /// it is near by its φ (for each end the larger value and that value's rate; if the rate with the larger
     /// magnitude is one row's, that row's test holds), so the search is entered at least as often as the test on
-    /// φ itself asks.
+    /// φ itself asks (for finite signals).
+    ///
+    /// The test is spelt as four comparisons, which is the same answer for every input, NaN included (`min` and
+    /// `max` pass over a NaN; a comparison with one is false; and max(2|d0|t, 2|d1|t) = 2·max(|d0|, |d1|)·t, rounding
+    /// being monotone), without `min`'s and `max`'s NaN handling.
     #[inline]
     fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
         self.rows.iter().all(|r| {
-            let (a, b) = (&s0[r.axle], &s1[r.axle]);
-            let (f0, f1) = (r.sign * a[r.value] + r.offset, r.sign * b[r.value] + r.offset);
-            let (d0, d1) = (r.sign * a[r.rate], r.sign * b[r.rate]);
-            !(f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t)
+            let (a, b) = (&s0[r.axle & 1], &s1[r.axle & 1]);
+            let (v, k) = (r.value & 7, r.rate & 7);
+            let (f0, f1) = (r.sign * a[v] + r.offset, r.sign * b[v] + r.offset);
+            let (b0, b1) = (2.0 * (r.sign * a[k]).abs() * t, 2.0 * (r.sign * b[k]).abs() * t);
+            !((f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1))
         })
     }
 }
@@ -1093,7 +1099,9 @@ impl Simulation {
                 // The input runs on a straight line from its value now to the next grid sample.
                 let w = (u_next - self.u_t) / if full { self.h } else { t_grid - self.t };
                 if self.params.switches() {
-                    self.integrate_switching(dt, full, &w);
+                    if !(full && self.full_step_clear(&w)) {
+                        self.integrate_switching(dt, full, &w);
+                    }
                 } else {
                     let (x, u_t) = (self.x, self.u_t);
                     let md = self.derived().modes[0].as_deref_mut().expect("the linear mode is always built");
@@ -1134,6 +1142,28 @@ impl Simulation {
                 return report;
             }
         }
+    }
+
+    /// [`Self::integrate_switching`]'s answer for a whole grid cell that its first piece covers, taken without the
+    /// general path's bookkeeping when the screen finds every boundary far (almost every step): the same step, the
+    /// same screen, the same bits. `false`, with nothing changed, where the general path must take the cell.
+    #[inline]
+    fn full_step_clear(&mut self, w: &Input) -> bool {
+        let Some(derived) = self.derived.as_mut() else { return false };
+        let Some(md) = derived.modes[self.mode.index()].as_deref() else { return false };
+        // `integrate_switching` takes the cell in one piece exactly when dt ≤ max_piece; where the two tests could
+        // round apart, the general path decides.
+        if self.just_switched.is_some() || self.h > md.max_piece {
+            return false;
+        }
+        let u0 = self.u_t + w * 0.0;
+        let x1 = md.discrete.full.step(&self.x, &u0, w);
+        if !screen_clear(&derived.limits, &md.switching, &self.x, &x1, &u0, w, self.h) {
+            return false;
+        }
+        self.x = x1;
+        add_airborne(&mut self.airborne_time, self.mode, self.h);
+        true
     }
 
     /// One step of `dt` (a whole cell if `full`) from the current time with the input `u_t + w·τ`, through the modes
@@ -1363,10 +1393,16 @@ fn add_airborne(total: &mut [f64; 2], mode: Mode, dt: f64) {
 
 /// Accelerations of the coordinates (needed only with tyre damping or a curved damper, where the switching
 /// functions' rates depend on them; else zeros).
+#[inline]
 fn accelerations(b: &Block, x: &State, u: &Input, w: &Input, limits: &Limits) -> [f64; NQ] {
     if !limits.needs_accelerations() {
         return [0.0; NQ];
     }
+    block_accelerations(b, x, u, w)
+}
+
+#[inline(never)]
+fn block_accelerations(b: &Block, x: &State, u: &Input, w: &Input) -> [f64; NQ] {
     let y = x.fixed_rows::<NB>(0);
     std::array::from_fn(|i| {
         let r = NQ + i;
@@ -1390,19 +1426,30 @@ fn find_switch(
     t_piece: f64,
     just_switched: Option<Watch>,
 ) -> Option<(f64, Watch)> {
+    if just_switched.is_none() && screen_clear(limits, sw, x, x1, u0, w, t_piece) {
+        return None;
+    }
     let block = &sw.block;
     let u1 = u0 + w * t_piece;
     let acc0 = accelerations(block, x, u0, w, limits);
     let acc1 = accelerations(block, x1, &u1, w, limits);
     let sig0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), &acc0, u0, w));
     let sig1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), &acc1, &u1, w));
-    // Almost every piece is far from every boundary: that answer stays in this small function, and the search
-    // with its Taylor series (kilobytes of stack) is entered only for a piece that needs it. A boundary just
-    // crossed is always searched (it is on the mode's list, spec §8/§9).
-    if just_switched.is_none() && sw.screen.clear(&sig0.map(|s| s.values()), &sig1.map(|s| s.values()), t_piece) {
-        return None;
-    }
     search_switch(limits, mode, &sw.watches, block, x, u0, w, t_piece, just_switched, &sig0, &sig1)
+}
+
+/// Whether the piece `[0, T]` from `x` (reaching `x1`) is far from every boundary of its mode: [`Screen::clear`] of
+/// the switching quantities at both ends. Almost every piece is: that answer stays in this small function, and the
+/// search with its Taylor series (kilobytes of stack) is entered only for a piece that needs it (a boundary just
+/// crossed is always searched; it is on the mode's list, spec §8/§9).
+#[inline]
+fn screen_clear(limits: &Limits, sw: &Switching, x: &State, x1: &State, u0: &Input, w: &Input, t_piece: f64) -> bool {
+    let u1 = u0 + w * t_piece;
+    let acc0 = accelerations(&sw.block, x, u0, w, limits);
+    let acc1 = accelerations(&sw.block, x1, &u1, w, limits);
+    let s0 = [0, 1].map(|a| limits.axle(a, x.as_slice(), &acc0, u0, w).values());
+    let s1 = [0, 1].map(|a| limits.axle(a, x1.as_slice(), &acc1, &u1, w).values());
+    sw.screen.clear(&s0, &s1, t_piece)
 }
 
 /// [`find_switch`]'s search on the exact solution, for a piece near or across a boundary.
@@ -1666,16 +1713,17 @@ mod tests {
         pairs.into_iter()
     }
 
-    /// Signals of every sign and magnitude, with exact ties (ktd = g, zeros) among them.
+    /// Signals of every sign and magnitude, with exact ties (ktd = g, zeros) and NaNs among them.
     fn random_signals(seed: &mut u64) -> AxleSignals {
         let mut next = || {
             *seed ^= *seed << 13;
             *seed ^= *seed >> 7;
             *seed ^= *seed << 17;
             let r = (*seed >> 11) as f64 / (1u64 << 53) as f64;
-            match *seed % 7 {
+            match *seed % 11 {
                 0 => 0.0,
                 1 => 0.08,
+                2 => f64::NAN,
                 _ => (r - 0.5) * 10f64.powi((*seed % 9) as i32 - 4),
             }
         };
@@ -1714,8 +1762,11 @@ mod tests {
                         let (f1, d1) = limits.phi(watch, mode, &s1[watch.axle]);
                         let near = f0.min(f1) <= 2.0 * d0.abs().max(d1.abs()) * t;
                         let clear = screen.clear(&s0.map(|s| s.values()), &s1.map(|s| s.values()), t);
+                        let finite =
+                            [s0[watch.axle], s1[watch.axle]].iter().all(|s| s.values().iter().all(|v| v.is_finite()));
                         if airborne_tyre {
-                            assert!(!(near && clear), "{mode:?} {watch:?}: near by φ but screened out");
+                            // Which of its two functions is φ is decided by comparing them: a NaN leaves it undecided.
+                            assert!(!(near && clear) || !finite, "{mode:?} {watch:?}: near by φ but screened out");
                         } else {
                             assert_eq!(near, !clear, "{mode:?} {watch:?}: φ ({f0}, {d0}) → ({f1}, {d1}) over {t}");
                         }
