@@ -1766,7 +1766,7 @@ mod tests {
                             [s0[watch.axle], s1[watch.axle]].iter().all(|s| s.values().iter().all(|v| v.is_finite()));
                         if airborne_tyre {
                             // Which of its two functions is φ is decided by comparing them: a NaN leaves it undecided.
-                            assert!(!(near && clear) || !finite, "{mode:?} {watch:?}: near by φ but screened out");
+                            assert!(!(near && clear && finite), "{mode:?} {watch:?}: near by φ but screened out");
                         } else {
                             assert_eq!(near, !clear, "{mode:?} {watch:?}: φ ({f0}, {d0}) → ({f1}, {d1}) over {t}");
                         }
