@@ -27,9 +27,9 @@
 //! **Memory.** At most [`CACHE_SEGMENTS`] segments per sub-band are cached (enough for two wheels whose cubic
 //! stencils each straddle a segment boundary; least recently used is evicted), so ≤ 6 × 65536 × 8 B = 3 MiB per
 //! sub-band whatever the distance (the cache fills up to that and stays; a 1 MiB complex FFT buffer is allocated
-//! transiently per new segment), plus the band's window and line amplitudes (N + lines values, computed once). The cache is not serialized: it regenerates bit-identically. Measured (release,
-//! defaults): `Road::new` + first heights 4.8 ms (two FFTs of 65536), 60 km at 1 ms steps (3.6e6 `heights` calls)
-//! 0.52 s, 144 ns per call.
+//! transiently per new segment), plus the band's window and line amplitudes (N + lines values, computed once). The
+//! cache is not serialized: it regenerates bit-identically. Measured (release, defaults): `Road::new` + first
+//! heights 4.8 ms (two FFTs of 65536), 60 km at 1 ms steps (3.6e6 `heights` calls) 0.52 s, 144 ns per call.
 use std::fmt;
 use std::sync::Arc;
 
