@@ -27,8 +27,7 @@
 //! **Memory.** At most [`CACHE_SEGMENTS`] segments per sub-band are cached (enough for two wheels whose cubic
 //! stencils each straddle a segment boundary; least recently used is evicted), so ≤ 6 × 65536 × 8 B = 3 MiB per
 //! sub-band whatever the distance (the cache fills up to that and stays; a 1 MiB complex FFT buffer is allocated
-//! transiently per new segment), plus the band's window and line amplitudes (N + lines values, computed once). The
-//! cache is not serialized: it regenerates bit-identically. Measured (release, defaults): `Road::new` + first
+//! transiently per new segment), plus the band's line amplitudes (computed once). The cache is not serialized: it regenerates bit-identically. Measured (release, defaults): `Road::new` + first
 //! heights 4.8 ms (two FFTs of 65536), 60 km at 1 ms steps (3.6e6 `heights` calls) 0.52 s, 144 ns per call.
 use std::fmt;
 use std::sync::Arc;
@@ -93,9 +92,10 @@ struct Cache {
     /// (segment index, last use, windowed samples)
     segs: Vec<(i64, u64, Vec<f64>)>,
     plan: Option<Arc<dyn Fft<f64>>>,
-    /// The window `sin(π t / N)`, `t = 0 … N−1`, and the line amplitudes `√(2 Gd(n_k) dn)`, `k = k_lo … k_hi`:
-    /// the same for every segment of the band, so computed once (by the same expressions, so the same bits).
-    window: Vec<f64>,
+    /// The line amplitudes `√(2 Gd(n_k) dn)`, `k = k_lo … k_hi`: the same for every segment of the band, so
+    /// computed once (by the same expression, so the same bits). The window `sin(π t / N)` is not kept: a table of
+    /// it would save 65 536 `sin` per segment (about 70 instructions per internal step at 60 km/h) but add 0.5 MiB
+    /// to the peak memory.
     amplitudes: Vec<f64>,
     /// The last stencil of each wheel ([`Wheel`]), advanced along the grid instead of looked up again.
     stencils: [Stencil; 2],
@@ -311,8 +311,8 @@ impl Band {
     #[inline(never)]
     fn generate(&mut self, j: i64) -> Vec<f64> {
         let n = self.n;
-        if self.cache.window.len() != n {
-            self.tables();
+        if self.cache.amplitudes.is_empty() {
+            self.line_amplitudes();
         }
         let stream = (self.index << 56) | (j as u64 & ((1u64 << 56) - 1));
         let mut rng = stream_rng(self.seed, Generator::Spectral, stream);
@@ -323,12 +323,13 @@ impl Band {
         }
         let plan = self.cache.plan.get_or_insert_with(|| FftPlannerScalar::new().plan_fft_inverse(n)).clone();
         plan.process(&mut buf);
-        buf.iter().zip(&self.cache.window).map(|(c, w)| c.re * w).collect()
+        let w = std::f64::consts::PI / n as f64;
+        buf.iter().enumerate().map(|(t, c)| c.re * (w * t as f64).sin()).collect()
     }
 
-    /// The band's window and line amplitudes ([`Cache::window`], [`Cache::amplitudes`]).
+    /// The band's line amplitudes ([`Cache::amplitudes`]).
     #[cold]
-    fn tables(&mut self) {
+    fn line_amplitudes(&mut self) {
         let n = self.n;
         let len = n as f64 * self.dx;
         let dn = 1.0 / len;
@@ -339,8 +340,6 @@ impl Band {
                 (2.0 * gd * dn).sqrt()
             })
             .collect();
-        let w = std::f64::consts::PI / n as f64;
-        self.cache.window = (0..n).map(|t| (w * t as f64).sin()).collect();
     }
 }
 
