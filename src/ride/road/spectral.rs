@@ -27,7 +27,7 @@
 //! **Memory.** At most [`CACHE_SEGMENTS`] segments per sub-band are cached (enough for two wheels whose cubic
 //! stencils each straddle a segment boundary; least recently used is evicted), so ≤ 6 × 65536 × 8 B = 3 MiB per
 //! sub-band whatever the distance (the cache fills up to that and stays; a 1 MiB complex FFT buffer is allocated
-//! transiently per new segment). The cache is not serialized: it regenerates bit-identically. Measured (release,
+//! transiently per new segment), plus the band's window and line amplitudes (N + lines values, computed once). The cache is not serialized: it regenerates bit-identically. Measured (release,
 //! defaults): `Road::new` + first heights 4.8 ms (two FFTs of 65536), 60 km at 1 ms steps (3.6e6 `heights` calls)
 //! 0.52 s, 144 ns per call.
 use std::fmt;
@@ -93,6 +93,10 @@ struct Cache {
     /// (segment index, last use, windowed samples)
     segs: Vec<(i64, u64, Vec<f64>)>,
     plan: Option<Arc<dyn Fft<f64>>>,
+    /// The window `sin(π t / N)`, `t = 0 … N−1`, and the line amplitudes `√(2 Gd(n_k) dn)`, `k = k_lo … k_hi`:
+    /// the same for every segment of the band, so computed once (by the same expressions, so the same bits).
+    window: Vec<f64>,
+    amplitudes: Vec<f64>,
     /// The last stencil of each wheel ([`Wheel`]), advanced along the grid instead of looked up again.
     stencils: [Stencil; 2],
     /// The two slots [`Band::slot`] returned last, most recent first.
@@ -304,24 +308,39 @@ impl Band {
     }
 
     /// Segment `j`: windowed real part of one inverse FFT.
+    #[inline(never)]
     fn generate(&mut self, j: i64) -> Vec<f64> {
         let n = self.n;
-        let len = n as f64 * self.dx;
-        let dn = 1.0 / len;
+        if self.cache.window.len() != n {
+            self.tables();
+        }
         let stream = (self.index << 56) | (j as u64 & ((1u64 << 56) - 1));
         let mut rng = stream_rng(self.seed, Generator::Spectral, stream);
         let mut buf = vec![Complex::new(0.0, 0.0); n];
-        for (k, c) in buf.iter_mut().enumerate().take(self.k_hi + 1).skip(self.k_lo) {
-            let nk = k as f64 * dn;
-            let gd = self.roughness * (nk / super::params::N0).powf(-self.waviness);
-            let a = (2.0 * gd * dn).sqrt();
+        for (c, &a) in buf.iter_mut().skip(self.k_lo).zip(&self.cache.amplitudes) {
             let (s, co) = (std::f64::consts::TAU * uniform(&mut rng)).sin_cos();
             *c = Complex::new(a * co, a * s);
         }
         let plan = self.cache.plan.get_or_insert_with(|| FftPlannerScalar::new().plan_fft_inverse(n)).clone();
         plan.process(&mut buf);
+        buf.iter().zip(&self.cache.window).map(|(c, w)| c.re * w).collect()
+    }
+
+    /// The band's window and line amplitudes ([`Cache::window`], [`Cache::amplitudes`]).
+    #[cold]
+    fn tables(&mut self) {
+        let n = self.n;
+        let len = n as f64 * self.dx;
+        let dn = 1.0 / len;
+        self.cache.amplitudes = (self.k_lo..=self.k_hi)
+            .map(|k| {
+                let nk = k as f64 * dn;
+                let gd = self.roughness * (nk / super::params::N0).powf(-self.waviness);
+                (2.0 * gd * dn).sqrt()
+            })
+            .collect();
         let w = std::f64::consts::PI / n as f64;
-        buf.iter().enumerate().map(|(t, c)| c.re * (w * t as f64).sin()).collect()
+        self.cache.window = (0..n).map(|t| (w * t as f64).sin()).collect();
     }
 }
 
