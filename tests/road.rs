@@ -2,7 +2,9 @@
 use std::sync::OnceLock;
 use std::time::Instant;
 
-use vehicle_ride::ride::road::{seed_uniforms, Generator, Road, RoadClass, RoadParams, N0, WIENER_DX};
+use vehicle_ride::ride::road::{
+    seed_uniforms, Generator, Road, RoadClass, RoadParams, CACHE_HALVES, N0, PENDING_HALVES, WIENER_DX,
+};
 use vehicle_ride::ride::spectrum::{band_mean, third_octave_bands, welch};
 
 const WHEELBASE: f64 = 2.6;
@@ -425,8 +427,9 @@ fn memory_bounded_after_100_km() {
             peak = peak.max(road.cached_samples());
         }
         let bound = match p.generator {
-            // ≤ CACHE_SEGMENTS segments per sub-band, 65536 samples each (3 MiB)
-            Generator::Spectral => 6 * 65536,
+            // ≤ CACHE_HALVES + PENDING_HALVES half-segments of 32768 samples, the window (65536) and the line
+            // amplitudes (6550) per sub-band: 2.55 MiB, within the 6 segments (3 MiB) of the older cache
+            Generator::Spectral => (CACHE_HALVES + PENDING_HALVES) * 32768 + 65536 + 6550,
             Generator::Harmonic => 0,
             // a wheelbase of 0.01 m samples plus the stencil and one step
             _ => (WHEELBASE / WIENER_DX) as usize + (step / WIENER_DX) as usize + 4,

@@ -3,7 +3,7 @@
 //! Both wheels run on one profile `q(x)` in distance; the rear wheel is one wheelbase behind the front
 //! (`q_r = q(x_front − L)`), which stays right at varying speed. Four generators ([`Generator`]):
 //! * **Spectral** (default): random-phase cosine sum by inverse FFT on independent, seeded segments blended with
-//!   power-complementary sine windows; random access in x, no seam, no repeat, ≤ 3 MiB per sub-band
+//!   power-complementary sine windows; random access in x, no seam, no repeat, ≤ 2.6 MiB per sub-band
 //!   (grid 0.1/max_frequency, Catmull-Rom interpolation: 0.38 % PSD loss at max_frequency). Details below.
 //! * **Harmonic**: one sine per 1/3-octave band (third source paper).
 //! * **Wiener**: white slope on a 0.01 m grid, pure (drifting) or with the cut-off `road.cutoffFrequency`.
@@ -38,7 +38,7 @@ pub use external::MERGE_DISTANCE;
 pub use harmonic::HarmonicComponent;
 pub use params::{Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0};
 pub use rng::seed_uniforms;
-pub use spectral::{SegmentLayout, CACHE_SEGMENTS, MAX_SEGMENT, MIN_WAVES, SAMPLE_FRACTION};
+pub use spectral::{SegmentLayout, CACHE_HALVES, MAX_SEGMENT, MIN_WAVES, PENDING_HALVES, SAMPLE_FRACTION};
 pub use wiener::WIENER_DX;
 
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -95,12 +95,20 @@ impl Road {
     /// for [`Generator::External`] (ignored otherwise): it is recorded in a distance-indexed buffer and the rear
     /// wheel replays it one wheelbase later (linear interpolation in distance); before the first record reaches the
     /// rear wheel the rear sees the first recorded height (flat road behind the start).
+    #[inline(never)]
     pub fn heights(&mut self, x_front: f64, external_front: f64) -> [f64; 2] {
         let x_rear = x_front - self.wheelbase;
+        // The default generator first, inlined, so that the others' code does not weigh on its path.
+        if let Source::Spectral(s) = &mut self.source {
+            return s.heights(x_front, x_rear);
+        }
+        self.heights_other(x_front, x_rear, external_front)
+    }
+
+    #[inline(never)]
+    fn heights_other(&mut self, x_front: f64, x_rear: f64, external_front: f64) -> [f64; 2] {
         match &mut self.source {
-            Source::Spectral(s) => {
-                [s.profile_at(x_front, spectral::Wheel::Front), s.profile_at(x_rear, spectral::Wheel::Rear)]
-            }
+            Source::Spectral(s) => s.heights(x_front, x_rear),
             Source::Harmonic(h) => [h.profile(x_front), h.profile(x_rear)],
             Source::Wiener(w) => {
                 let r = w.profile(x_rear);
@@ -135,7 +143,8 @@ impl Road {
     }
 
     /// Number of f64 samples (External: records of two f64) held in caches and buffers: the memory bound.
-    /// Spectral ≤ [`CACHE_SEGMENTS`] × samples per segment per sub-band; Wiener ≈ wheelbase / [`WIENER_DX`] + 3;
+    /// Spectral ≤ ([`CACHE_HALVES`] + [`PENDING_HALVES`]) half-segments + 1.1 segments (window, amplitudes) per
+    /// sub-band; Wiener ≈ wheelbase / [`WIENER_DX`] + 3;
     /// External ≤ wheelbase / [`MERGE_DISTANCE`] + 2, and about wheelbase / step in practice.
     pub fn cached_samples(&self) -> usize {
         match &self.source {

@@ -24,12 +24,26 @@
 //! **Seeding.** Key (seed, Spectral); segment `j` of sub-band `b` uses stream `(b << 56) | (j mod 2^56)` (j two's
 //! complement, so negative x works), one uniform per line in increasing frequency.
 //!
-//! **Memory.** At most [`CACHE_SEGMENTS`] segments per sub-band are cached (enough for two wheels whose cubic
-//! stencils each straddle a segment boundary; least recently used is evicted), so ≤ 6 × 65536 × 8 B = 3 MiB per
-//! sub-band whatever the distance (the cache fills up to that and stays; a 1 MiB complex FFT buffer is allocated
-//! transiently per new segment), plus the band's window and line amplitudes (N + lines values, computed once). The cache is not serialized: it regenerates bit-identically. Measured (release,
-//! defaults): `Road::new` + first heights 4.8 ms (two FFTs of 65536), 60 km at 1 ms steps (3.6e6 `heights` calls)
-//! 0.52 s, 144 ns per call.
+//! **Lookup.** The grid is cached as blended half-segments `B_j` (grid indices `j H … j H + H − 1`,
+//! `B_j[t] = seg_j[t] + seg_{j−1}[t + H]`, each sum computed once, so a grid value is one load). Each wheel keeps
+//! a cursor: the half its last stencil lay in, that stencil's place in it and its cubic's coefficients. A call in
+//! the same grid cell only evaluates the cubic (about every second call at 60 km/h and 1 ms); in the next cell
+//! its stencil is the next slice of the half (all but 3 of every H cells); anything else (a jump, backwards, the
+//! 3 cells whose stencil straddles two halves) is looked up. Every path reads the same grid values and evaluates
+//! the same operations as a fresh lookup, so the bits are the same ([`Spectral::profile`], tested).
+//!
+//! **Memory.** At most [`CACHE_HALVES`] blended halves per sub-band (enough for two wheels whose stencils each
+//! straddle two halves; the least recently used is evicted, never one a wheel's cursor holds). A generated
+//! segment gives two raw halves; the one not blended yet waits among at most [`PENDING_HALVES`] (driving forward,
+//! the upper half of `seg_j` for `B_{j+1}`; backward, the lower one for `B_j`) and is dropped once blended, so a
+//! drive in one direction generates each segment once (once per wheel where the wheelbase exceeds a half-segment
+//! and a half is evicted before the rear wheel reaches it). With the band's window (N values) and line amplitudes
+//! (≤ N/10), computed once, that is ≤ 4 H + 4 H + N + N/10 = 5.1 N values: 2.55 MiB per sub-band for N = 65536,
+//! whatever the distance (the cache fills up to that and stays; the complex FFT buffer and rustfft's scratch,
+//! 1 MiB each, are allocated transiently per new segment). The cache is not serialized: it regenerates
+//! bit-identically. Callgrind of the default hour host (60 km/h, 1 ms): `Road::heights` 106 instructions per call
+//! for the lookup (both wheels), a segment 13.3 M (10.8 M of them the FFT; one per 1158 m, 192 per step over an
+//! hour), plus once per sub-band the FFT plan (9.7 M) and the window and amplitudes (6.8 M).
 use std::fmt;
 use std::sync::Arc;
 
@@ -48,8 +62,12 @@ pub const MIN_WAVES: f64 = 16.0;
 pub const MAX_SEGMENT: usize = 65536;
 /// Smallest segment, samples.
 pub const MIN_SEGMENT: usize = 256;
-/// Segments cached per sub-band.
-pub const CACHE_SEGMENTS: usize = 6;
+/// Blended half-segments cached per sub-band.
+pub const CACHE_HALVES: usize = 4;
+/// Raw half-segments waiting to be blended, per sub-band.
+pub const PENDING_HALVES: usize = 4;
+// Each wheel's cursor keeps its half from eviction: at least one must remain evictable.
+const _: () = assert!(CACHE_HALVES > 2 && PENDING_HALVES >= 1);
 
 /// Layout of one spectral sub-band, for documentation and tests.
 #[derive(Clone, Copy, Debug, PartialEq)]
@@ -90,38 +108,76 @@ struct Band {
 #[derive(Clone, Default)]
 struct Cache {
     clock: u64,
-    /// (segment index, last use, windowed samples)
-    segs: Vec<(i64, u64, Vec<f64>)>,
+    /// Blended half-segments `B_j` (grid indices `j H … j H + H − 1`, `B_j[t] = seg_j[t] + seg_{j−1}[t + H]`),
+    /// one per slot `s` at `blended[s H .. s H + H]`; `halves[s]` = (j, last use).
+    blended: Vec<f64>,
+    halves: Vec<(i64, u64)>,
+    /// Raw windowed half-segments not blended yet, `index` r: `seg_{r/2}[0..H]` if r is even, `[H..N]` if odd.
+    pending: Vec<Half>,
     plan: Option<Arc<dyn Fft<f64>>>,
     /// The window `sin(π t / N)`, `t = 0 … N−1`, and the line amplitudes `√(2 Gd(n_k) dn)`, `k = k_lo … k_hi`:
     /// the same for every segment of the band, so computed once (by the same expressions, so the same bits).
     window: Vec<f64>,
     amplitudes: Vec<f64>,
-    /// The last stencil of each wheel ([`Wheel`]), advanced along the grid instead of looked up again.
-    stencils: [Stencil; 2],
-    /// The two slots [`Band::slot`] returned last, most recent first.
-    recent: [usize; 2],
+    /// Each wheel's ([`Wheel`]) half.
+    cursors: [Cursor; 2],
 }
 
-/// Which wheel a lookup is for: each keeps its own stencil, since the two are a wheelbase apart.
+/// A raw half-segment waiting to be blended.
+#[derive(Clone)]
+struct Half {
+    index: i64,
+    /// Clock of the insertion.
+    used: u64,
+    data: Vec<f64>,
+}
+
+/// Which wheel a lookup is for: each keeps its own cursor, since the two are a wheelbase apart.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub(super) enum Wheel {
     Front = 0,
     Rear = 1,
 }
 
-/// The four blended grid values `p[k]` at indices `i − 1 + k` around the last lookup.
-#[derive(Clone, Copy, Default)]
-struct Stencil {
-    i: i64,
-    p: [f64; 4],
-    valid: bool,
+/// A wheel's last lookup, so that the next is cheap: the grid cell `[lo, hi)` of its grid index `i = lo`
+/// (grid units; empty for none) and its cubic ([`cubic_coefficients`]), so that a call in the same cell (about
+/// every second one at 60 km/h and 1 ms) only evaluates the cubic; `next = hi + 1` and, if the stencil lay in a
+/// blended half, its position `at` in [`Cache::blended`] and `end` (the stencil of the next cell `[hi, next)` is
+/// `blended[at + 1 ..]` if `at + 1 < end`; `end` 0 otherwise).
+///
+/// And the blended half the wheel's last stencil lay in, `B_j` in slot `slot` (`blended[start ..]`,
+/// `start = slot H`): the stencil `i − 1 … i + 2` is `blended[start + k .. start + k + 4]` with `k = i − origin`,
+/// `origin = j H + 1`, if `k < room` (`H − 3`; 0: no half).
+#[derive(Clone, Copy)]
+struct Cursor {
+    lo: f64,
+    hi: f64,
+    next: f64,
+    cubic: [f64; 4],
+    at: usize,
+    end: usize,
+    origin: i64,
+    start: usize,
+    slot: usize,
+    room: u64,
 }
+
+impl Default for Cursor {
+    fn default() -> Cursor {
+        let (lo, hi, next) = (f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY);
+        Cursor { lo, hi, next, cubic: [0.0; 4], at: 0, end: 0, origin: 0, start: 0, slot: 0, room: 0 }
+    }
+}
+
+/// Cells are kept for |i| below this, so that `lo`, `hi`, `next` stay exact in f64 over the (< H) cells a wheel
+/// advances through in one half.
+const CELL_LIMIT: u64 = (1 << 53) - MAX_SEGMENT as u64;
 
 impl fmt::Debug for Cache {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
-        let idx: Vec<i64> = self.segs.iter().map(|s| s.0).collect();
-        f.debug_struct("Cache").field("segments", &idx).finish()
+        let halves: Vec<i64> = self.halves.iter().map(|h| h.0).collect();
+        let pending: Vec<i64> = self.pending.iter().map(|h| h.index).collect();
+        f.debug_struct("Cache").field("halves", &halves).field("pending", &pending).finish()
     }
 }
 
@@ -170,15 +226,33 @@ impl Spectral {
         self.bands.iter_mut().map(|b| b.profile(x)).sum()
     }
 
-    /// Height at `x` for `wheel`, bit-identical to [`Spectral::profile`]: the wheel's last stencil is shifted
-    /// along the grid and only the grid values it has not seen yet are looked up (about one per two calls at
-    /// 60 km/h and 1 ms), instead of four values through two cache searches on every call.
+    /// Height at `x` for `wheel`, bit-identical to [`Spectral::profile`], through the wheel's cursor (module docs,
+    /// **Lookup**).
     pub fn profile_at(&mut self, x: f64, wheel: Wheel) -> f64 {
         self.bands.iter_mut().map(|b| b.profile_at(x, wheel)).sum()
     }
 
+    /// `[profile_at(x_front, Front), profile_at(x_rear, Rear)]`; with one band (the sum `-0.0 + v` is `v`) without
+    /// the loop, and inlined into the caller.
+    #[inline(always)]
+    pub fn heights(&mut self, x_front: f64, x_rear: f64) -> [f64; 2] {
+        if let [b] = &mut self.bands[..] {
+            return [b.profile_at(x_front, Wheel::Front), b.profile_at(x_rear, Wheel::Rear)];
+        }
+        self.heights_bands(x_front, x_rear)
+    }
+
+    #[inline(never)]
+    fn heights_bands(&mut self, x_front: f64, x_rear: f64) -> [f64; 2] {
+        [self.profile_at(x_front, Wheel::Front), self.profile_at(x_rear, Wheel::Rear)]
+    }
+
     pub fn cached_samples(&self) -> usize {
-        self.bands.iter().map(|b| b.cache.segs.len() * b.n).sum()
+        let band = |b: &Band| {
+            let c = &b.cache;
+            c.blended.len() + c.pending.len() * (b.n / 2) + c.window.len() + c.amplitudes.len()
+        };
+        self.bands.iter().map(band).sum()
     }
 
     pub fn layout(&self) -> Vec<SegmentLayout> {
@@ -199,117 +273,196 @@ impl Spectral {
     }
 }
 
-/// `f.floor()` for a grid coordinate, without the libm call that the baseline x86-64 target makes of it (no
-/// SSE4.1 `roundsd`): the same value for every |f| < 2⁶³, which a road position in grid units always is.
+/// `(fl as i64, f − fl)` with `fl = f.floor()` for a grid coordinate `f` (|f| < 2⁶³, as a road position in grid
+/// units always is; beyond, the saturated ends, as before), bit for bit, without the libm call that the baseline
+/// x86-64 target makes of `floor` (no SSE4.1 `roundsd`) and with one float-to-integer conversion. `t = ti as f64`
+/// is `f` rounded toward 0. At or below `f`, it is the floor, and `f − t` the fraction (`+ 0.0` makes it +0 for
+/// `f = −0`, as `−0 − floor(−0)` is); above, the floor is `ti − 1` and `t − 1.0` (exact).
 #[inline]
-fn grid_floor(f: f64) -> f64 {
-    let t = f as i64 as f64;
+fn grid_split(f: f64) -> (i64, f64) {
+    let ti = f as i64;
+    let t = ti as f64;
     if t > f {
-        t - 1.0
-    } else if t == f {
-        f // keeps −0
+        (ti.saturating_sub(1), f - (t - 1.0))
     } else {
-        t
+        (ti, (f - t) + 0.0)
     }
 }
 
-/// Catmull-Rom (Keys a = −½) cubic through `p` at `t` ∈ [0, 1) between `p[1]` and `p[2]`.
+/// Catmull-Rom (Keys a = −½) cubic through `p` at `t` ∈ [0, 1) between `p[1]` and `p[2]`:
+/// `0.5 (2 p1 + t ((p2 − p0) + t ((2 p0 − 5 p1 + 4 p2 − p3) + t (3 (p1 − p2) + p3 − p0))))`, evaluated as
+/// [`cubic`] of [`cubic_coefficients`] (the same operations in the same order).
 #[inline]
-fn catmull_rom([p0, p1, p2, p3]: [f64; 4], t: f64) -> f64 {
-    0.5 * (2.0 * p1 + t * ((p2 - p0) + t * ((2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3) + t * (3.0 * (p1 - p2) + p3 - p0))))
+fn catmull_rom(p: [f64; 4], t: f64) -> f64 {
+    cubic(cubic_coefficients(p), t)
+}
+
+/// The bracketed coefficients of [`catmull_rom`]: `[2 p1, p2 − p0, 2 p0 − 5 p1 + 4 p2 − p3, 3 (p1 − p2) + p3 − p0]`.
+#[inline]
+fn cubic_coefficients([p0, p1, p2, p3]: [f64; 4]) -> [f64; 4] {
+    [2.0 * p1, p2 - p0, 2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3, 3.0 * (p1 - p2) + p3 - p0]
+}
+
+/// `0.5 (a + t (b + t (c + t d)))`.
+#[inline]
+fn cubic([a, b, c, d]: [f64; 4], t: f64) -> f64 {
+    0.5 * (a + t * (b + t * (c + t * d)))
 }
 
 impl Band {
+    /// Samples per half-segment, `H = N/2`.
+    #[inline]
+    fn half_len(&self) -> i64 {
+        (self.n / 2) as i64
+    }
+
     /// Catmull-Rom interpolation of the blended grid.
     fn profile(&mut self, x: f64) -> f64 {
-        let f = x / self.dx;
-        let fl = grid_floor(f);
-        let t = f - fl;
-        let p = self.stencil(fl as i64);
+        let (i, t) = grid_split(x / self.dx);
+        let p = self.stencil(i, None);
         catmull_rom(p, t)
     }
 
-    /// [`Band::profile`] through the wheel's stencil: the same grid values (each is `grid(k)`, whichever way
-    /// it is fetched) and the same interpolation, so the same bits.
+    /// [`Band::profile`] through the wheel's cursor: the same grid values (each is `B_j[t]`, whichever way it is
+    /// fetched) and the same interpolation, so the same bits.
+    #[inline(always)]
     fn profile_at(&mut self, x: f64, wheel: Wheel) -> f64 {
         let f = x / self.dx;
-        let fl = grid_floor(f);
-        let t = f - fl;
-        let i = fl as i64;
-        let last = self.cache.stencils[wheel as usize];
-        let p = match i.checked_sub(last.i) {
-            Some(0) if last.valid => last.p,
-            Some(d @ 1..=3) if last.valid => {
-                let d = d as usize;
-                let mut p = [0.0; 4];
-                p[..4 - d].copy_from_slice(&last.p[d..]);
-                for (k, v) in p.iter_mut().enumerate().skip(4 - d) {
-                    *v = self.grid(i - 1 + k as i64);
-                }
-                p
+        let cache = &mut self.cache;
+        let c = &mut cache.cursors[wheel as usize];
+        // In the last cell or the next (floor(f) is `lo` or `hi`; `t` is what [`grid_split`] gives).
+        if f >= c.lo && f < c.hi {
+            return cubic(c.cubic, (f - c.lo) + 0.0);
+        }
+        if f >= c.hi && f < c.next && c.at + 1 < c.end {
+            let a = c.at + 1;
+            if let Some(&p) = cache.blended.get(a..).and_then(|s| s.first_chunk::<4>()) {
+                let t = (f - c.hi) + 0.0;
+                (c.lo, c.hi, c.next, c.at) = (c.hi, c.next, c.next + 1.0, a);
+                c.cubic = cubic_coefficients(p);
+                return cubic(c.cubic, t);
             }
-            _ => self.stencil(i),
-        };
-        self.cache.stencils[wheel as usize] = Stencil { i, p, valid: true };
-        catmull_rom(p, t)
+        }
+        self.profile_at_cell(f, wheel)
     }
 
-    /// Blended grid values at indices `i − 1 … i + 2`.
-    fn stencil(&mut self, i: i64) -> [f64; 4] {
-        let h = (self.n / 2) as i64;
+    /// [`Band::profile_at`] in another cell than the last or the next: the stencil from the wheel's half, or
+    /// looked up (and the half moved).
+    #[inline(never)]
+    fn profile_at_cell(&mut self, f: f64, wheel: Wheel) -> f64 {
+        let (i, t) = grid_split(f);
+        let cache = &mut self.cache;
+        let c = &mut cache.cursors[wheel as usize];
+        let k = i.wrapping_sub(c.origin) as u64;
+        let a = c.start.wrapping_add(k as usize);
+        let p = match cache.blended.get(a..).and_then(|s| s.first_chunk::<4>()) {
+            Some(&p) if k < c.room => {
+                (c.at, c.end) = (a, c.start + c.room as usize);
+                p
+            }
+            _ => self.stencil(i, Some(wheel)),
+        };
+        let c = &mut self.cache.cursors[wheel as usize];
+        // The cell and the next ([`CELL_LIMIT`]: always on a road; else none).
+        let lo = i as f64;
+        (c.lo, c.hi, c.next) = if i.unsigned_abs() < CELL_LIMIT {
+            (lo, lo + 1.0, lo + 2.0)
+        } else {
+            (f64::INFINITY, f64::NEG_INFINITY, f64::NEG_INFINITY)
+        };
+        c.cubic = cubic_coefficients(p);
+        cubic(c.cubic, t)
+    }
+
+    /// Blended grid values at indices `i − 1 … i + 2`. With `wheel`, its cursor follows: to their half (and
+    /// `at`) if they lie in one, else `end` 0.
+    fn stencil(&mut self, i: i64, wheel: Option<Wheel>) -> [f64; 4] {
+        let h = self.half_len();
         let j = (i - 1).div_euclid(h);
         if (i + 2).div_euclid(h) == j {
-            // The whole stencil lies in one half-segment (all but 3 in 32768 calls): two cache look-ups.
-            let t0 = (i - 1 - j * h) as usize;
-            let a = self.slot(j);
-            let b = self.slot(j - 1);
-            let (sa, sb) =
-                (&self.cache.segs[a].2[t0..t0 + 4], &self.cache.segs[b].2[t0 + h as usize..t0 + h as usize + 4]);
-            [sa[0] + sb[0], sa[1] + sb[1], sa[2] + sb[2], sa[3] + sb[3]]
+            let s = self.half(j);
+            let start = s * h as usize;
+            let (room, a) = (h as usize - 3, start + (i - 1 - j * h) as usize);
+            if let Some(w) = wheel {
+                let c = &mut self.cache.cursors[w as usize];
+                *c = Cursor { origin: j * h + 1, start, slot: s, room: room as u64, at: a, end: start + room, ..*c };
+            }
+            let d = &self.cache.blended[a..a + 4];
+            [d[0], d[1], d[2], d[3]]
         } else {
+            if let Some(w) = wheel {
+                self.cache.cursors[w as usize].end = 0;
+            }
+            // Across two halves (3 of every H positions).
             [self.grid(i - 1), self.grid(i), self.grid(i + 1), self.grid(i + 2)]
         }
     }
 
     /// Blended value at grid index `i` (x = i dx).
     fn grid(&mut self, i: i64) -> f64 {
-        let h = (self.n / 2) as i64;
+        let h = self.half_len();
         let j = i.div_euclid(h);
-        let t = (i - j * h) as usize;
-        let a = self.slot(j);
-        let va = self.cache.segs[a].2[t];
-        let b = self.slot(j - 1);
-        va + self.cache.segs[b].2[t + h as usize]
+        let s = self.half(j);
+        self.cache.blended[s * h as usize + (i - j * h) as usize]
     }
 
-    /// Cache slot of segment `j`, generating it (and evicting the least recently used) if needed.
-    fn slot(&mut self, j: i64) -> usize {
+    /// Slot of blended half `j`, blending it (into the slot of the least recently used half that no wheel's
+    /// cursor holds) if needed: `B_j[t] = seg_j[t] + seg_{j−1}[t + H]`, the lower half of segment `j` plus the
+    /// upper half of `j − 1`.
+    fn half(&mut self, j: i64) -> usize {
         self.cache.clock += 1;
         let clock = self.cache.clock;
-        // The last two slots found first: a lookup asks for a segment and the one before it, again and again.
-        let recent = self.cache.recent;
-        let hit = recent.into_iter().find(|&s| self.cache.segs.get(s).is_some_and(|seg| seg.0 == j));
-        if let Some(s) = hit.or_else(|| self.cache.segs.iter().position(|s| s.0 == j)) {
-            self.cache.segs[s].1 = clock;
-            if recent[0] != s {
-                self.cache.recent = [s, recent[0]];
-            }
+        if let Some(s) = self.cache.halves.iter().position(|h| h.0 == j) {
+            self.cache.halves[s].1 = clock;
             return s;
         }
-        let data = self.generate(j);
-        if self.cache.segs.len() < CACHE_SEGMENTS {
-            self.cache.segs.push((j, clock, data));
-            self.cache.segs.len() - 1
+        // Both pending halves taken before a segment is generated, whose other half might evict one.
+        let (lower, upper) = (self.take_pending(2 * j), self.take_pending(2 * j - 1));
+        let lower = lower.unwrap_or_else(|| self.generate_raw(2 * j));
+        let upper = upper.unwrap_or_else(|| self.generate_raw(2 * j - 1));
+        let h = self.n / 2;
+        let c = &mut self.cache;
+        let s = if c.halves.len() < CACHE_HALVES {
+            c.halves.push((j, clock));
+            c.blended.resize(c.halves.len() * h, 0.0);
+            c.halves.len() - 1
         } else {
-            let s = (0..self.cache.segs.len()).min_by_key(|&s| self.cache.segs[s].1).unwrap();
-            self.cache.segs[s] = (j, clock, data);
+            let held = |s: usize| c.cursors.iter().any(|k| k.room > 0 && k.slot == s);
+            let s = (0..c.halves.len()).filter(|&s| !held(s)).min_by_key(|&s| c.halves[s].1).unwrap();
+            c.halves[s] = (j, clock);
             s
+        };
+        for ((v, a), b) in c.blended[s * h..(s + 1) * h].iter_mut().zip(&lower).zip(&upper) {
+            *v = a + b;
         }
+        s
     }
 
-    /// Segment `j`: windowed real part of one inverse FFT.
+    /// Raw half `r` (`seg_{r/2}`, lower half if r is even, upper if odd) if it is pending, taken out.
+    fn take_pending(&mut self, r: i64) -> Option<Vec<f64>> {
+        let p = self.cache.pending.iter().position(|h| h.index == r)?;
+        Some(self.cache.pending.swap_remove(p).data)
+    }
+
+    /// Raw half `r` generated; the other half of the segment is kept pending (evicting the oldest pending one).
+    fn generate_raw(&mut self, r: i64) -> Vec<f64> {
+        let (lower, upper) = self.generate(r.div_euclid(2));
+        let (want, other) = if r.rem_euclid(2) == 0 { (lower, upper) } else { (upper, lower) };
+        let c = &mut self.cache;
+        c.clock += 1;
+        let keep = Half { index: r ^ 1, used: c.clock, data: other };
+        if c.pending.len() < PENDING_HALVES {
+            c.pending.push(keep);
+        } else {
+            let s = (0..c.pending.len()).min_by_key(|&s| c.pending[s].used).unwrap();
+            c.pending[s] = keep;
+        }
+        want
+    }
+
+    /// Segment `j`: windowed real part of one inverse FFT, as its lower and upper halves.
     #[inline(never)]
-    fn generate(&mut self, j: i64) -> Vec<f64> {
+    fn generate(&mut self, j: i64) -> (Vec<f64>, Vec<f64>) {
         let n = self.n;
         if self.cache.window.len() != n {
             self.tables();
@@ -323,7 +476,10 @@ impl Band {
         }
         let plan = self.cache.plan.get_or_insert_with(|| FftPlannerScalar::new().plan_fft_inverse(n)).clone();
         plan.process(&mut buf);
-        buf.iter().zip(&self.cache.window).map(|(c, w)| c.re * w).collect()
+        let (b0, b1) = buf.split_at(n / 2);
+        let (w0, w1) = self.cache.window.split_at(n / 2);
+        let windowed = |b: &[Complex<f64>], w: &[f64]| b.iter().zip(w).map(|(c, w)| c.re * w).collect();
+        (windowed(b0, w0), windowed(b1, w1))
     }
 
     /// The band's window and line amplitudes ([`Cache::window`], [`Cache::amplitudes`]).
@@ -346,11 +502,42 @@ impl Band {
 
 #[cfg(test)]
 mod tests {
-    use super::grid_floor;
+    use super::grid_split;
 
+    /// The floor the lookup used before [`grid_split`]: `f.floor()` for |f| < 2⁶³ (tested below), the
+    /// saturated ends beyond.
+    fn grid_floor(f: f64) -> f64 {
+        let t = f as i64 as f64;
+        if t > f {
+            t - 1.0
+        } else if t == f {
+            f // keeps −0
+        } else {
+            t
+        }
+    }
+
+    /// `grid_split(f)` is `(fl as i64, f − fl)` with `fl = grid_floor(f)`, as the lookup computed it before, for
+    /// every f64 class (and `grid_floor` is `floor` below 2⁶³).
     #[test]
-    fn grid_floor_is_floor() {
-        let edges = [0.0, -0.0, 0.5, -0.5, 1.0, -1.0, 1.0 - f64::EPSILON / 2.0, -(1.0 - f64::EPSILON / 2.0), 4.5e15];
+    fn grid_split_is_floor_and_fraction() {
+        let edges = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.0 - f64::EPSILON / 2.0,
+            -(1.0 - f64::EPSILON / 2.0),
+            4.5e15,
+            -4.5e15 - 0.5,
+            9.3e18,
+            -9.3e18,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
         let mut s = 0x2545f4914f6cdd1du64;
         let samples = (0..100_000).map(|i| {
             s ^= s << 13;
@@ -359,7 +546,12 @@ mod tests {
             ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi(i % 16)
         });
         for f in edges.into_iter().chain(samples) {
-            assert_eq!(grid_floor(f).to_bits(), f.floor().to_bits(), "{f}");
+            let (i, t) = grid_split(f);
+            let fl = grid_floor(f);
+            assert_eq!((i, t.to_bits()), (fl as i64, (f - fl).to_bits()), "{f}");
+            if f.abs() < 9.2e18 {
+                assert_eq!(fl.to_bits(), f.floor().to_bits(), "{f}");
+            }
         }
     }
 }
