@@ -13,7 +13,7 @@
 //!
 //! # Spectral generator
 //! Segments of `N` samples (power of two ≥ 16·(max/min)/0.1, ≤ 65536; defaults: N = 65536, dx = 35.3 mm,
-//! 2316 m = 25.5 lowest wavelengths, 6550 lines) overlap by half and are windowed by `sin(π t/N)`, so
+//! 2316 m = 25.5 lowest wavelengths, 6528 lines) overlap by half and are windowed by `sin(π t/N)`, so
 //! `w₁² + w₂² = 1` and the variance is exactly stationary. Between grid samples: Catmull-Rom cubic, power gain
 //! 0.99624 at max_frequency (0.38 % PSD loss), image power 1e-5. A band wider than 409.6:1 is split into
 //! independent geometric sub-bands. See [`SegmentLayout`] and [`Road::segment_layout`].

@@ -15,7 +15,7 @@
 //!
 //! **Segment length.** `N` is the power of two ≥ 16 (n_hi/n_lo)/0.1, so `L ≥ 16 / n_lo` (the lowest line sits at
 //! ≥ 16 lines; a 1/3 octave at n_lo holds ≥ 3.7 lines). Defaults (0.011…2.83): `dx = 35.3 mm`, `N = 65536`,
-//! `L = 2316 m` (25.5 / n_lo), line spacing 4.3e-4 cycle/m, 6550 lines.
+//! `L = 2316 m` (25.5 / n_lo), line spacing 4.3e-4 cycle/m, 6528 lines (k = 26 … 6553).
 //!
 //! **Sub-bands.** If n_hi/n_lo exceeds 409.6 (so that `N` would exceed 65536), the band is split geometrically into
 //! the fewest sub-bands with ratio ≤ 409.6, each its own independent generator with its own grid; the profile is
