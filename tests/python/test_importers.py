@@ -14,9 +14,9 @@ Importers:
   t_{k+1} - t_k of its own. It sets the start values in Instantiated *and* again in InitializationMode, calls
   fmi2SetupExperiment without a stop time, reads all Real/Integer/Boolean variables after every step, and
   ignores FMI 2.0 Enumeration variables (road.class, road.generator cannot be set from libcosim).
-* The `fmu-runner` crate (Rust, crates.io, a dev-dependency) in `examples/import_fmu.rs`, built by
-  `cargo test --release --all-targets` (this test only runs `cargo build --release --example import_fmu`,
-  a no-op when it is current): a constant communicationStepSize 0.01 with t_k = k * 0.01, and (a separate,
+* The `fmu-runner` crate (Rust, crates.io, a dev-dependency) in `examples/import_fmu.rs`, built
+  with the benchmarks' release build in scripts/test (this test only runs `cargo build --release --example
+  import_fmu`, a no-op when it is current): a constant communicationStepSize 0.01 with t_k = k * 0.01, and (a separate,
   check) with t accumulated as t += 0.01, drifting up to 3.3e-13 s from k/100 by t = 20 s.
 
 Agreement: per signal, max |x - x_fmpy| <= 1e-12 * max(1, RMS(x_fmpy)) (the issue's bound), the time points agree
@@ -200,7 +200,7 @@ def test_libcosim_agrees_with_fmpy(fmpy_run, libcosim_run):
 
 def _rust_importer() -> Path:
     """target/release/examples/import_fmu, built (cargo build --release --example import_fmu) when cargo is there.
-    `cargo test --release --all-targets` (scripts/test) builds it already, so this is a no-op check there."""
+    scripts/test builds it already (with the benchmarks), so this is a no-op check there."""
     cargo = shutil.which("cargo")
     exe = ROOT / "target" / "release" / "examples" / "import_fmu"
     if cargo is None:
