@@ -503,6 +503,15 @@ fn summary(test_mode: bool) {
     println!("   ratio C API / hand-loop floor = {:.2}", step / hand);
     let r12 = m("step/capi_10ms_linear") / floor12;
     println!("   ratio C API (linear) / 12-state floor = {r12:.2} (issue 13 target ≤ 3): {}", verdict(r12 <= 3.0));
+    // What issue 13's targets leave for everything but the exact step's own products (road, screen, statistics,
+    // FMI calls, reads): the kernel alone, which every exact step of the 26 states must run.
+    println!(
+        "   the exact kernel alone (Discrete::step) = {:.2} × the 12-state floor; an hour of it alone {:.3} s \
+         (the hour target < 0.36 s allows {:.0} ns per step in all)",
+        dstep / floor12,
+        dstep * 3.6e6 / 1e9,
+        0.36e9 / 3.6e6
+    );
     println!(
         "one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]",
         verdict(hour < 0.5)
