@@ -35,6 +35,10 @@ impl Model for RideModel {
         variables::VARIABLES
     }
 
+    /// 1: the first run; 2: the run carries its contact and stop mode, airborne times and event counters; 3: the
+    /// damper curves and each damper's piece of its curve.
+    const STATE_VERSION: u32 = 3;
+
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;
         // Outputs read in initialisation mode built this start already (for the same inputs, or it is not taken).

@@ -810,7 +810,7 @@ def blob(new):
         i.step(0.001)
     st, s = i.get_state()
     st2, b = i.serialize(s)
-    assert st == OK and st2 == OK and b[:4] == b"VRFS"
+    assert st == OK and st2 == OK and b[:4] == b"F2CS"
     i.free_state(s)
     return b
 
@@ -833,7 +833,7 @@ def _deserialize_bad(i, data, kind, *needles, full=True):
 
 def test_deserialize_truncated(new, blob):
     n = len(blob)
-    lengths = sorted({0, 1, 3, 4, 5, 8, 11, 12, 13, 20, 40, 49, 50, 57, n // 2, n - 5, n - 4, n - 1})
+    lengths = sorted({0, 1, 3, 4, 5, 8, 11, 12, 13, 15, 16, 17, 20, 40, 53, 54, 61, n // 2, n - 5, n - 4, n - 1})
     i = new()
     for k in lengths:
         _deserialize_bad(i, blob[:k], "deserialize truncated", str(k))
@@ -841,10 +841,10 @@ def test_deserialize_truncated(new, blob):
 
 def test_deserialize_bit_flips(new, blob):
     """Single-bit flips across the whole blob (every bit of the header and the CRC, every 7th bit of the payload):
-    all refused (magic, version, GUID, length or CRC check)."""
+    all refused (magic, versions, GUID, length or CRC check)."""
     n = len(blob)
-    glen = struct.unpack_from("<I", blob, 8)[0]
-    header = 12 + glen + 8
+    glen = struct.unpack_from("<I", blob, 12)[0]
+    header = 16 + glen + 8
     positions = [(p, b) for p in range(header) for b in range(8)]
     positions += [(p, (p * 3) % 8) for p in range(header, n - 4, 7)]
     positions += [(p, b) for p in range(n - 4, n) for b in range(8)]
@@ -862,28 +862,32 @@ def test_deserialize_foreign_bytes(new, blob, fmu_path, md):
     r = random.Random(8608)
     xml = Path(fmu_path).read_bytes()[:2000]
     foreign = [bytes(len(blob)), b"\xff" * len(blob), bytes(r.randrange(256) for _ in range(len(blob))), xml,
-               b"VRFS", b"VRFS" + bytes(200), b"VRFT" + blob[4:], blob + b"\x00", fix_crc(blob + b"\x00" * 4)]
+               b"F2CS", b"F2CS" + bytes(200), b"F2CT" + blob[4:], blob + b"\x00", fix_crc(blob + b"\x00" * 4)]
     i = new()
     for data in foreign:
         _deserialize_bad(i, data, "deserialize foreign bytes")
 
 
 def test_deserialize_other_version_and_other_fmu(new, blob):
-    """A blob with another format version, or of another FMU (another GUID), with a consistent CRC: refused with
-    a sentence naming the version / the GUID."""
+    """A blob with another layout version, another version of the model's state, or of another FMU (another
+    GUID), with a consistent CRC: refused with a sentence naming the version / the GUID."""
     i = new()
-    for v in (0, 1, 2, 4, 0xFFFFFFFF):  # this FMU writes version 3 (issue 15: damper curves and pieces)
+    assert struct.unpack_from("<II", blob, 4) == (4, 3)  # the layout's version; the model's (3: damper curves)
+    for v in (0, 1, 2, 3, 5, 0xFFFFFFFF):
         data = fix_crc(blob[:4] + struct.pack("<I", v) + blob[8:])
-        _deserialize_bad(i, data, "deserialize other version", "version", str(v))
-    glen = struct.unpack_from("<I", blob, 8)[0]
+        _deserialize_bad(i, data, "deserialize other version", "format version", str(v))
+    for v in (0, 1, 2, 4, 0xFFFFFFFF):
+        data = fix_crc(blob[:8] + struct.pack("<I", v) + blob[12:])
+        _deserialize_bad(i, data, "deserialize other model version", "the model's state in version", str(v))
+    glen = struct.unpack_from("<I", blob, 12)[0]
     other = b"{11111111-2222-3333-4444-555555555555}"
     assert len(other) == glen
-    data = fix_crc(blob[:12] + other + blob[12 + glen:])
+    data = fix_crc(blob[:16] + other + blob[16 + glen:])
     _deserialize_bad(i, data, "deserialize other FMU", "GUID", other.decode())
     # announced payload length larger / smaller than what is there
     for delta in (1, -1, 2**40):
-        pl = struct.unpack_from("<Q", blob, 12 + glen)[0] + delta
-        data = fix_crc(blob[:12 + glen] + struct.pack("<Q", pl) + blob[12 + glen + 8:])
+        pl = struct.unpack_from("<Q", blob, 16 + glen)[0] + delta
+        data = fix_crc(blob[:16 + glen] + struct.pack("<Q", pl) + blob[16 + glen + 8:])
         _deserialize_bad(i, data, "deserialize wrong length")
 
 

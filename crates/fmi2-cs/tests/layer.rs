@@ -1148,7 +1148,7 @@ fn serialized_state_continues_bit_identically_in_another_instance() {
     let mut state: fmi2FMUstate = null_mut();
     a.get_state(&mut state);
     let bytes = a.serialize(state);
-    assert_eq!(&bytes[..4], b"VRFS");
+    assert_eq!(bytes[..4], fmu_state::MAGIC);
     assert_eq!(bytes, a.serialize(state), "serialization is deterministic");
     // A buffer that is too small.
     let mut small = vec![0u8; bytes.len() - 1];
@@ -1224,7 +1224,7 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
     check(&flipped, "is corrupted: its CRC-32");
     check(&bytes[..bytes.len() - 3], "is truncated");
     check(&bytes[..6], "is truncated");
-    check(b"PK\x03\x04 this is a zip file, not a state", "do not start with the magic bytes \"VRFS\"");
+    check(b"PK\x03\x04 this is a zip file, not a state", "do not start with the magic bytes \"F2CS\"");
     check(&[], "the 0 bytes are not a serialized FMU state");
 
     // Version and GUID with a valid checksum.
@@ -1234,21 +1234,29 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
         blob[n..].copy_from_slice(&crc.to_le_bytes());
         blob
     };
-    // Version 1 (before contact and stops carried their mode) and a future version are both refused.
-    for other in [1u32, FORMAT_VERSION + 1] {
+    // An older and a future layout are both refused, and so is another version of the model's own encoding.
+    for other in [FORMAT_VERSION - 1, FORMAT_VERSION + 1] {
         let mut v = bytes.clone();
         v[4..8].copy_from_slice(&other.to_le_bytes());
         check(&reseal(v), &format!("has format version {other}; this FMU reads version {FORMAT_VERSION} only."));
     }
+    for other in [0, Toy::STATE_VERSION + 1] {
+        let mut v = bytes.clone();
+        v[8..12].copy_from_slice(&other.to_le_bytes());
+        let expected =
+            format!("holds the model's state in version {other}; this FMU reads version {} only.", Toy::STATE_VERSION);
+        check(&reseal(v), &expected);
+    }
     let mut foreign = bytes.clone();
-    let g = 12 + 1; // a character inside the GUID
+    let g = 16 + 1; // a character inside the GUID
     foreign[g] = b'X';
     check(&reseal(foreign), "belongs to the FMU with GUID");
     // A valid frame around a payload that postcard cannot decode.
     let guid = GUID.as_bytes();
     let mut junk = Vec::new();
-    junk.extend_from_slice(b"VRFS");
+    junk.extend_from_slice(&fmu_state::MAGIC);
     junk.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    junk.extend_from_slice(&Toy::STATE_VERSION.to_le_bytes());
     junk.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     junk.extend_from_slice(guid);
     junk.extend_from_slice(&3u64.to_le_bytes());
@@ -1260,8 +1268,9 @@ fn corrupted_truncated_and_foreign_blobs_are_rejected() {
     let mut payload = postcard::to_allocvec(&snapshot).unwrap();
     payload.push(0);
     let mut extra = Vec::new();
-    extra.extend_from_slice(b"VRFS");
+    extra.extend_from_slice(&fmu_state::MAGIC);
     extra.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    extra.extend_from_slice(&Toy::STATE_VERSION.to_le_bytes());
     extra.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     extra.extend_from_slice(guid);
     extra.extend_from_slice(&(payload.len() as u64).to_le_bytes());

@@ -8,8 +8,9 @@
 //!
 //! | bytes | content |
 //! |---|---|
-//! | 4 | magic `b"VRFS"` |
-//! | 4 | format version, `u32` ([`FORMAT_VERSION`]) |
+//! | 4 | magic `b"F2CS"` |
+//! | 4 | format version of this layout, `u32` ([`FORMAT_VERSION`]) |
+//! | 4 | version of the model's own encoding, `u32` ([`Model::STATE_VERSION`]) |
 //! | 4 + n | GUID of the model: length `u32`, then its UTF-8 bytes |
 //! | 8 | payload length `u64` |
 //! | payload | `postcard` encoding of [`Snapshot`] (state-machine state, experiment, model) |
@@ -20,11 +21,12 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use super::model::{Experiment, Model};
 use super::state_table::State;
 
-/// First four bytes of every serialized FMU state.
-pub const MAGIC: [u8; 4] = *b"VRFS";
-/// Version of the layout above; bumped on any change to it or to [`Snapshot`] (2: the run carries its contact
-/// and stop mode, airborne times and event counters; 3: the damper curves and each damper's piece of its curve).
-pub const FORMAT_VERSION: u32 = 3;
+/// First four bytes of every serialized FMU state ("fmi2-cs state").
+pub const MAGIC: [u8; 4] = *b"F2CS";
+/// Version of the layout above and of [`Snapshot`]'s own fields; a model's changes are its
+/// [`Model::STATE_VERSION`]'s (4: the model's version has its own field; 1 to 3 also counted VehicleRide's
+/// changes, with the magic `b"VRFS"`).
+pub const FORMAT_VERSION: u32 = 4;
 /// Marks a live [`FmuState`] (a best-effort check of pointers handed back by the importer).
 pub(crate) const LIVE_TAG: u64 = 0x4652_4553_5441_5445; // "FRESTATE"
 
@@ -65,7 +67,7 @@ impl<M> Drop for FmuState<M> {
     }
 }
 
-const HEADER_FIXED: usize = 4 + 4 + 4; // magic, version, GUID length
+const HEADER_FIXED: usize = 4 + 4 + 4 + 4; // magic, layout version, model version, GUID length
 const TRAILER: usize = 4; // CRC-32
 
 /// Serializes a snapshot of model `M` (layout in the module docs).
@@ -75,6 +77,7 @@ pub fn serialize<M: Model>(snapshot: &Snapshot<M>) -> Result<Vec<u8>, String> {
     let mut out = Vec::with_capacity(HEADER_FIXED + guid.len() + 8 + payload.len() + TRAILER);
     out.extend_from_slice(&MAGIC);
     out.extend_from_slice(&FORMAT_VERSION.to_le_bytes());
+    out.extend_from_slice(&M::STATE_VERSION.to_le_bytes());
     out.extend_from_slice(&(guid.len() as u32).to_le_bytes());
     out.extend_from_slice(guid);
     out.extend_from_slice(&(payload.len() as u64).to_le_bytes());
@@ -90,7 +93,7 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
     let n = bytes.len();
     if n < MAGIC.len() || bytes[..4] != MAGIC {
         return Err(format!(
-            "the {n} bytes are not a serialized FMU state of this FMU (they do not start with the magic bytes \"VRFS\")."
+            "the {n} bytes are not a serialized FMU state of this FMU (they do not start with the magic bytes \"F2CS\")."
         ));
     }
     if n < HEADER_FIXED {
@@ -102,7 +105,15 @@ pub fn deserialize<M: Model>(bytes: &[u8]) -> Result<Snapshot<M>, String> {
             "the serialized FMU state has format version {version}; this FMU reads version {FORMAT_VERSION} only."
         ));
     }
-    let guid_len = u32::from_le_bytes(bytes[8..12].try_into().unwrap()) as usize;
+    let model_version = u32::from_le_bytes(bytes[8..12].try_into().unwrap());
+    if model_version != M::STATE_VERSION {
+        return Err(format!(
+            "the serialized FMU state holds the model's state in version {model_version}; this FMU reads version {} \
+             only.",
+            M::STATE_VERSION
+        ));
+    }
+    let guid_len = u32::from_le_bytes(bytes[12..16].try_into().unwrap()) as usize;
     let guid_end = HEADER_FIXED.checked_add(guid_len).filter(|&e| e.checked_add(8).is_some_and(|e8| e8 <= n));
     let Some(guid_end) = guid_end else {
         return Err(format!(

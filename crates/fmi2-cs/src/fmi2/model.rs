@@ -320,6 +320,11 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     fn guid() -> &'static str;
     fn variables() -> &'static [Variable<Self>];
 
+    /// Version of the model's serde encoding in serialized FMU states: bump it on any change to the fields the
+    /// model serializes, so that a state saved by an older build is refused with a sentence instead of misread
+    /// (the GUID follows only the variables).
+    const STATE_VERSION: u32 = 1;
+
     /// The variable called `name` in [`Model::variables`] (for scripts, tests and benchmarks that go by name).
     fn variable_named(name: &str) -> Option<&'static Variable<Self>> {
         Self::variables().iter().find(|v| v.name == name)
