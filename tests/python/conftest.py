@@ -15,14 +15,13 @@ import subprocess
 import sys
 from pathlib import Path
 
-import numpy as np
 import pytest
 
 HERE = Path(__file__).resolve().parent
-ROOT = HERE.parents[1]
 if str(HERE) not in sys.path:
     sys.path.insert(0, str(HERE))
 
+from checks import ROOT  # noqa: E402  (tests/python/checks.py)
 from slave import Slave, instantiate_slave  # noqa: E402  (tests/python/slave.py)
 
 
@@ -108,14 +107,3 @@ def slave(unzipdir, model_description):
     yield make
     for s in made:
         s.free()
-
-
-def assert_finite(arr, names):
-    for n in names:
-        col = np.asarray(arr[n], dtype=float)
-        assert np.all(np.isfinite(col)), f"{n} has non-finite values"
-
-
-def rms(x):
-    x = np.asarray(x, dtype=float)
-    return float(np.sqrt(np.mean(x * x)))

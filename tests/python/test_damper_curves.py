@@ -16,7 +16,7 @@ import pytest
 
 import fmu_runs as fr
 import piecewise_reference as pr
-from conftest import HERE
+from checks import HERE
 
 H = 0.001
 AXLES = fr.AXLES

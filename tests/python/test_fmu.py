@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import analytic as an
-from conftest import assert_finite
+from checks import assert_finite
 
 HERE = Path(__file__).resolve().parent
 

@@ -39,7 +39,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from conftest import ROOT
+from checks import ROOT
 
 SEED = 7
 ENGINE_SPEED = 1500.0

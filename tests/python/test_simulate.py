@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import analytic as an
-from conftest import assert_finite, rms
+from checks import assert_finite, rms
 
 T_END = 8.0
 

@@ -18,7 +18,7 @@ import numpy as np
 import pytest
 
 import analytic as an
-from conftest import rms
+from checks import rms
 
 T = 600.0
 DT = 0.01
