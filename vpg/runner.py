@@ -3,6 +3,10 @@
 The numbers are fmpy's own: the run is `fmpy.simulate_fmu` on the extracted FMU with the given start values,
 stop time and output interval; `step_finished` only hands the rows recorded so far to the server (and stops the
 loop when asked), so a drive equals a direct fmpy run with the same arguments bit for bit.
+
+Nothing is kept: `step_finished` empties fmpy's recorder once its rows are handed over, and a drive may have at most
+QUEUE_CHUNKS chunks handed over but not yet sent (the server gives one back per chunk written to the socket). A
+client that stops reading therefore pauses its drive; one that reads nothing for `stall_seconds` ends it.
 """
 
 from __future__ import annotations
@@ -25,6 +29,12 @@ STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 FLUSH_SECONDS = 0.05  # a chunk at least this often, so the page sees the drive move at once
 FLUSH_ROWS = 2000  # and at most this many rows per chunk
 MAX_STOP_TIME = 3600.0
+QUEUE_CHUNKS = 4  # chunks handed to the server but not yet written to the socket, per drive
+STALL_SECONDS = 30.0  # a client that takes no chunk for this long has its drive ended
+
+
+class Stalled(Exception):
+    """The client stopped reading: its drive is ended rather than kept waiting for ever."""
 
 
 class BadRequest(Exception):
@@ -44,6 +54,9 @@ def coerce_start_values(model: Model, raw: dict) -> dict:
         v = vs.get(name)
         if v is None or v.causality not in ("parameter", "input") or v.variability == "constant":
             raise BadRequest(name, f"{name} is not a parameter or input of {model.md.modelName}.")
+        if v.type == "String":  # file names among them: never a client's to choose
+            raise BadRequest(name, f"{name} is a text parameter the form does not offer: the server does not set "
+                                   "it from a request.")
         if isinstance(value, bool) or value is None or not isinstance(value, (int, float, str)):
             if v.type == "Boolean" and isinstance(value, bool):
                 out[name] = value
@@ -77,6 +90,23 @@ def check_experiment(stop_time, output_interval) -> tuple[float, float]:
         raise BadRequest("outputInterval", f"Output interval {h:g} s: must be between 0.001 and 0.1 s "
                                            "and at most the drive time.")
     return t, h
+
+
+def _libc_malloc_trim():
+    try:
+        return C.CDLL(None).malloc_trim  # glibc's; absent elsewhere (musl, macOS), where there is nothing to do
+    except (OSError, AttributeError):
+        return None
+
+
+MALLOC_TRIM = _libc_malloc_trim()
+
+
+def release_memory():
+    """Give freed heap back to the system. Each drive's thread allocates in its own glibc arena; once the thread
+    has ended, the rows it freed stay mapped in that arena (the process never shrank) until trimmed."""
+    if MALLOC_TRIM is not None:
+        MALLOC_TRIM(0)
 
 
 def field_of(message: str, names) -> str | None:
@@ -114,7 +144,7 @@ class Drive:
     from the worker thread (the server forwards them to its event loop)."""
 
     def __init__(self, model: Model, start_values: dict, stop_time: float, output_interval: float,
-                 on_start: Callable, on_chunk: Callable, on_end: Callable):
+                 on_start: Callable, on_chunk: Callable, on_end: Callable, stall_seconds: float = STALL_SECONDS):
         self.model = model
         self.start_values = start_values
         self.stop_time = stop_time
@@ -122,6 +152,9 @@ class Drive:
         self.on_start, self.on_chunk, self.on_end = on_start, on_chunk, on_end
         self.messages: list[dict] = []
         self._stop = threading.Event()
+        self._window = threading.Semaphore(QUEUE_CHUNKS)  # one taken per chunk handed over, given back when sent
+        self.stall_seconds = stall_seconds
+        self.paused = False  # waiting for the client to take a chunk
         self.thread = threading.Thread(target=self._run, name="vpg-drive", daemon=True)
 
     def start(self):
@@ -130,6 +163,26 @@ class Drive:
 
     def stop(self):
         self._stop.set()
+
+    def chunk_sent(self):
+        """The server wrote one of this drive's chunks to its socket: room for the next."""
+        self._window.release()
+
+    def _wait_for_room(self, t: float):
+        """Block the simulation until the client has taken a chunk; end the drive if it takes none for too long."""
+        if self._window.acquire(blocking=False):
+            return
+        self.paused = True
+        waited = time.perf_counter()
+        try:
+            while not self._window.acquire(timeout=0.05):
+                if self._stop.is_set():
+                    return  # the last chunk of a stopped drive goes without waiting (one chunk at most)
+                if time.perf_counter() - waited > self.stall_seconds:
+                    raise Stalled(f"The page took no rows for {self.stall_seconds:g} s, so the drive was ended at "
+                                  f"{t:g} s of simulated time (the server keeps no rows it has not sent).")
+        finally:
+            self.paused = False
 
     def _log(self, status, category, message):
         self.messages.append({"status": STATUS[status] if 0 <= status < len(STATUS) else str(status),
@@ -146,10 +199,12 @@ class Drive:
 
         def flush(recorder):
             nonlocal sent, last_flush
-            rows = recorder.rows[sent:]
+            rows = recorder.rows
             if rows:
+                self._wait_for_room(rows[-1][0])
                 self.on_chunk(np.array(rows, dtype=np.float64))
                 sent += len(rows)
+                rows.clear()  # fmpy's recorder would otherwise keep every row of the drive
             last_flush = time.perf_counter()
 
         recorder_ref = {}  # fmpy's recorder, for the last flush after its loop
@@ -164,7 +219,7 @@ class Drive:
                 values = fmu.getReal([vs[n].valueReference for n in names])
                 self.on_start([c[0] for c in recorder.cols], dict(zip(names, values)))
                 flush(recorder)
-            elif len(recorder.rows) - sent >= FLUSH_ROWS or time.perf_counter() - last_flush >= FLUSH_SECONDS:
+            elif len(recorder.rows) >= FLUSH_ROWS or time.perf_counter() - last_flush >= FLUSH_SECONDS:
                 flush(recorder)
             return not self._stop.is_set()
 
@@ -178,6 +233,9 @@ class Drive:
                 flush(recorder_ref["r"])
             if self._stop.is_set():
                 status = "stopped"
+        except Stalled as e:
+            status = "stalled"
+            self.messages.append({"status": "Error", "category": "server", "message": str(e)})
         except FMICallException as e:
             status = "error"
             self.messages.append({"status": "Error", "category": "fmpy",
@@ -197,5 +255,7 @@ class Drive:
                 f = field_of(m["message"], self.start_values.keys())
                 if f and f not in errors:
                     errors[f] = m["message"]
+        self._keep = None
+        release_memory()
         self.on_end({"status": status, "rows": sent, "wall": time.perf_counter() - t0,
                      "messages": self.messages, "fieldErrors": errors})

@@ -180,7 +180,9 @@ def test_stop_ends_a_drive_early(server):
         ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 3600, "outputInterval": 0.01}))
         r = receive_drive(ws, 1, DriveResult(), on_chunk=stop_once)
     assert r.end["status"] == "stopped"
+    # stopped before the drive could have finished: its last row is short of the hour, and the row count says so
     assert 0 < r.rows.shape[0] < 360001
+    assert r.col("time")[-1] < 3600 - 0.01
     assert r.end["rows"] == r.rows.shape[0]
     t = r.col("time")
     assert np.all(np.diff(t) > 0)
@@ -196,8 +198,11 @@ def test_closed_socket_stops_its_drive(server):
     t0 = time.monotonic()
     while get_json(server + "/api/health")["drives"] and time.monotonic() - t0 < 10:
         time.sleep(0.05)
-    # an hour's drive takes about a minute here: ended within seconds means the closed socket stopped it
-    assert get_json(server + "/api/health")["drives"] == 0
+    health = get_json(server + "/api/health")
+    assert health["drives"] == 0
+    # the closed socket stopped it, before it could have finished: fewer rows than the hour's 360001
+    assert health["lastEnd"]["status"] == "stopped", health
+    assert 0 < health["lastEnd"]["rows"] < 360001, health
 
 
 def test_first_rows_arrive_at_once_for_a_long_drive(server):

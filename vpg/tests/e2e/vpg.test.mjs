@@ -161,14 +161,18 @@ test("Two tabs drive independently; overlay, CSV and PNG export", async () => {
 });
 
 test("A closed tab stops its drive; Stop stops one", async () => {
-  const health = async () => (await (await fetch(server.url + "api/health")).json()).drives;
+  const healthJson = async () => (await fetch(server.url + "api/health")).json();
+  const health = async () => (await healthJson()).drives;
   assert.equal(await health(), 0);
   const { page, context, errors } = await openPage(browser, server.url);
   await page.fill("#stopTime", "3600");
   await page.click("#drive");
   await page.waitForFunction(() => window.__vpg.state.selected?.n > 0);
   await page.click("#stop");
-  await page.waitForFunction(() => window.__vpg.state.selected.status === "stopped");
+  await page.waitForFunction(() => window.__vpg.state.selected.status !== "running");
+  const stopped = await page.evaluate(() => { const r = window.__vpg.state.selected; return { status: r.status, tLast: r.tLast, n: r.n }; });
+  assert.equal(stopped.status, "stopped");
+  assert.ok(stopped.tLast < 3600 - 0.01 && stopped.n < 360001, `Stop came after the drive had finished: ${JSON.stringify(stopped)}`);
   assert.equal(await page.isEnabled("#drive"), true);
   await page.click("#drive");
   await page.waitForFunction(() => window.__vpg.state.selected?.n > 0);
@@ -178,6 +182,9 @@ test("A closed tab stops its drive; Stop stops one", async () => {
   const t0 = Date.now();
   while ((await health()) > 0 && Date.now() - t0 < 10000) await new Promise((r) => setTimeout(r, 50));
   assert.equal(await health(), 0, "the closed tab's drive is still running");
+  const { lastEnd } = await healthJson();
+  assert.equal(lastEnd.status, "stopped", "the closed tab's drive was not stopped");
+  assert.ok(lastEnd.rows > 0 && lastEnd.rows < 360001, `the closed tab's drive ran to its end: ${JSON.stringify(lastEnd)}`);
 });
 
 test("Benchmark (printed, not asserted): Drive → first frame and → verdict; scene frame rate", async () => {

@@ -1,0 +1,219 @@
+"""The server under load: admission (at most K drives), backpressure (a client that stops reading pauses its drive,
+then ends it), memory bounded by the chunk and given back after the drives, and a bounded load test on 127.0.0.1.
+
+The load test's size is bounded (VPG_LOAD_DRIVES drives, default 120; 400 and more is the long profile) and it prints
+the server's memory (resident set) before, at the peak and after.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import statistics
+import threading
+import time
+import urllib.request
+
+import psutil
+import pytest
+from websockets.sync.client import connect
+
+from client import DriveResult, drive, get_json, receive_drive, ws_url
+from vpg_server import run_server
+
+MAX_DRIVES = 2
+STALL_SECONDS = 3.0
+MB = 1 << 20
+
+
+@pytest.fixture(scope="module")
+def small(fmu_path, tmp_path_factory):
+    """A server taking 2 drives at once, that ends a drive whose client reads nothing for 3 s."""
+    with run_server(fmu_path, tmp_path_factory.mktemp("vpg-small"), "--max-drives", str(MAX_DRIVES),
+                    "--stall-seconds", str(STALL_SECONDS)) as s:
+        yield s
+
+
+def rss(server) -> int:
+    return psutil.Process(server.proc.pid).memory_info().rss
+
+
+def wait_for(predicate, seconds, what):
+    t0 = time.monotonic()
+    while time.monotonic() - t0 < seconds:
+        value = predicate()
+        if value:
+            return value
+        time.sleep(0.05)
+    raise AssertionError(f"{what}: not within {seconds} s")
+
+
+class Reader(threading.Thread):
+    """A socket that drives once and reads everything until the end message (or until told to stop the drive)."""
+
+    def __init__(self, base, stop_time, output_interval=0.01, start_values=None):
+        super().__init__(daemon=True)
+        self.url = ws_url(base)
+        self.request = json.dumps({"type": "drive", "startValues": start_values or {}, "stopTime": stop_time,
+                                   "outputInterval": output_interval})
+        self.ws = None
+        self.result = DriveResult()
+        self.first_chunk = threading.Event()
+        self.start()
+
+    def run(self):
+        try:
+            with connect(self.url, max_size=None) as self.ws:
+                self.ws.send(self.request)
+                receive_drive(self.ws, 1, self.result, on_chunk=lambda r: self.first_chunk.set())
+        finally:
+            self.first_chunk.set()
+
+    def stop(self):
+        self.ws.send(json.dumps({"type": "stop"}))
+        self.join(60)
+        return self.result
+
+
+def test_at_most_k_drives_then_busy_with_a_sentence_and_health_answers(small):
+    assert get_json(small.url + "/api/health")["maxDrives"] == MAX_DRIVES
+    long = [Reader(small.url, 3600) for _ in range(MAX_DRIVES)]
+    for r in long:
+        assert r.first_chunk.wait(60)
+    assert get_json(small.url + "/api/health")["drives"] == MAX_DRIVES
+    extra = drive(small.url, {}, 1.0)
+    assert extra.end["status"] == "busy", extra.end
+    assert extra.end["rows"] == 0 and extra.chunks == []
+    sentence = extra.end["messages"][0]["message"]
+    assert f"--max-drives {MAX_DRIVES}" in sentence and sentence.endswith("."), sentence
+    # /api/health at full load (figures printed, not asserted: the machine is shared)
+    times = []
+    for _ in range(20):
+        t0 = time.perf_counter()
+        with urllib.request.urlopen(small.url + "/api/health", timeout=10) as resp:
+            assert json.loads(resp.read())["drives"] == MAX_DRIVES
+        times.append(time.perf_counter() - t0)
+        time.sleep(0.02)
+    print(f"\n/api/health with {MAX_DRIVES} drives running: median {statistics.median(times) * 1e3:.1f} ms, "
+          f"max {max(times) * 1e3:.1f} ms over {len(times)} requests")
+    ended = [r.stop() for r in long]
+    for r in ended:
+        assert r.end["status"] == "stopped" and r.col("time")[-1] < 3600 - 0.01
+    wait_for(lambda: get_json(small.url + "/api/health")["drives"] == 0, 10, "the stopped drives end")
+    assert drive(small.url, {}, 1.0).end["status"] == "completed"  # the places came back
+
+
+def test_a_new_drive_on_the_same_socket_takes_the_place_of_its_own(small):
+    """A tab at the limit may drive again: its running drive gives its place back first."""
+    other = Reader(small.url, 3600)
+    assert other.first_chunk.wait(60)
+    with connect(ws_url(small.url), max_size=None) as ws:
+        ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 3600}))
+        first = DriveResult()
+        ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 1.0}))
+        receive_drive(ws, 1, first)
+        second = receive_drive(ws, 2, DriveResult())
+    assert first.end["status"] == "stopped"
+    assert second.end["status"] == "completed" and second.rows.shape[0] == 101
+    other.stop()
+
+
+def test_a_client_that_stops_reading_pauses_its_drive_then_ends_it(small):
+    before = rss(small)
+    # max_queue=1: the client's own reader stops taking frames off the socket once one waits unread
+    with connect(ws_url(small.url), max_size=None, max_queue=1) as ws:
+        ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 3600, "outputInterval": 0.001}))
+        wait_for(lambda: get_json(small.url + "/api/health")["paused"] == 1, 60, "the unread drive pauses")
+        paused_rss = rss(small)
+        wait_for(lambda: get_json(small.url + "/api/health")["drives"] == 0, STALL_SECONDS + 30,
+                 "the stalled drive ends")
+        r = receive_drive(ws, 1, DriveResult())
+    assert r.end["status"] == "stalled", r.end
+    server_says = [m["message"] for m in r.end["messages"] if m["category"] == "server"]
+    assert len(server_says) == 1 and f"took no rows for {STALL_SECONDS:g} s" in server_says[0], r.end["messages"]
+    # it was paused, not dropped: every row it made was sent, and it made far fewer than the hour's
+    assert r.end["rows"] == r.rows.shape[0] < 3600001 // 10
+    print(f"\nunread 1 ms drive paused after {r.rows.shape[0]} rows; server {before / MB:.0f} MB before, "
+          f"{paused_rss / MB:.0f} MB while paused")
+
+
+def test_memory_of_a_drive_is_bounded_by_the_chunk(small):
+    """A 120 s drive at 1 ms (120001 rows × the outputs): the server's peak growth stays a fraction of the run's size
+    as float64 (fmpy's recorder, as tuples of Python floats, would keep several times that)."""
+    before = rss(small)
+    peak = [before]
+    done = threading.Event()
+
+    def watch():
+        while not done.is_set():
+            peak[0] = max(peak[0], rss(small))
+            time.sleep(0.01)
+
+    w = threading.Thread(target=watch, daemon=True)
+    w.start()
+    r = drive(small.url, {}, 120.0, 0.001)
+    done.set()
+    w.join()
+    assert r.end["status"] == "completed" and r.rows.shape[0] == 120001
+    run_bytes = r.rows.nbytes
+    growth = peak[0] - before
+    print(f"\n120 s drive at 1 ms: {run_bytes / MB:.1f} MB of rows as float64; server grew by {growth / MB:.1f} MB "
+          f"at its peak ({before / MB:.0f} → {peak[0] / MB:.0f} MB)")
+    assert growth < run_bytes / 2
+
+
+def test_load_bounded_drives_then_memory_comes_back(small):
+    """VPG_LOAD_DRIVES drives by K clients at once, while one more client keeps asking and is told "busy"."""
+    count = int(os.environ.get("VPG_LOAD_DRIVES", "200"))
+    deadline = time.monotonic() + 300  # stops by itself whatever happens
+    start_rss = rss(small)
+    peak = start_rss
+    statuses: dict[str, int] = {}
+    extra: dict[str, int] = {}
+    lock = threading.Lock()
+    todo = list(range(count))
+    running = threading.Event()
+    running.set()
+
+    def worker():
+        nonlocal peak
+        while time.monotonic() < deadline:
+            with lock:
+                if not todo:
+                    return
+                i = todo.pop()
+            while True:  # the extra client may have taken a place between two drives: ask again
+                r = drive(small.url, {"road.seed": i % 17, "vehicle.speed": 10.0 + i % 20}, 4.0, 0.002)
+                if r.end["status"] != "busy" or time.monotonic() > deadline:
+                    break
+                time.sleep(0.01)
+            with lock:
+                statuses[r.end["status"]] = statuses.get(r.end["status"], 0) + 1
+                peak = max(peak, rss(small))
+
+    def knocker():
+        while running.is_set() and time.monotonic() < deadline:
+            status = drive(small.url, {}, 0.5).end["status"]
+            extra[status] = extra.get(status, 0) + 1
+            time.sleep(0.05)
+
+    t0 = time.monotonic()
+    workers = [threading.Thread(target=worker, daemon=True) for _ in range(MAX_DRIVES)]
+    knock = threading.Thread(target=knocker, daemon=True)
+    for w in workers:
+        w.start()
+    knock.start()
+    for w in workers:
+        w.join(310)
+    running.clear()
+    knock.join(30)
+    wall = time.monotonic() - t0
+    wait_for(lambda: get_json(small.url + "/api/health")["drives"] == 0, 10, "every drive ends")
+    end_rss = rss(small)
+    print(f"\nload: {count} drives of 4 s at 2 ms by {MAX_DRIVES} clients at once in {wall:.1f} s: {statuses}; "
+          f"one more client meanwhile: {extra}; server {start_rss / MB:.0f} MB at start, {peak / MB:.0f} MB at the "
+          f"peak, {end_rss / MB:.0f} MB after")
+    assert sum(statuses.values()) == count, f"stopped by the time bound after {sum(statuses.values())} drives"
+    assert statuses == {"completed": count}, statuses
+    assert extra.get("busy", 0) > 0 and set(extra) <= {"busy", "completed"}, extra
+    assert end_rss - start_rss < 100 * MB
