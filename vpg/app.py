@@ -59,7 +59,8 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
                 f"{max_drives}): drive again when one has ended.")
 
     async def server_drive(sv, t, h):
-        """A drive the server makes for itself (a run to save, a CSV export), as ("start", columns), ("rows", array)
+        """A drive the server makes for itself (a run to save, a CSV export), as ("start", (columns, scene
+        parameters)), ("rows", array)
         … ("end", summary); it takes one of the max_drives places like a tab's drive, and stops when left."""
         if len(active) >= max_drives:
             raise Busy(busy_sentence())
@@ -73,7 +74,7 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
             active.discard(d)
             post(("end", summary))
 
-        d = Drive(model, sv, t, h, on_start=lambda cols, meta: post(("start", cols)),
+        d = Drive(model, sv, t, h, on_start=lambda cols, meta: post(("start", (cols, meta))),
                   on_chunk=lambda rows: post(("rows", rows)), on_end=on_end, stall_seconds=stall_seconds)
         active.add(d)
         d.start()

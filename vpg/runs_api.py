@@ -93,10 +93,10 @@ def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> l
         sv, t, h = drive_request(model, form, body)
         rows_expected = int(round(t / h)) + 1
         k = check_decimation(body.get("decimation", 1), rows_expected)
-        columns, kept, last, n, summary = None, [], None, 0, None
+        columns, meta, kept, last, n, summary = None, {}, [], None, 0, None
         async for kind, payload in server_drive(sv, t, h):
             if kind == "start":
-                columns = payload
+                columns, meta = payload
             elif kind == "rows":
                 index = np.arange(n, n + len(payload))
                 kept.append(payload[index % k == 0])
@@ -108,7 +108,7 @@ def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> l
             raise BadRequest(None, f"The run did not complete ({summary['status']}), so it was not saved"
                                    + (f": {bad[0]}" if bad else "."))
         series = np.vstack(kept + ([last] if (n - 1) % k else []))
-        request_saved = {"startValues": sv, "stopTime": t, "outputInterval": h}
+        request_saved = {"startValues": sv, "stopTime": t, "outputInterval": h, "meta": meta}  # meta: for the scene
         return JSONResponse(lib.save(name, note, request_saved, columns, series, k, n), status_code=201)
 
     async def one_run(request):
@@ -137,11 +137,12 @@ def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> l
         sv, t, h = drive_request(model, form, {"startValues": start_values, "stopTime": q.get("stopTime", t_default),
                                                "outputInterval": q.get("outputInterval", 0.01)})
         chunks = server_drive(sv, t, h)
-        kind, columns = await chunks.__anext__()  # refuses (Busy) before the response starts
+        kind, first = await chunks.__anext__()  # refuses (Busy) before the response starts
         if kind != "start":
             await chunks.aclose()
-            bad = [m["message"] for m in columns["messages"] if m["status"] in ("Error", "Fatal", "Discard")]
-            raise BadRequest(None, bad[0] if bad else f"The run ended at once ({columns['status']}).")
+            bad = [m["message"] for m in first["messages"] if m["status"] in ("Error", "Fatal", "Discard")]
+            raise BadRequest(None, bad[0] if bad else f"The run ended at once ({first['status']}).")
+        columns = first[0]
 
         async def lines():
             try:

@@ -1,7 +1,8 @@
 // Shared pieces of the browser tests: the server (python -m vpg, as ./scripts/vpg starts it), Debian's Chromium
 // through playwright-core, console-error capture, direct fmpy answers (reference.py) and the output folder.
 import { spawn, spawnSync } from "node:child_process";
-import { mkdirSync } from "node:fs";
+import { mkdirSync, mkdtempSync } from "node:fs";
+import { tmpdir } from "node:os";
 import { dirname, join, resolve } from "node:path";
 import { fileURLToPath } from "node:url";
 import { createRequire } from "node:module";
@@ -16,16 +17,17 @@ mkdirSync(OUT, { recursive: true });
 const PYTHON = join(ROOT, ".venv", "bin", "python");
 const FMU = process.env.VEHICLE_RIDE_FMU || join(ROOT, "build", "VehicleRide.fmu");
 
-export function startServer() {
+// A server with a run library of its own (never the user's), kept across restarts when the same `data` is given.
+export function startServer(data = mkdtempSync(join(tmpdir(), "vpg-e2e-data-")), args = []) {
   return new Promise((ok, fail) => {
-    const proc = spawn(PYTHON, ["-m", "vpg", "--port", "0", "--fmu", FMU], {
+    const proc = spawn(PYTHON, ["-m", "vpg", "--port", "0", "--fmu", FMU, "--data", data, ...args], {
       cwd: ROOT, env: { ...process.env, PYTHONPATH: ROOT }, stdio: ["ignore", "pipe", "pipe"],
     });
     let out = "";
     proc.stdout.on("data", (b) => {
       out += b;
       const m = out.match(/http:\/\/[\d.]+:\d+\//);
-      if (m) ok({ url: m[0], stop: () => proc.kill("SIGTERM") });
+      if (m) ok({ url: m[0], data, stop: () => proc.kill("SIGTERM") });
     });
     proc.stderr.on("data", (b) => process.stderr.write(b));
     proc.on("exit", (code) => fail(new Error(`server exited (${code}): ${out}`)));

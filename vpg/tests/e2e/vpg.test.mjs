@@ -147,8 +147,8 @@ test("Two tabs drive independently; overlay, CSV and PNG export", async () => {
   assert.match(await page.textContent('#runTable tr[data-run="2"] .diff'), /front stiffness 60 kN\/m/);
   const [csv] = await Promise.all([page.waitForEvent("download"), page.click("#exportCsv")]);
   const text = readFileSync(await csv.path(), "utf8").trim().split("\n");
-  const n = await page.evaluate(() => window.__vpg.state.selected.n);
-  assert.equal(text.length, n + 1);
+  const n = await page.evaluate(() => window.__vpg.state.selected.received);
+  assert.equal(text.length, n + 1); // every row: the server's export, not the page's copy
   const header = text[0].split(","), last = text[n].split(",");
   assert.equal(header[0], "time");
   assert.equal(Number(last[header.indexOf("comfort.seat.aw")]), Number(await page.getAttribute("#v-aw", "data-value")));
@@ -185,6 +185,76 @@ test("A closed tab stops its drive; Stop stops one", async () => {
   const { lastEnd } = await healthJson();
   assert.equal(lastEnd.status, "stopped", "the closed tab's drive was not stopped");
   assert.ok(lastEnd.rows > 0 && lastEnd.rows < 360001, `the closed tab's drive ran to its end: ${JSON.stringify(lastEnd)}`);
+});
+
+test("Run library: save, reload, the run is there, compare with a new run, rename, delete", async () => {
+  const { page, context, errors } = await openPage(browser, server.url);
+  await setField(page, "road.seed", 21);
+  await page.fill("#stopTime", "8");
+  const first = await driveAndWait(page);
+  assert.equal(first.status, "completed");
+  const aw = Number(await page.getAttribute("#v-aw", "data-value"));
+  await page.fill("#saveName", "seed 21");
+  await page.fill("#saveNote", "before the stiffer front");
+  await page.selectOption("#saveDecimation", "10");
+  await page.click("#saveRun");
+  await page.waitForSelector('#savedTable tbody tr');
+  await page.reload();
+  await page.waitForFunction(() => document.querySelector("#status")?.textContent.includes("press Drive"));
+  const row = page.locator("#savedTable tbody tr");
+  assert.equal(await row.count(), 1, "the saved run is not listed after a reload");
+  assert.equal(await row.locator(".name").textContent(), "seed 21");
+  assert.equal(await row.locator(".note").textContent(), "before the stiffer front");
+  assert.match(await row.textContent(), /81 \/ 801/); // every 10th of 801 rows
+  // a new run, then the saved one overlaid on it: its verdict is the first run's, bit for bit
+  await setField(page, "road.seed", 21);
+  await setField(page, "suspension.front.stiffness", 60);
+  await page.fill("#stopTime", "8");
+  const second = await driveAndWait(page);
+  await row.locator(".compare").click();
+  await page.waitForFunction(() => window.__vpg.state.runs.some((r) => r.status === "saved"));
+  const saved = await page.evaluate(() => {
+    const r = window.__vpg.state.runs.find((q) => q.status === "saved");
+    return { id: r.id, overlay: r.overlay, aw: r.last("comfort.seat.aw"), n: r.n, label: r.label };
+  });
+  assert.equal(saved.aw, aw);
+  assert.equal(saved.overlay, true);
+  assert.equal(saved.n, 81);
+  assert.equal(await page.evaluate(() => window.__vpg.state.selected.id), second.id, "the new run stays selected");
+  assert.match(await page.textContent(`#runTable tr[data-run="${saved.id}"]`), /seed 21/);
+  assert.ok(await page.locator(`#runTable tr[data-run="${saved.id}"] input`).isChecked());
+  await shot(page, "library-compare.png");
+  page.once("dialog", (d) => d.accept("seed 21, soft front"));
+  await row.locator(".rename").click();
+  await page.waitForFunction(() => document.querySelector("#savedTable .name")?.textContent === "seed 21, soft front");
+  await row.locator(".delete").click();
+  await page.waitForFunction(() => document.querySelectorAll("#savedTable tbody tr").length === 0);
+  assert.deepEqual((await (await fetch(server.url + "api/runs")).json()).runs, []);
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
+test("A server at its limit of drives says so next to the form; the page drives when a place is free", async () => {
+  const one = await startServer(undefined, ["--max-drives", "1"]);
+  try {
+    const tabs = [await openPage(browser, one.url), await openPage(browser, one.url)];
+    const [a, b] = tabs.map((t) => t.page);
+    await a.fill("#stopTime", "3600");
+    await a.click("#drive");
+    await a.waitForFunction(() => window.__vpg.state.selected?.n > 0);
+    await b.fill("#stopTime", "2");
+    await driveAndWait(b);
+    const sentence = await b.textContent("#generalError");
+    assert.match(sentence, /as many as it takes at once \(--max-drives 1\)/);
+    assert.match(await b.textContent("#status"), /--max-drives 1/);
+    await a.click("#stop");
+    await a.waitForFunction(() => window.__vpg.state.selected.status === "stopped");
+    const run = await driveAndWait(b);
+    assert.equal(run.status, "completed");
+    for (const t of tabs) { assert.deepEqual(t.errors, []); await t.context.close(); }
+  } finally {
+    one.stop();
+  }
 });
 
 test("Benchmark (printed, not asserted): Drive → first frame and → verdict; scene frame rate", async () => {

@@ -1,6 +1,7 @@
 // The virtual proving ground page: form → Drive (WebSocket) → runs streamed in → scene, plots, verdict, table.
 import { Form, fmt } from "./form.js";
-import { Run } from "./runs.js";
+import { Run, MAX_ROWS } from "./runs.js";
+import { Library } from "./library.js";
 import { Scene } from "./scene.js";
 import { Plots } from "./plots.js";
 
@@ -60,7 +61,8 @@ function onMessage(msg) {
       if (state.selected === run) select(state.runs[state.runs.length - 1] || null);
       setStatus(`run #${run.id} refused: ${bad.length ? bad[0].message : msg.status}`);
     } else {
-      setStatus(`run #${run.id} ${msg.status}: ${fmt(run.tLast)} s simulated in ${msg.wall.toFixed(2)} s`);
+      const kept = run.stride > 1 ? `; the page keeps every ${run.stride}th of its ${run.received} rows for the plots (at most ${MAX_ROWS}), the CSV export has them all` : "";
+      setStatus(`run #${run.id} ${msg.status}: ${fmt(run.tLast)} s simulated in ${msg.wall.toFixed(2)} s${kept}`);
     }
     renderTable();
     if (state.selected === run) { showVerdict(run); plots.update(plotRuns()); }
@@ -156,9 +158,10 @@ function renderTable() {
     const vals = r.columns ? ["comfort.seat.aw", "comfort.seat.vdv", "comfort.seat.mtvv", "comfort.seat.crestFactor"].map((n) => r.last(n).toPrecision(4)) : ["", "", "", ""];
     const diff = Object.entries(r.startValues && r.columns ? r.startValues : r.requested || {}).map(([k, v]) => state.form.describe(k, v)).join("; ") || "none";
     tr.innerHTML = `<td><input type="checkbox" ${r.overlay ? "checked" : ""} ${r === state.selected ? "disabled" : ""} title="overlay on the selected run"></td>
-      <td><span class="swatch" style="background:${r.color}"></span>#${r.id}</td>${vals.map((x) => `<td>${x}</td>`).join("")}
+      <td><span class="swatch" style="background:${r.color}"></span>#${r.id}${r.label ? ` <span class="label"></span>` : ""}</td>${vals.map((x) => `<td>${x}</td>`).join("")}
       <td>${r.columns ? reactionName(r.last("comfort.reaction")) : ""}</td><td>${r.columns ? liftOffs(r) : ""}</td>
       <td>${r.status}${r.status === "running" ? ` ${fmt(Math.round(r.tLast))} s` : ""}</td><td class="diff">${diff}</td>`;
+    if (r.label) tr.querySelector(".label").textContent = r.label;
     tr.querySelector("input").addEventListener("click", (ev) => { ev.stopPropagation(); r.overlay = ev.target.checked; plots.update(plotRuns()); });
     tr.addEventListener("click", () => select(r));
     tb.appendChild(tr);
@@ -175,10 +178,17 @@ function download(blob, name) {
   setTimeout(() => { URL.revokeObjectURL(a.href); a.remove(); }, 1000);
 }
 
+// Every row, from the server (it drives the run again: the same rows bit for bit); the page keeps fewer.
 function exportCsv() {
   const r = state.selected;
   if (!r || !r.n) return;
-  download(new Blob([r.csv()], { type: "text/csv" }), `vehicleride-run-${r.id}.csv`);
+  const q = new URLSearchParams({ startValues: JSON.stringify(r.startValues), stopTime: String(r.stopTime), outputInterval: String(r.outputInterval) });
+  const a = document.createElement("a");
+  a.href = `/api/export?${q}`;
+  a.download = `vehicleride-run-${r.id}.csv`;
+  document.body.appendChild(a);
+  a.click();
+  a.remove();
 }
 
 function exportPng() {
@@ -225,7 +235,7 @@ function exportPng() {
 }
 
 // ---- the frame loop: playback, scene, plots ---------------------------------------------------------------------
-let scene, plots, lastNow = performance.now();
+let scene, plots, library, lastNow = performance.now();
 function frame(now) {
   const dt = Math.min(0.1, (now - lastNow) / 1000);
   lastNow = now;
@@ -295,6 +305,9 @@ async function main() {
     if (r) state.t = Math.min(r.tLast, Number(scrub.value) * r.stopTime);
   });
   $("exportCsv").addEventListener("click", exportCsv);
+  library = new Library({ state, select, renderTable, setStatus, refreshPlots: () => plots.update(plotRuns()) });
+  window.__vpg.library = library;
+  await library.refresh();
   $("exportPng").addEventListener("click", exportPng);
   window.addEventListener("resize", () => { plots.key = ""; plots.update(plotRuns()); });
   setStatus(`${state.model.modelName}: set the parameters and press Drive`);
