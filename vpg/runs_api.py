@@ -46,8 +46,9 @@ def check_decimation(raw, rows: int) -> int:
     k = int(raw)
     kept = (rows - 1) // k + 2
     if kept > MAX_STORED_ROWS:
+        least = rows // MAX_STORED_ROWS + 1
         raise BadRequest("decimation", f"Keeping every {k}. of {rows} rows would store {kept}, more than "
-                                       f"{MAX_STORED_ROWS}: pick a decimation of at least {rows // MAX_STORED_ROWS + 1}.")
+                                       f"{MAX_STORED_ROWS}: pick a decimation of at least {least}.")
     return k
 
 
