@@ -50,10 +50,10 @@ export class Library {
     for (const s of this.saved) {
       const tr = document.createElement("tr");
       tr.dataset.saved = String(s.id);
-      tr.innerHTML = `<td class="name"></td><td class="note"></td><td>${s.request.stopTime} s</td>
-        <td title="rows kept of the run's rows">${s.storedRows} / ${s.rows}</td><td class="aw">${s.last["comfort.seat.aw"].toPrecision(4)}</td>
-        <td><button type="button" class="compare">Compare</button> <button type="button" class="rename">Rename</button>
-        <button type="button" class="delete">Delete</button></td>`;
+      tr.innerHTML = `<td><div class="name"></div><div class="note"></div>
+        <div class="facts">${s.request.stopTime} s · <span title="rows kept of the run's rows">${s.storedRows} / ${s.rows} rows</span> ·
+        a<sub>w</sub> ${s.last["comfort.seat.aw"].toPrecision(4)} m/s²</div></td>
+        <td class="actions"><button type="button" class="compare">Compare</button><button type="button" class="rename">Rename</button><button type="button" class="delete">Delete</button></td>`;
       tr.querySelector(".name").textContent = s.name;
       tr.querySelector(".note").textContent = s.note;
       tr.querySelector(".compare").addEventListener("click", () => this.compare(s));
