@@ -49,6 +49,8 @@ class OriginPolicy:
         self.allowed_hosts = {urlsplit(o).netloc for o in self.allowed}
 
     def _own_host(self, host: str) -> bool:
+        if not host.rpartition("]")[2].count(":"):
+            host += ":80"  # browsers leave out the default port
         if host in self.own_hosts or host in self.allowed_hosts:
             return True
         if self.any_address:  # listening on every address: any address of it, by number, or localhost

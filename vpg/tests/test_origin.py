@@ -76,3 +76,20 @@ def test_allow_origin_names_one_more(trusting_server):
     assert handshake_status(trusting_server, "http://tools.example:9001") == 403
     assert handshake_status(trusting_server, "http://evil.example") == 403
     assert api_status(trusting_server + "/api/model", {"Origin": "http://tools.example:9000"})[0] == 200
+
+
+def test_the_policy_on_the_default_port_and_on_every_address():
+    """Browsers leave out port 80; with --host 0.0.0.0 any address by number (and localhost) is the server's."""
+    from vpg.origin import OriginPolicy
+
+    on_80 = OriginPolicy("127.0.0.1", 80)
+    assert on_80.refusal({"host": "127.0.0.1"}) is None
+    assert on_80.refusal({"host": "localhost", "origin": "http://localhost"}) is None
+    assert "is not an address" in on_80.refusal({"host": "evil.example"})
+    anywhere = OriginPolicy("0.0.0.0", 8611)
+    assert anywhere.refusal({"host": "192.168.1.4:8611", "origin": "http://192.168.1.4:8611"}) is None
+    assert anywhere.refusal({"host": "[::1]:8611"}) is None
+    assert "is not an address" in anywhere.refusal({"host": "evil.example:8611"})
+    assert "is not this server's own" in anywhere.refusal({"host": "192.168.1.4:8611", "origin": "http://evil.example"})
+    image_elsewhere = {"host": "192.168.1.4:8611", "sec-fetch-site": "cross-site"}
+    assert "Sec-Fetch-Site: cross-site" in anywhere.refusal(image_elsewhere)
