@@ -236,6 +236,28 @@ test("Run library: save, reload, the run is there, compare with a new run, renam
   await context.close();
 });
 
+test("A run longer than the page keeps: every 2nd row for the plots, the verdict and the CSV export whole", async () => {
+  const { page, context, errors } = await openPage(browser, server.url);
+  await page.fill("#stopTime", "251");
+  await page.selectOption("#outputInterval", "0.005"); // 50 201 rows, more than the page's 50 000
+  const run = await driveAndWait(page, 300000);
+  assert.equal(run.status, "completed");
+  const kept = await page.evaluate(() => { const r = window.__vpg.state.selected; return { n: r.n, stride: r.stride, received: r.received, lastTime: r.col("time")[r.n - 1] }; });
+  assert.deepEqual(kept, { n: 25101, stride: 2, received: 50201, lastTime: 251 }); // rows 0, 2, …, 50 200
+  assert.match(await page.textContent("#status"), /keeps every 2nd of its 50201 rows for the plots \(at most 50000\)/);
+  await page.waitForSelector('#verdict[data-final="true"]');
+  // the verdict is the run's last row; the export drives the run again and has every row (the Drive test ties
+  // the streamed rows to a direct fmpy run)
+  const [csv] = await Promise.all([page.waitForEvent("download"), page.click("#exportCsv")]);
+  const text = readFileSync(await csv.path(), "utf8").trim().split("\n");
+  assert.equal(text.length, 50202);
+  const header = text[0].split(","), last = text[50201].split(",");
+  assert.equal(Number(last[0]), 251);
+  assert.equal(Number(last[header.indexOf("comfort.seat.aw")]), Number(await page.getAttribute("#v-aw", "data-value")));
+  assert.deepEqual(errors, []);
+  await context.close();
+});
+
 test("A server at its limit of drives says so next to the form; the page drives when a place is free", async () => {
   const one = await startServer(undefined, ["--max-drives", "1"]);
   try {

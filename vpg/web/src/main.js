@@ -14,6 +14,11 @@ window.__vpg = { state, fps: null };
 
 function setStatus(text) { $("status").textContent = text; }
 
+function ordinal(k) {
+  const tens = k % 100, last = k % 10;
+  return `${k}${tens >= 11 && tens <= 13 ? "th" : last === 1 ? "st" : last === 2 ? "nd" : last === 3 ? "rd" : "th"}`;
+}
+
 function reactionName(value) {
   const out = state.model.outputs.find((o) => o.name === "comfort.reaction");
   const item = out && out.items ? out.items.find((i) => i.value === Math.round(value)) : null;
@@ -61,7 +66,7 @@ function onMessage(msg) {
       if (state.selected === run) select(state.runs[state.runs.length - 1] || null);
       setStatus(`run #${run.id} refused: ${bad.length ? bad[0].message : msg.status}`);
     } else {
-      const kept = run.stride > 1 ? `; the page keeps every ${run.stride}th of its ${run.received} rows for the plots (at most ${MAX_ROWS}), the CSV export has them all` : "";
+      const kept = run.stride > 1 ? `; the page keeps every ${ordinal(run.stride)} of its ${run.received} rows for the plots (at most ${MAX_ROWS}), the CSV export has them all` : "";
       setStatus(`run #${run.id} ${msg.status}: ${fmt(run.tLast)} s simulated in ${msg.wall.toFixed(2)} s${kept}`);
     }
     renderTable();
