@@ -60,8 +60,8 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
 
     async def server_drive(sv, t, h):
         """A drive the server makes for itself (a run to save, a CSV export), as ("start", (columns, scene
-        parameters)), ("rows", array)
-        … ("end", summary); it takes one of the max_drives places like a tab's drive, and stops when left."""
+        parameters)), ("rows", array) … ("end", summary); it takes one of the max_drives places like a tab's drive,
+        and stops when left."""
         if len(active) >= max_drives:
             raise Busy(busy_sentence())
         loop = asyncio.get_running_loop()

@@ -48,9 +48,11 @@ class BadRequest(Exception):
 
 def coerce_start_values(model: Model, raw: dict) -> dict:
     """JSON values → the Python types fmpy sets, by the variable's type; the FMU judges the values themselves."""
+    if not isinstance(raw, dict):
+        raise BadRequest(None, f"startValues must be an object of names and values, got {type(raw).__name__}.")
     vs = model.variables
     out = {}
-    for name, value in (raw or {}).items():
+    for name, value in raw.items():
         v = vs.get(name)
         if v is None or v.causality not in ("parameter", "input") or v.variability == "constant":
             raise BadRequest(name, f"{name} is not a parameter or input of {model.md.modelName}.")

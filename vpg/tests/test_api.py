@@ -119,6 +119,12 @@ def test_bad_request_is_refused_by_the_server_with_the_name(server):
         ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 1}))
         r = receive_drive(ws, 4, DriveResult())
         assert r.end["status"] == "completed"
+        ws.send(json.dumps({"type": "drive", "startValues": ["vehicle.speed", 3], "stopTime": 1}))
+        r = receive_drive(ws, 5, DriveResult())
+        assert r.end["status"] == "refused" and "startValues must be an object" in r.end["messages"][0]["message"]
+        ws.send(json.dumps([1, 2]))  # not a message at all: ignored, the socket drives on
+        ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 1}))
+        assert receive_drive(ws, 6, DriveResult()).end["status"] == "completed"
 
 
 def test_concurrent_drives_do_not_mix(server, fmu_path, model_description):

@@ -176,6 +176,9 @@ def test_a_text_parameter_is_never_taken_from_a_request():
                  "vehicle.speed": SimpleNamespace(causality="parameter", variability="fixed", type="Real")}
     model = SimpleNamespace(md=md, variables=variables)
     assert coerce_start_values(model, {"vehicle.speed": 3}) == {"vehicle.speed": 3.0}
+    with pytest.raises(BadRequest) as e:
+        coerce_start_values(model, ["vehicle.speed", 3])
+    assert "startValues must be an object" in e.value.message
     for value in ["/etc/passwd", "roads/a.crg", 1]:
         with pytest.raises(BadRequest) as e:
             coerce_start_values(model, {"road.file": value})
