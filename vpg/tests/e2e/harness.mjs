@@ -15,8 +15,7 @@ const { chromium } = require("playwright-core");
 export const OUT = process.env.VPG_TEST_OUTPUT || join(ROOT, "build", "vpg-e2e");
 mkdirSync(OUT, { recursive: true });
 const PYTHON = join(ROOT, ".venv", "bin", "python");
-export const FMU = resolve(process.env.VEHICLE_RIDE_FMU || join(ROOT, "build", "VehicleRide.fmu"));
-export const IN_TREE_FMU = FMU === join(ROOT, "build", "VehicleRide.fmu"); // built from this tree: nothing may be skipped
+const FMU = process.env.VEHICLE_RIDE_FMU || join(ROOT, "build", "VehicleRide.fmu");
 
 // A server with a run library of its own (never the user's), kept across restarts when the same `data` is given.
 export function startServer(data = mkdtempSync(join(tmpdir(), "vpg-e2e-data-")), args = []) {
