@@ -234,6 +234,30 @@ test("Run library: save, reload, the run is there, compare with a new run, renam
   await context.close();
 });
 
+test("Saved runs outlive the server: saved on one, listed by the page of the next on the same --data", async () => {
+  const first = await startServer();
+  let second;
+  try {
+    const res = await fetch(first.url + "api/runs", { method: "POST", headers: { "Content-Type": "application/json" },
+      body: JSON.stringify({ name: "kept", note: "across a restart", decimation: 5, startValues: { "road.seed": 3 }, stopTime: 2, outputInterval: 0.01 }) });
+    assert.equal(res.status, 201);
+    const saved = await res.json();
+    first.stop();
+    second = await startServer(first.data);
+    const { page, context, errors } = await openPage(browser, second.url);
+    await page.waitForSelector("#savedTable tbody tr");
+    assert.equal(await page.textContent("#savedTable .name"), "kept");
+    assert.equal(await page.textContent("#savedTable .note"), "across a restart");
+    assert.match(await page.textContent("#savedTable tbody tr"), /41 \/ 201 rows/);
+    assert.match(await page.textContent("#savedTable tbody tr"), new RegExp(saved.last["comfort.seat.aw"].toPrecision(4)));
+    assert.deepEqual(errors, []);
+    await context.close();
+  } finally {
+    first.stop();
+    second?.stop();
+  }
+});
+
 test("A run longer than the page keeps: every 2nd row for the plots, the verdict and the CSV export whole", async () => {
   const { page, context, errors } = await openPage(browser, server.url);
   await page.fill("#stopTime", "251");
