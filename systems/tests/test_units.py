@@ -107,3 +107,54 @@ def test_reset_gives_the_default_profile_and_keeps_the_resource_folder(build, sl
     s.start()
     assert (s.get("profile.file"), s.get("profile.endDistance")) == ("iso8608-class-c.csv", 800.0)
     s.close()
+
+
+@pytest.mark.parametrize(
+    "fmu, selector, string, shipped",
+    [
+        ("RoadProfile.fmu", "profile.fileIndex", "profile.file", ["iso8608-class-c.csv", "bump.csv"]),
+        ("DriveCycle.fmu", "cycle.fileIndex", "cycle.file", ["accelerate-cruise-brake.csv", "braking.csv", "constant-60kmh.csv"]),
+    ],
+)
+def test_the_integer_selector_and_the_string_parameter_are_one_choice(build, slave, fmu, selector, string, shipped):
+    """For masters that drop String bindings: k picks the k-th table in resources/ and the string parameter then
+    names it; a name set through the string reads back as its number, any other file (an absolute path) as 0,
+    and 0 keeps the string's file; a number past the list is refused, naming the selector, value and bound."""
+    from fmpy.fmi1 import FMICallException
+
+    s = slave(build / fmu)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.fmu.enterInitializationMode()  # where fixed parameters can be both set and read
+    assert s.get(selector) == 1 and s.get(string) == shipped[0]  # the defaults, one choice
+    for k, name in enumerate(shipped, start=1):
+        s.set(**{selector: k})
+        assert s.get(string) == name
+    s.set(**{string: shipped[0]})
+    assert s.get(selector) == 1
+    absolute = str((PROFILES if fmu.startswith("Road") else CYCLES) / shipped[-1])
+    s.set(**{string: absolute})
+    assert s.get(selector) == 0
+    s.set(**{selector: 0})
+    assert s.get(string) == absolute
+    s.fmu.exitInitializationMode()
+    s.close()
+    bad = slave(build / fmu)
+    with pytest.raises(FMICallException):
+        bad.set(**{selector: len(shipped) + 1})
+    said = [m for m in bad.messages if selector in m]
+    # The layer's range check (max = the number of tables, from the description), before the model's own.
+    assert len(said) == 1 and f"{selector} = {len(shipped) + 1} is invalid: it is above its max = {len(shipped)}." in said[0], said
+
+
+def test_the_profile_selector_plays_the_bump(build, slave):
+    s = slave(build / "RoadProfile.fmu")
+    s.start(**{"profile.fileIndex": 2})
+    xs, hs = table(PROFILES / "bump.csv")
+    x = np.linspace(-1.0, 210.0, 2111)
+    got = np.empty_like(x)
+    for i, xi in enumerate(x):
+        s.set(distance=xi)
+        got[i] = s.get("height")
+    assert np.array_equal(got, external_height(xs, hs, x))
+    assert s.get("profile.endDistance") == 200.0
+    s.close()

@@ -14,10 +14,14 @@ use fmi2_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, Experiment, Initial, InstantiationContext, Kind, Log,
     Model, ModelError, ModelInfo, ModelResult, Unit, Variability, Variable,
 };
+use fmu_tables::shipped;
 use serde::{Deserialize, Serialize};
 
 /// The cycle `cycle.file` names when nobody sets it: in this FMU's resources/.
 pub const DEFAULT_CYCLE: &str = "accelerate-cruise-brake.csv";
+
+/// The cycles in this FMU's resources/, numbered from 1 by `cycle.fileIndex` in this order.
+pub const SHIPPED_CYCLES: &[&str] = &[DEFAULT_CYCLE, "braking.csv", "constant-60kmh.csv"];
 
 /// A piecewise-linear speed `v(t)` with its integral.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -126,6 +130,14 @@ impl DriveCycle {
         Ok(())
     }
 
+    /// `cycle.fileIndex`: the shipped cycle `index` picks becomes `cycle.file`; 0 keeps `cycle.file`.
+    fn set_file_index(&mut self, index: i32) -> ModelResult {
+        match shipped::file_at(SHIPPED_CYCLES, "cycle.fileIndex", index)? {
+            Some(file) => self.set_file(file),
+            None => Ok(()),
+        }
+    }
+
     fn with_cycle(&self, f: impl Fn(&Cycle, f64) -> f64) -> f64 {
         self.cycle.as_ref().map_or(0.0, |c| f(c, self.t))
     }
@@ -167,6 +179,25 @@ pub static VARIABLES: &[Variable<DriveCycle>] = &[
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
         kind: Kind::String { get: |m| m.file.as_str(), set: Some(DriveCycle::set_file) },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    Variable {
+        name: "cycle.fileIndex",
+        value_reference: 0,
+        description:
+            "The cycle by number, for importers that drop String parameters: 1 = accelerate-cruise-brake.csv, \
+                      2 = braking.csv, 3 = constant-60kmh.csv (in resources/), 0 = the file cycle.file names; \
+                      setting 1 to 3 sets cycle.file",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer {
+            min: Some(0),
+            max: Some(SHIPPED_CYCLES.len() as i32),
+            get: |m| shipped::index_of(SHIPPED_CYCLES, &m.file),
+            set: Some(DriveCycle::set_file_index),
+        },
         initial_dependencies: None,
         dependencies: &[],
     },

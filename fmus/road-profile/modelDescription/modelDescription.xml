@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{a1bea1cf-4f11-5b25-9f81-b46ab7f29ccc}" description="A longitudinal road profile (CSV in resources/) played as the height at the input distance, with VehicleRide's interpolation rule" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="road-profile-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="RoadProfile" guid="{27bacc78-bbe8-5ad1-826d-7349d727a93a}" description="A longitudinal road profile (CSV in resources/) played as the height at the input distance, with VehicleRide's interpolation rule" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="road-profile-fmu 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="RoadProfile" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="false" maxOutputDerivativeOrder="0" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="false"/>
   <UnitDefinitions>
     <Unit name="m">
@@ -19,6 +19,9 @@
     <ScalarVariable name="profile.file" valueReference="0" description="CSV file of the profile (distance m, height m): a name in the FMU's resources folder or an absolute path" causality="parameter" variability="fixed" initial="exact">
       <String start="iso8608-class-c.csv"/>
     </ScalarVariable>
+    <ScalarVariable name="profile.fileIndex" valueReference="0" description="The profile by number, for importers that drop String parameters: 1 = iso8608-class-c.csv, 2 = bump.csv (in resources/), 0 = the file profile.file names; setting 1 or 2 sets profile.file" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="0" max="2" start="1"/>
+    </ScalarVariable>
     <ScalarVariable name="distance" valueReference="0" description="Distance travelled along the profile" causality="input" variability="continuous">
       <Real unit="m" start="0"/>
     </ScalarVariable>
@@ -34,12 +37,12 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="3" dependencies="2"/>
+      <Unknown index="4" dependencies="3"/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="3"/>
       <Unknown index="4"/>
       <Unknown index="5"/>
+      <Unknown index="6"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

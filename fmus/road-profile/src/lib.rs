@@ -17,6 +17,7 @@ use fmi2_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, Experiment, Initial, InstantiationContext, Kind, Log, Model,
     ModelError, ModelInfo, ModelResult, Unit, Variability, Variable,
 };
+use fmu_tables::shipped;
 use serde::{Deserialize, Serialize};
 
 #[allow(dead_code)] // the vehicle's file: its replay bookkeeping (release_before, amend_last) is not used here
@@ -25,6 +26,9 @@ mod external;
 
 /// The profile `profile.file` names when nobody sets it: in this FMU's resources/.
 pub const DEFAULT_PROFILE: &str = "iso8608-class-c.csv";
+
+/// The profiles in this FMU's resources/, numbered from 1 by `profile.fileIndex` in this order.
+pub const SHIPPED_PROFILES: &[&str] = &[DEFAULT_PROFILE, "bump.csv"];
 
 /// A loaded profile: VehicleRide's External record, filled with the table's rows.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -94,6 +98,14 @@ impl RoadProfile {
         Ok(())
     }
 
+    /// `profile.fileIndex`: the shipped profile `index` picks becomes `profile.file`; 0 keeps `profile.file`.
+    fn set_file_index(&mut self, index: i32) -> ModelResult {
+        match shipped::file_at(SHIPPED_PROFILES, "profile.fileIndex", index)? {
+            Some(file) => self.set_file(file),
+            None => Ok(()),
+        }
+    }
+
     /// The output: the profile at the input distance (0 before a profile is loaded, which a run never sees:
     /// fmi2ExitInitializationMode refuses to start without one).
     pub fn height(&self) -> f64 {
@@ -134,6 +146,23 @@ pub static VARIABLES: &[Variable<RoadProfile>] = &[
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
         kind: Kind::String { get: |m| m.file.as_str(), set: Some(RoadProfile::set_file) },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    Variable {
+        name: "profile.fileIndex",
+        value_reference: 0,
+        description: "The profile by number, for importers that drop String parameters: 1 = iso8608-class-c.csv, \
+                      2 = bump.csv (in resources/), 0 = the file profile.file names; setting 1 or 2 sets profile.file",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer {
+            min: Some(0),
+            max: Some(SHIPPED_PROFILES.len() as i32),
+            get: |m| shipped::index_of(SHIPPED_PROFILES, &m.file),
+            set: Some(RoadProfile::set_file_index),
+        },
         initial_dependencies: None,
         dependencies: &[],
     },

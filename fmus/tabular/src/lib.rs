@@ -7,6 +7,8 @@ use std::path::{Path, PathBuf};
 
 use fmi2_cs::fmi2::{ModelError, ModelResult};
 
+pub mod shipped;
+
 /// The file `name` (the value of the string parameter `variable`) names: an absolute path as it is, a relative
 /// one inside the FMU's resources folder, which the importer may not have given (`resource_dir` says why).
 pub fn resolve(resource_dir: &Result<PathBuf, String>, variable: &str, name: &str) -> ModelResult<PathBuf> {
