@@ -52,11 +52,22 @@ def system(build: Path, tmp: Path, vehicle="family-car", cycle=None, stop=20.0, 
     ssd = d / "SystemStructure.ssd"
     text = ssd.read_text()
     if cycle:
-        text = text.replace('value="accelerate-cruise-brake.csv"', f'value="{cycle}"')
+        text = with_cycle(text, cycle)
     if edit:
         text = edit(text)
     ssd.write_text(text)
     return ride_system.simulate(d, stop, SIGNALS)
+
+
+# DriveCycle's cycle.fileIndex numbers (its description; fmus/drive-cycle/tests/shipped.rs checks the list).
+CYCLE_INDEX = {"accelerate-cruise-brake.csv": 1, "braking.csv": 2, "constant-60kmh.csv": 3}
+
+
+def with_cycle(ssd_text: str, cycle: str) -> str:
+    """The .ssd binding DriveCycle's cycle.fileIndex to `cycle` instead of the default cycle (1)."""
+    old = '<ssv:Parameter name="cycle.fileIndex"><ssv:Integer value="1"/>'
+    assert ssd_text.count(old) == 1
+    return ssd_text.replace(old, old.replace('"1"', f'"{CYCLE_INDEX[cycle]}"'))
 
 
 def vehicle_parameters(build: Path, vehicle: str) -> dict:
@@ -103,11 +114,10 @@ def first_speed(cycle: str) -> float:
 
 
 def test_the_ssd_and_parameter_sets_validate_against_the_ssp_1_0_schema(build):
-    """The schemas are the SSP 1.0 XSD files fmpy ships (fmpy/ssp/schema), applied with lxml."""
-    import fmpy
+    """The schemas are the standard's SSP 1.0 XSD files (systems/schema/ssp-1.0.1), applied with lxml."""
     from lxml import etree
 
-    schema_dir = Path(fmpy.__file__).parent / "ssp" / "schema"
+    schema_dir = ride_system.ROOT / "systems" / "schema" / "ssp-1.0.1"
     ssd_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureDescription.xsd"))
     ssv_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureParameterValues.xsd"))
     with zipfile.ZipFile(build / "ride-on-measured-road.ssp") as z:
