@@ -192,3 +192,28 @@ def test_fmpy_ssp_alone_drops_the_ssds_bindings(build):
     run = fmpy_ssp.simulate(build / "ride-on-measured-road.ssp", 1.0, H, bind=False)
     front, fed = run["VehicleRide.road.front.height"], run["VehicleRide.road.heightInput"]
     assert not np.allclose(front[1:], fed[:-1], atol=1e-6)
+
+
+def test_the_packer_refuses_a_system_some_master_would_not_run_with_its_bindings(build, tmp_path):
+    """ssp-package (run by fmu-build) names each dashed name and each String binding, and writes no package."""
+    import shutil
+    import subprocess
+
+    packer = ride_system.ROOT / "target" / "release" / "ssp-package"
+    assert packer.is_file(), f"{packer} is missing: ./fmu-build builds it"
+    system = tmp_path / "system"
+    shutil.copytree(ride_system.ROOT / "systems" / "ride-on-measured-road", system)
+    ssd = system / "SystemStructure.ssd"
+    text = ssd.read_text().replace('<ssd:System name="ride_on_measured_road"', '<ssd:System name="ride on road"')
+    integer = '<ssv:Parameter name="profile.fileIndex"><ssv:Integer value="1"/>'
+    assert text.count(integer) == 1
+    ssd.write_text(text.replace(integer, '<ssv:Parameter name="profile.file"><ssv:String value="bump.csv"/>'))
+    out = tmp_path / "bad.ssp"
+    r = subprocess.run([str(packer), "--system", str(system), "--out", str(out)], capture_output=True, text=True)
+    assert r.returncode == 1 and not out.exists(), r
+    assert 'SystemStructure.ssd: System name = "ride on road" is no identifier' in r.stderr, r.stderr
+    assert "SystemStructure.ssd: parameter profile.file is bound to a String" in r.stderr, r.stderr
+    # The package as committed passes the same packer.
+    good = subprocess.run([str(packer), "--system", str(ride_system.ROOT / "systems" / "ride-on-measured-road"),
+                           "--out", str(tmp_path / "good.ssp")], capture_output=True, text=True)
+    assert good.returncode == 0, good.stderr

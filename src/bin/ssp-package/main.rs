@@ -1,6 +1,9 @@
 //! `ssp-package --system DIR [--file PATH_IN_SSP=PATH]... --out PATH`: writes an SSP (System Structure and
 //! Parameterization) package: the files under DIR (SystemStructure.ssd, parameter sets) plus each `--file`
-//! (the FMUs, as `resources/<name>.fmu`), as a reproducible zip made like the FMUs (fmi2-cs's packager).
+//! (the FMUs, as `resources/<name>.fmu`), as a reproducible zip made like the FMUs (fmi2-cs's packager). A .ssd or
+//! .ssv that some SSP master would not run with every parameter bound (see `portable`) is refused.
+
+mod portable;
 
 use std::collections::BTreeMap;
 use std::path::PathBuf;
@@ -42,6 +45,14 @@ fn run() -> Result<PathBuf, String> {
     }
     if !files.contains_key("SystemStructure.ssd") {
         return Err(format!("{} holds no SystemStructure.ssd", system.display()));
+    }
+    let mut problems = Vec::new();
+    for (name, bytes) in files.iter().filter(|(n, _)| n.ends_with(".ssd") || n.ends_with(".ssv")) {
+        let text = std::str::from_utf8(bytes).map_err(|_| format!("{name} is not UTF-8"))?;
+        problems.extend(portable::problems(name, text));
+    }
+    if !problems.is_empty() {
+        return Err(format!("{} is not portable:\n{}", system.display(), problems.join("\n")));
     }
     for (inside, path) in extra {
         let bytes = std::fs::read(&path).map_err(|e| format!("cannot read {}: {e}", path.display()))?;
