@@ -24,6 +24,7 @@ import re
 
 import numpy as np
 import pytest
+import scipy.stats
 
 import analytic as an
 from slave import instantiate_slave
@@ -144,17 +145,20 @@ def test_engine_sine(unzipdir, model_description, f):
           f" ({vdv / vdv_expect - 1:+.2e}); CF {cf:.6f} in [{cf_lo:.6f}, {math.sqrt(2):.6f}];"
           f" pitch a_w {col['comfort.pitch.aw'][-1]:.6g} vs {pitch_expect:.6g}; MTVV/a_w {mtvv / aw:.6f}")
 
+    # Counted after the transients have died out, over whole periods: each figure is exact up to rounding
+    # (measured 2e-13 to 1e-12), so 1e-9 leaves room for rounding, not for a filter constant 0.1 % off.
+    exact = 1e-9
     assert np.max(np.abs(resid)) < 1e-6 * A_seat, "seat acceleration is not a pure sine at f (transient left?)"
-    assert _rel(A_meas, A_seat) < 0.005, f"seat amplitude {A_meas} vs model {A_seat}"
-    assert _rel(aw, aw_expect) < 0.005, f"a_w {aw} vs A·Wk/√2 = {aw_expect}"
-    assert _rel(aw, A_meas * wk / math.sqrt(2)) < 0.005
-    assert _rel(vdv, vdv_expect) < 0.005, f"VDV {vdv} vs A_w (3T/8)^¼ = {vdv_expect}"
-    assert cf_lo * (1 - 1e-6) <= cf <= math.sqrt(2) * (1 + 1e-6), f"crest factor {cf}"
-    assert _rel(col["comfort.pitch.aw"][-1], pitch_expect) < 0.005
+    assert _rel(A_meas, A_seat) < exact, f"seat amplitude {A_meas} vs model {A_seat}"
+    assert _rel(aw, aw_expect) < exact, f"a_w {aw} vs A·Wk/√2 = {aw_expect}"
+    assert _rel(aw, A_meas * wk / math.sqrt(2)) < exact
+    assert _rel(vdv, vdv_expect) < exact, f"VDV {vdv} vs A_w (3T/8)^¼ = {vdv_expect}"
+    assert cf_lo * (1 - exact) <= cf <= math.sqrt(2) * (1 + exact), f"crest factor {cf}"
+    assert _rel(col["comfort.pitch.aw"][-1], pitch_expect) < exact
     assert _rel(col["comfort.overall"][-1], math.hypot(aw, 0.4 * col["comfort.pitch.aw"][-1])) < 1e-12
     # A whole number of periods per 1 s window: the running RMS of the steady sine is flat at a_w.
     if abs(f - round(f)) < 1e-9:
-        assert _rel(mtvv, aw) < 1e-6
+        assert _rel(mtvv, aw) < exact
     assert not warns, f"engine sine logged warnings: {warns}"
 
 
@@ -189,11 +193,46 @@ def reference_runs(unzipdir, model_description):
     return runs
 
 
+# The Spectral road (fixed line amplitudes, random phases, windowed segments) is not a Gaussian record: its bound is
+# its own spread, measured in the test over the default road and these seeds (each one 600 s step).
+SPECTRAL_SEEDS = tuple(range(21, 36))
+# Two-sided 1e-4 quantile of Student's t for the sample of 1 + len(SPECTRAL_SEEDS) roads.
+T_QUANTILE = float(scipy.stats.t.ppf(1 - 0.5e-4, len(SPECTRAL_SEEDS)))
+
+
+@pytest.fixture(scope="module")
+def spectral_aw_over_seeds(unzipdir, model_description):
+    """{name: [final a_w on road.seed = s for s in SPECTRAL_SEEDS]} of the band case."""
+    start, _ = REF_CASES["band"]
+    out = {"comfort.seat.aw": [], "comfort.pitch.aw": []}
+    for seed in SPECTRAL_SEEDS:
+        s = _make(unzipdir, model_description, {**start, "road.seed": seed}, name=f"band-{seed}")
+        try:
+            s.step(T_REF)
+            for n in out:
+                out[n].append(s.get(n))
+        finally:
+            s.free()
+    return out
+
+
+def _bound(key, n, sigma, spectral_aw_over_seeds, exact, got):
+    """(bound on one record's relative deviation, bound on the mean's, mean deviation, description)."""
+    if key != "band":  # the Wiener road is Gaussian: the Gaussian-process σ applies directly
+        return N_SIGMA * sigma + BIAS_ALLOWANCE, None, None, f"4σ Gaussian, σ {sigma:.3%}"
+    dev = np.array([got, *spectral_aw_over_seeds[n]]) / exact - 1
+    spread = float(np.std(dev, ddof=1))
+    return (T_QUANTILE * spread + BIAS_ALLOWANCE, T_QUANTILE * spread / math.sqrt(len(dev)) + BIAS_ALLOWANCE,
+            float(np.mean(dev)), f"spread over {len(dev)} roads {spread:.3%} (Gaussian σ {sigma:.3%})")
+
+
 @pytest.mark.parametrize("key", ["band", "cutoff"])
-def test_reference_aw(reference_runs, key):
-    """Seat a_w (Wk) and pitch a_w (We) at 600 s within 4σ (+ FOH bias allowance) of the analytic value, σ = the
-    relative std of an RMS estimate of a Gaussian record of 600 s sampled at the 1 ms comfort grid with the
-    weighted PSD (conservative for the random-phase Spectral road)."""
+def test_reference_aw(reference_runs, spectral_aw_over_seeds, key):
+    """Seat a_w (Wk) and pitch a_w (We) at 600 s against the analytic value. Wiener road: within 4σ (+ first-order
+    hold allowance), σ = the relative std of an RMS estimate of a Gaussian record of 600 s sampled at the 1 ms
+    comfort grid with the weighted PSD. Spectral road: the record within the t quantile of the 16 roads' own spread,
+    and their mean within the same quantile of its standard error (measured ±0.65 % seat, ±1.4 % pitch: a 1 %
+    systematic error of the seat a_w fails, which the Gaussian 4σ bound of ±2.9 % let through)."""
     r = reference_runs[key]
     road = REF_CASES[key][1]
     expect = an.expected_comfort_aw_and_sigma(VEH, road, T=T_REF, dt=H)
@@ -206,11 +245,14 @@ def test_reference_aw(reference_runs, key):
         exact, sigma = expect[n]
         got = float(r[n][-1])
         dev = got / exact - 1
-        bound = N_SIGMA * sigma + BIAS_ALLOWANCE
-        lines.append(f"  {n}: FMU {got:.6g}  analytic {exact:.6g}  dev {dev:+.3%}  bound ±{bound:.3%}"
-                     f" (σ {sigma:.3%})")
+        bound, mean_bound, mean_dev, how = _bound(key, n, sigma, spectral_aw_over_seeds, exact, got)
+        lines.append(f"  {n}: FMU {got:.6g}  analytic {exact:.6g}  dev {dev:+.3%}  bound ±{bound:.3%} ({how})")
         if abs(dev) > bound:
             failures.append(f"{key} {n}: {got:.6g} vs {exact:.6g}, {dev:+.3%} outside ±{bound:.3%}")
+        if mean_bound is not None:
+            lines.append(f"    mean over the roads: dev {mean_dev:+.3%}  bound ±{mean_bound:.3%}")
+            if abs(mean_dev) > mean_bound:
+                failures.append(f"{key} {n}: mean over the roads {mean_dev:+.3%} outside ±{mean_bound:.3%}")
     print("\n" + "\n".join(lines))
     assert not failures, "\n".join(failures)
 

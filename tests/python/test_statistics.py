@@ -1,11 +1,11 @@
-"""Spec §7 reference case against the exact answers of `analytic.py`, with bounds from the statistics of a finite
+"""The reference case against the exact answers of `analytic.py`, with bounds from the statistics of a finite
 record.
 
-Bound: |RMS_measured / RMS_exact − 1| ≤ 4 σ + 0.0005, where σ is the relative standard deviation of an RMS estimate
-of a Gaussian process with the output's PSD over the record length (Bendat & Piersol, PSD folded for the 10 ms
-sampling: `analytic.rms_relative_std`), and 0.0005 allows for the discretisation bias of spec §5 (first-order hold
-at 1 ms: ≤ 0.04 %). The default Spectral road (random phase, fixed amplitudes) scatters less than a Gaussian process
-of the same PSD, so for it the bound is conservative; the Wiener road is Gaussian and the bound applies directly.
+Wiener road (Gaussian): |RMS_measured / RMS_exact − 1| ≤ 4 σ + 0.0005, where σ is the relative standard deviation of
+an RMS estimate of a Gaussian process with the output's PSD over the record length (Bendat & Piersol, PSD folded for
+the 10 ms sampling: `analytic.rms_relative_std`), and 0.0005 allows for the discretisation bias of the first-order
+hold at 1 ms (≤ 0.04 %). The default Spectral road (random phase, fixed amplitudes, windowed segments) is not a
+Gaussian process, so its bound is its own spread, measured over several roads (seeds).
 Sampled RMS of a stationary signal is unbiased whatever the sampling interval, so 10 ms output keeps the runs fast.
 The FMU starts at static equilibrium; the start transient (a few tenths of a second of body-mode decay) is kept.
 """
@@ -16,6 +16,7 @@ import time
 
 import numpy as np
 import pytest
+import scipy.stats
 
 import analytic as an
 from checks import rms
@@ -64,10 +65,42 @@ def _check(simulate, start_values, road, spec_values, label):
     assert not failures, "\n".join(failures)
 
 
+# The Spectral road (fixed line amplitudes, random phases, windowed segments) is not a Gaussian process: its bound is
+# its own spread, measured in the test over the default road and these seeds.
+SPECTRAL_SEEDS = tuple(range(21, 36))
+# Two-sided 1e-4 quantile of Student's t for the sample of 1 + len(SPECTRAL_SEEDS) roads.
+T_QUANTILE = float(scipy.stats.t.ppf(1 - 0.5e-4, len(SPECTRAL_SEEDS)))
+
+
 def test_reference_case_spectral_hard_band(simulate):
-    """Default Spectral generator: hard band 0.011–2.83 cycle/m, Gq = Gd n0² v / f² inside."""
+    """Default Spectral generator: hard band 0.011–2.83 cycle/m, Gq = Gd n0² v / f² inside. The default road's RMS
+    within the t quantile of the spread over 16 roads (+ first-order hold allowance), and the mean over the 16 within
+    the same quantile of its standard error, a bound about a quarter of one record's."""
     road = an.Road(kind="band", v=V, n_min=0.011, n_max=2.83)
-    _check(simulate, {**BASE, "road.generator": 1}, road, SPEC_BAND, "Spectral, class C, 60 km/h")
+    start = {**BASE, "road.generator": 1}
+    expect = an.expected_rms_and_sigma(an.Vehicle(), road, SIGNALS, T=T, dt=DT)
+    ratios = {n: [] for n in SIGNALS}
+    for seed in (None, *SPECTRAL_SEEDS):
+        res = simulate(start if seed is None else {**start, "road.seed": seed}, output=SIGNALS, stop_time=T,
+                       output_interval=DT)
+        for n in SIGNALS:
+            ratios[n].append(rms(res[n]) / expect[n][0])
+    lines = [f"Spectral, class C, 60 km/h, default road and seeds {SPECTRAL_SEEDS[0]}…{SPECTRAL_SEEDS[-1]}:"]
+    failures = []
+    for n in SIGNALS:
+        dev = np.array(ratios[n]) - 1
+        spread = float(np.std(dev, ddof=1))
+        bound = T_QUANTILE * spread + BIAS_ALLOWANCE
+        mean_bound = T_QUANTILE * spread / np.sqrt(len(dev)) + BIAS_ALLOWANCE
+        spec = f" (spec {SPEC_BAND[n]:.5g})" if n in SPEC_BAND else ""
+        lines.append(f"  {n:26s} default road {dev[0]:+.3%} bound ±{bound:.3%}; mean {np.mean(dev):+.3%}"
+                     f" bound ±{mean_bound:.3%}; spread {spread:.3%} (Gaussian σ {expect[n][1]:.3%}){spec}")
+        if abs(dev[0]) > bound:
+            failures.append(f"{n}: default road {dev[0]:+.3%} > ±{bound:.3%}")
+        if abs(np.mean(dev)) > mean_bound:
+            failures.append(f"{n}: mean over the roads {np.mean(dev):+.3%} > ±{mean_bound:.3%}")
+    print("\n".join(lines))
+    assert not failures, "\n".join(failures)
 
 
 # The FMU's Wiener road: AR(1) on a 1 cm distance grid, linear in between (src/ride/road/wiener.rs, WIENER_DX).
