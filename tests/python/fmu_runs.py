@@ -4,17 +4,16 @@ first-order hold, runs recorded at fixed steps, event times bracketed by saving 
 from __future__ import annotations
 
 import numpy as np
-import pytest
+
+from checks import require_variables
 
 EXTERNAL = 4
 LINEAR = {"tire.unilateralContact": False, "suspension.stops": False}
 
 
 def require(variables, *names):
-    """Skip (with the reason) when the FMU under test does not have these variables yet."""
-    missing = [n for n in names if n not in variables]
-    if missing:
-        pytest.skip(f"FMU has no {', '.join(missing)}")
+    """Fail naming the variables the FMU under test lacks (skip only for an external FMU, see checks.py)."""
+    require_variables(variables, *names)
 
 
 def only_known(variables, values):

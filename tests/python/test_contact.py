@@ -1,8 +1,8 @@
-"""Unilateral tyre contact and suspension stops (model spec §8, issue 9), each against an independent answer:
+"""Unilateral tyre contact and suspension stops, each against an independent answer:
 the closed-form free flight of a lifted wheel, the event-located solve_ivp reference of `piecewise_reference.py`,
 the energy balance, the spec's bounds on loads and flags, and the FMI contract (statuses, states).
 
-Every test skips, naming the variable, while the FMU under test does not have the §8 interface yet."""
+The FMU under test must have the contact and stop variables: a missing one fails every test, naming it."""
 
 from __future__ import annotations
 
@@ -13,11 +13,9 @@ from scipy.optimize import brentq
 import analytic as an
 import fmu_runs as fr
 import piecewise_reference as pr
+from checks import CONTACT_VARIABLES
 
 H = 0.001
-CONTACT_VARS = ("tire.unilateralContact", "suspension.stops", "tire.front.inContact", "tire.rear.inContact",
-                "tire.front.airborneTime", "tire.rear.airborneTime", "tire.liftOffCount",
-                "suspension.front.stopForce", "suspension.rear.stopForce", "suspension.stopContactCount")
 # Event times: the issue's contract. Measured against the contact branch at 98cde07: ≤ 3.8e-9 s for the 10
 # switches of the bump and the 20 of the hop (the bisection's own half-width is 5e-9 s); the landing time from
 # tire.*.airborneTime equals the closed form's root to 1.4e-14 s.
@@ -43,7 +41,7 @@ HOP_T = 1.0
 
 @pytest.fixture(scope="module", autouse=True)
 def contact_interface(variables):
-    fr.require(variables, *CONTACT_VARS)
+    fr.require(variables, *CONTACT_VARIABLES)
 
 
 def external_start(extra=None):

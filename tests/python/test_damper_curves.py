@@ -1,8 +1,8 @@
-"""Asymmetric, digressive damper curves (model spec §9, issue 15) against independent answers: the event-located
+"""Asymmetric, digressive damper curves against independent answers: the event-located
 reference of `piecewise_reference.py` (the curve's regions as modes beside contact and stops), the curve itself
 at every communication point, the linear model at the defaults, the dissipated work, and the refusal of bad values.
 
-Every test skips, naming the variable, while the FMU under test does not have the §9 interface yet."""
+The FMU under test must have the damper-curve variables: a missing one fails every test, naming it."""
 
 from __future__ import annotations
 
@@ -16,12 +16,10 @@ import pytest
 
 import fmu_runs as fr
 import piecewise_reference as pr
-from checks import HERE
+from checks import DAMPER_CURVE_VARIABLES, HERE
 
 H = 0.001
 AXLES = fr.AXLES
-CURVE_VARS = tuple(f"suspension.{a}.{p}" for a in AXLES
-                   for p in ("reboundRatio", "kneeVelocity", "highSpeedRatio", "damperForce"))
 R, VK, HS = 2.5, 0.1, 0.4  # the typical passenger-car setting of §9
 CURVE = {f"suspension.{a}.{p}": v for a in AXLES for p, v in (("reboundRatio", R), ("kneeVelocity", VK),
                                                                ("highSpeedRatio", HS))}
@@ -35,7 +33,7 @@ TRAJ_TOL = 1e-7
 
 @pytest.fixture(scope="module", autouse=True)
 def curve_interface(variables):
-    fr.require(variables, *CURVE_VARS)
+    fr.require(variables, *DAMPER_CURVE_VARIABLES)
 
 
 def curve_model(**kw):

@@ -13,7 +13,7 @@ import numpy as np
 import pytest
 
 import analytic as an
-from checks import assert_finite
+from checks import CONTACT_VARIABLES, DAMPER_CURVE_VARIABLES, assert_finite
 
 HERE = Path(__file__).resolve().parent
 
@@ -65,8 +65,13 @@ def test_interface_contract(model_description, variables):
     assert md.variableNamingConvention == "structured"
     de = md.defaultExperiment
     assert (float(de.startTime), float(de.stopTime), float(de.stepSize)) == (0.0, 60.0, 0.001)
-    missing = [n for n in [*PARAMETERS, *INPUTS, *OUTPUTS, *CALCULATED] if n not in variables]
+    # Also every variable and capability whose absence the other suites would take for an external FMU.
+    relied_on = [*PARAMETERS, *INPUTS, *OUTPUTS, *CALCULATED, *CONTACT_VARIABLES, *DAMPER_CURVE_VARIABLES]
+    missing = [n for n in relied_on if n not in variables]
     assert not missing, f"missing variables: {missing}"
+    capabilities = ("canGetAndSetFMUstate", "canSerializeFMUstate", "canHandleVariableCommunicationStepSize")
+    undeclared = [c for c in capabilities if not getattr(md.coSimulation, c)]
+    assert not undeclared, f"capabilities not declared: {undeclared}"
     wrong = {n: variables[n].causality for n in PARAMETERS if variables[n].causality != "parameter"}
     wrong |= {n: variables[n].causality for n in INPUTS if variables[n].causality != "input"}
     wrong |= {n: variables[n].causality for n in OUTPUTS if variables[n].causality != "output"}

@@ -19,6 +19,7 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from checks import external_fmu, require_variables  # noqa: E402
 from study import cli, modes  # noqa: E402
 from study.optimize import build_problem, evaluate_designs, fmu_sha256, optimise  # noqa: E402
 from study.optimize_report import ci95, finalise  # noqa: E402
@@ -33,9 +34,14 @@ def fmu(fmu_path):
 
 
 @pytest.fixture(scope="module")
-def has_contact(model_description):
-    names = {v.name for v in model_description.modelVariables}
-    return "tire.unilateralContact" in names and "suspension.stops" in names
+def has_contact(variables):
+    """The in-tree FMU must have the contact and stop switches (a missing one fails, naming it); only an external
+    FMU given on purpose may lack them, and the tests then check the linear-only branch."""
+    switches = ("tire.unilateralContact", "suspension.stops")
+    if external_fmu():
+        return all(n in variables for n in switches)
+    require_variables(variables, *switches)
+    return True
 
 
 def _search(problem, fmu, out, **kw):
@@ -292,8 +298,7 @@ def test_damper_curve_variables_take_their_default_bounds(model_description, var
     """A damper-curve parameter (model spec §9) may be named without bounds and gets CURVE_BOUNDS, inside the FMU's
     range; explicit bounds still win; any other parameter still needs its bounds."""
     from study.optimize import CURVE_BOUNDS
-    if "suspension.front.reboundRatio" not in variables:
-        pytest.skip("this FMU has no damper curves (issue 15)")
+    require_variables(variables, "suspension.front.reboundRatio", "suspension.rear.kneeVelocity")
     p = build_problem(model_description, variables=["suspension.front.reboundRatio",
                                                     "suspension.rear.kneeVelocity=0.05:0.2"])
     got = {v.name: (v.lower, v.upper) for v in p.variables}
@@ -329,8 +334,7 @@ def test_contact_metrics_agree_with_a_direct_fmpy_run(fmu, model_description, un
     80 km/h) equal the FMU's own outputs of the same drive run directly through fmpy."""
     names = {v.name for v in model_description.modelVariables}
     need = ("tire.front.airborneTime", "tire.rear.airborneTime", "suspension.stopContactCount", "tire.liftOffCount")
-    if not has_contact or not all(n in names for n in need):
-        pytest.skip("this FMU has no tyre contact / stop outputs (built before unilateral contact)")
+    require_variables(names, "tire.unilateralContact", "suspension.stops", *need)
     import fmpy
 
     p = build_problem(model_description, variables=["suspension.front.damping=1000:6000"], classes="E",

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 import analytic as an
-from checks import assert_finite, rms
+from checks import assert_finite, lacking, rms
 
 T_END = 8.0
 
@@ -55,7 +55,7 @@ def test_communication_step_independence(runs, other):
     shared time points agree within 1e-9 of each signal's RMS."""
     names, out = runs
     if out[other] is None:
-        pytest.skip("FMU does not declare canHandleVariableCommunicationStepSize")
+        lacking("the FMU does not declare canHandleVariableCommunicationStepSize")
     t_ref, y_ref = out["1ms"]
     t, y = out[other]
     # shared points: times of the other grid that are (to rounding) multiples of 1 ms

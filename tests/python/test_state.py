@@ -5,6 +5,8 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
+from checks import require_capability
+
 H = 0.002
 N1 = 500  # t1 = 1 s
 N2 = 750  # t2 - t1 = 1.5 s
@@ -17,8 +19,7 @@ def names(model_description):
 
 
 def _need(model_description, flag):
-    if not getattr(model_description.coSimulation, flag):
-        pytest.skip(f"FMU does not declare {flag}")
+    require_capability(model_description, flag)
 
 
 def _assert_identical(a, b, names, what):

@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
+from checks import lacking  # noqa: E402
 from study import analysis as an  # noqa: E402
 from study import cli, modes  # noqa: E402
 from study.measured import Record, load_record  # noqa: E402
@@ -259,7 +260,7 @@ def test_parametric_table_marks_lift_off_and_reports_airborne_time(fmu, model_de
     if "tire.front.airborneTime" not in names:
         assert all(r["airborne F, s"] is None for r in d["table"])
         assert "no tyre contact model" in html_text
-        pytest.skip("this FMU has no tire.*.airborneTime (built before unilateral contact): marks checked only")
+        lacking("the FMU has no tire.front.airborneTime (marks checked, airborne times not)")
     for r in d["table"]:
         air = r["airborne F, s"] + r["airborne R, s"]
         n_lift = int(r["runs with lift-off"].split(" of ")[0])

@@ -83,8 +83,14 @@ test("A value the FMU refuses: its own sentence next to the field, and the page 
 
 test("Lift-off: a wheel visibly leaves the road when the FMU says it does", async (t) => {
   if (!model.hasContact) {
-    t.skip("this FMU has no tire.front.inContact output (unilateral contact, issue 9, not merged here)");
-    return;
+    // Only an external FMU given on purpose may lack it; the FMU built from this tree must have it.
+    const missing = "this FMU has no tire.front.inContact output";
+    if (process.env.VEHICLE_RIDE_FMU_EXTERNAL === "1") {
+      t.skip(`external FMU: ${missing}`);
+      return;
+    }
+    assert.fail(`${missing}: the FMU built from this tree must have it (VEHICLE_RIDE_FMU_EXTERNAL=1 marks an`
+      + " external FMU)");
   }
   const { page, context, errors } = await openPage(browser, server.url);
   await setField(page, "vehicle.speed", 110);
