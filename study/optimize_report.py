@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 from scipy import stats
 
+from .model_statement import statement_for_values
 from .optimize import METRICS, Problem, evaluate_designs
 from .report import Report, plt, save_figure, write_csv
 
@@ -208,8 +209,11 @@ def finalise(problem: Problem, ex, hist, gen_log: list, out: Path, cap: int = 20
     write_csv(out / "convergence.csv", gen_log)
 
     figs = _figures(problem, out, records, front, summ, s_def, rec_i, gen_log, hv, default_x)
+    import fmpy
+
+    model = statement_for_values(fmpy.read_model_description(str(ex.fmu_path), validate=False), problem.fixed, names)
     html = _report(problem, out, records, front, front_note, fresh_front, summ, s_def, rec_i, gain_rows, figs,
-                   timing, default_x)
+                   timing, default_x, model)
     headline = None
     if rec_i is not None:
         headline = {"design": dict(zip(names, front[rec_i]["x"])), "gains": gain_rows, "summary": summ[rec_i],
@@ -303,9 +307,10 @@ def _figures(problem, out, records, front, summ, s_def, rec_i, gen_log, hv, defa
 
 
 def _report(problem, out, records, front, front_note, fresh_front, summ, s_def, rec_i, gain_rows, figs, timing,
-            default_x):
+            default_x, model):
     names = [v.name for v in problem.variables]
     rep = Report("Suspension and tyre optimisation (NSGA-II)", out)
+    rep.p(model)
     n_fail = sum(not r["ok"] for r in records)
     if rec_i is not None:
         rx = dict(zip(names, front[rec_i]["x"]))

@@ -15,6 +15,8 @@ import numpy as np
 from . import analysis as an
 from . import modes
 from .measured import Record, load_record
+from .model_statement import (FLIGHT_COLUMNS, MODEL_FINAL, contact_ran, flight_sentence, flights, linear_tyre_ran,
+                              statement)
 from .report import Report, plt, save_figure, write_csv
 from .runner import RunSpec
 
@@ -110,7 +112,7 @@ def psd_study(ex, out: Path, st: Settings, speed_kmh=40.0, road_class=3, generat
             if eng == "off":
                 v["engine.unbalance"] = 0.0
             specs.append(RunSpec.make(f"psd-engine{eng}-seed{s}", v, meta={"engine": eng, "seed": s},
-                                      duration=duration, interval=st.interval, settle=st.settle))
+                                      duration=duration, interval=st.interval, settle=st.settle, final=MODEL_FINAL))
     res = ex.map(specs, desc="PSD runs")
     failed = _failed(res)
     ok = [(sp, r) for sp, r in zip(specs, res) if r["ok"]]
@@ -224,6 +226,11 @@ def psd_study(ex, out: Path, st: Settings, speed_kmh=40.0, road_class=3, generat
           "points above the axles, zb + a·θ and zb − b·θ), engine cylinder block, rear axle and front axle, plus "
           "the body CG. The model is a rigid 5-DOF body: its only modes are the two body modes, the engine on its "
           "mounts and the two wheel hops; it has no panel, frame, seat or driveline modes.")
+    summaries = [r["summary"] for _, r in ok]
+    rep.p(statement(summaries))
+    if flight_sentence(summaries, "moments"):
+        rep.p(flight_sentence(summaries, "moments"))
+        rep.table([{"runs": len(summaries), **flights(summaries)}], ["runs", *FLIGHT_COLUMNS])
     rep.table(rows, ["place", "paper figure", "paper peak Hz", "model main peak Hz", "model mode at peak",
                      "main peak without engine Hz", "other peaks Hz", "agreement"])
     rep.h("Each peak, explained")
@@ -360,8 +367,6 @@ def _run_metrics(r, st):
             "liftoffs": s.get("tire.liftOffCount"), "stop_contacts": s.get("suspension.stopContactCount")}
 
 
-CONTACT_FINAL = ("tire.front.airborneTime", "tire.rear.airborneTime", "tire.liftOffCount",
-                 "suspension.stopContactCount")
 LIFTOFF_MARK = "†"
 
 
@@ -386,7 +391,7 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
         for s in range(1, seeds + 1):
             specs.append(RunSpec.make(f"par-{factor}-{li}-seed{s}", dict(vals, **{"road.seed": s}),
                                       meta={"cell": cell, "seed": s}, duration=duration, interval=st.interval,
-                                      settle=st.settle, final=CONTACT_FINAL))
+                                      settle=st.settle, final=MODEL_FINAL))
     res = ex.map(specs, desc="parametric runs")
     failed = _failed(res)
     per = {}  # cell -> list of metric dicts (seed order)
@@ -526,18 +531,20 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
             "f_main", "f_hop", "runs with lift-off"] + (
         ["airborne F, s", "airborne R, s", "lift-offs per run", "stop contacts per run"] if has_contact else []) + [
         "spec §7 a_w (class C, cut-off road)"]
+    summaries = [r["summary"] for r in res if r["ok"]]
+    rep.p(statement(summaries))
     rep.table(table, show, headers=dict(METRICS, **{"level shown": "level"}))
     n_marked = sum(LIFTOFF_MARK in r["level shown"] for r in table)
-    if has_contact:
+    if n_marked and contact_ran(summaries) and not linear_tyre_ran(summaries):
         rep.p(f"{LIFTOFF_MARK}: {n_marked} of {len(table)} levels have runs in which a tyre left the road (counted "
               "in 'runs with lift-off'); the FMU's unilateral contact lets the wheel fly and land, so those figures "
               "hold, but they include the landings. Airborne times are the mean per run of each tyre's total time "
               f"off the road ({duration:g} s drives, from the start).")
-    else:
+    elif n_marked:
+        why = "tyre contact was off" if has_contact else "this FMU has no tyre contact model"
         rep.p(f"{LIFTOFF_MARK}: {n_marked} of {len(table)} levels have runs in which the dynamic tyre load reached "
-              "minus the static load (tire.liftOff). This FMU has no tyre contact model (no tire.*.airborneTime "
-              "outputs), so there the linear tyre pulled the road down: those figures come from a model outside its "
-              "validity. Build the FMU with unilateral contact for airborne times.")
+              f"the static axle load (tire.liftOff) and {why}, so there the linear tyre pulled the road down: "
+              "those figures are those of a linear model outside its validity, not of a car leaving the ground.")
     rep.h("The paper's trends")
     rep.table(trend_rows, ["claim", "low", "base", "high", "high − low", "± 2 SE (paired seeds)", "verdict", "reason"])
     rep.figure(p_sum, "Seat a_w per factor level")
@@ -601,7 +608,8 @@ def speed_sweep_study(ex, out: Path, st: Settings, measured: dict | None = None,
     seeds = st.seeds or 1
     base = {"road.class": 9, "road.roughness": roughness, "road.generator": generator}
     specs = [RunSpec.make(f"speed-{v}-seed{s}", dict(base, **{"vehicle.speed": v * KMH, "road.seed": s}),
-                          meta={"speed": v, "seed": s}, duration=duration, interval=st.interval, settle=st.settle)
+                          meta={"speed": v, "seed": s}, duration=duration, interval=st.interval, settle=st.settle,
+                          final=MODEL_FINAL)
              for v in speeds for s in range(1, seeds + 1)]
     res = ex.map(specs, desc="speed-sweep runs")
     failed = _failed(res)
@@ -621,6 +629,8 @@ def speed_sweep_study(ex, out: Path, st: Settings, measured: dict | None = None,
                "a_w sim SD over seeds": float(np.std(aw_py, ddof=1)) if len(aw_py) > 1 else 0.0,
                "tyre load F RMS, N": float(np.mean([r["summary"]["rms:tire.front.load"] for _, r in rs])),
                "tyre lift-off": any(r["summary"].get("tire.liftOff", False) for _, r in rs),
+               "runs with lift-off": f"{sum(bool(r['summary'].get('tire.liftOff')) for _, r in rs)} of {len(rs)}",
+               **flights([r["summary"] for _, r in rs]),
                "paper difference %": PAPER_DIFF.get(v)}
         if v in recs:
             rec = recs[v]
@@ -631,8 +641,9 @@ def speed_sweep_study(ex, out: Path, st: Settings, measured: dict | None = None,
         rows.append(row)
     cols = ["speed km/h", "runs ok", "a_w sim (FMU), m/s²", "a_w sim (Python Wk), m/s²", "a_w sim SD over seeds",
             "a_w measured, m/s²", "measured fs, Hz", "difference %", "paper difference %", "tyre load F RMS, N",
-            "tyre lift-off"]
+            "tyre lift-off", "runs with lift-off", *FLIGHT_COLUMNS]
     write_csv(out / "speed_sweep.csv", rows, cols)
+    summaries = [r["summary"] for r in res if r["ok"]]
 
     figs = []
     fig, ax = plt.subplots(figsize=(7, 4))
@@ -699,10 +710,9 @@ def speed_sweep_study(ex, out: Path, st: Settings, measured: dict | None = None,
           f"gain error vs analog ≤ {an.wk_digital_error_db():.3f} dB up to 80 Hz), RMS after the first "
           f"{st.settle:g} s. The FMU's own comfort.seat.aw is shown beside it. Difference = (a_w sim − a_w record) / "
           "a_w record, as in the paper's table.")
-    if any(r.get("tyre lift-off") for r in rows):
-        rep.p("Warning: on this road the tyres lift off (the dynamic load reaches the static axle load) at some "
-              "speeds; the linear model no longer holds there (the FMU says so in its log and in tire.liftOff), "
-              "so those a_w values are those of a linear model, not of a car leaving the ground.")
+    rep.p(statement(summaries))
+    if flight_sentence(summaries, "speeds"):
+        rep.p(flight_sentence(summaries, "speeds"))
     if measured_note:
         rep.p(f"Record: {measured_note}.")
     rep.table(rows, cols)
@@ -764,7 +774,7 @@ def sweep_study(ex, out: Path, st: Settings, params: list, monte_carlo: int = 1,
             vals.setdefault("road.seed", s)
             specs.append(RunSpec.make(f"sweep-{pi}-seed{s}", vals, meta={"point": pi, "seed": s},
                                       duration=duration, interval=st.interval, settle=st.settle, keep_series=False,
-                                      outputs=("seat.acceleration", "body.heaveAcceleration",
+                                      final=MODEL_FINAL, outputs=("seat.acceleration", "body.heaveAcceleration",
                                                "suspension.front.travel", "suspension.rear.travel",
                                                "tire.front.load", "tire.rear.load")))
     res = ex.map(specs, desc="sweep runs")
@@ -777,7 +787,8 @@ def sweep_study(ex, out: Path, st: Settings, params: list, monte_carlo: int = 1,
             row.update({"aw": s.get("comfort.seat.aw"), "vdv": s.get("comfort.seat.vdv"),
                         "body_rms": s.get("rms:body.heaveAcceleration"),
                         "travel_f_mm": 1e3 * s.get("rms:suspension.front.travel", float("nan")),
-                        "load_f": s.get("rms:tire.front.load"), "liftoff": s.get("tire.liftOff")})
+                        "load_f": s.get("rms:tire.front.load"), "liftoff": s.get("tire.liftOff"),
+                        **flights([s])})
         row["fmu log"] = " / ".join(f"{a}:{m}" for a, _, m in r["log"])[:500]
         row["wall_s"] = r["wall"]
         runs.append(row)
@@ -785,7 +796,8 @@ def sweep_study(ex, out: Path, st: Settings, params: list, monte_carlo: int = 1,
     for pi, point in enumerate(grid):
         rs = [r for r in runs if r["point"] == pi]
         aw = np.array([r["aw"] for r in rs if r["ok"]], float)
-        p = {"point": pi, **dict(zip(names, point)), "runs": len(rs), "failed": len(rs) - len(aw)}
+        p = {"point": pi, **dict(zip(names, point)), "runs": len(rs), "failed": len(rs) - len(aw),
+             **flights([res[i]["summary"] for i, sp in enumerate(specs) if sp.tags["point"] == pi and res[i]["ok"]])}
         if len(aw):
             p.update({"aw mean": float(aw.mean()), "aw SD": float(aw.std(ddof=1)) if len(aw) > 1 else 0.0,
                       "aw min": float(aw.min()), "aw max": float(aw.max()),
@@ -822,6 +834,10 @@ def sweep_study(ex, out: Path, st: Settings, params: list, monte_carlo: int = 1,
           f"(road.seed = {seed_base} … {seed_base + monte_carlo - 1}), {duration:g} s per run, output every "
           f"{st.interval * 1e3:g} ms, a_w = the FMU's comfort.seat.aw after {st.settle:g} s. {len(specs)} runs on "
           f"{ex.where}.")
+    summaries = [r["summary"] for r in res if r["ok"]]
+    rep.p(statement(summaries))
+    if flight_sentence(summaries, "points"):
+        rep.p(flight_sentence(summaries, "points"))
     rep.table(points)
     for p in figs:
         rep.figure(p, "seat a_w over the grid")
