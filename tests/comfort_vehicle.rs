@@ -23,8 +23,25 @@ fn seat_amplitude(p: &VehicleParams) -> f64 {
     ((q[dof::BODY] + q[dof::PITCH] * p.seat) * omega * omega).norm()
 }
 
+/// ISO 2631-1's Wk gain written out from the standard's formula (f1 0.4, f2 100, f3 = f4 12.5, Q4 0.63, f5 2.37,
+/// Q5 0.91, f6 3.35, Q6 0.91), not from the crate's `Weighting`, so a wrong filter constant there cannot cancel.
+fn iso_wk_gain(f: f64) -> f64 {
+    let s = Complex::new(0.0, std::f64::consts::TAU * f);
+    let w = |hz: f64| std::f64::consts::TAU * hz;
+    let (w1, w2, w3, w4, w5, w6) = (w(0.4), w(100.0), w(12.5), w(12.5), w(2.37), w(3.35));
+    let r2 = std::f64::consts::SQRT_2;
+    let hh = s * s / (s * s + r2 * w1 * s + w1 * w1);
+    let hl = w2 * w2 / (s * s + r2 * w2 * s + w2 * w2);
+    let ht = (s + w3) * (w4 * w4 / w3) / (s * s + w4 / 0.63 * s + w4 * w4);
+    let hs = (s * s + w5 / 0.91 * s + w5 * w5) / (s * s + w6 / 0.91 * s + w6 * w6);
+    (hh * hl * ht * hs).norm()
+}
+
 #[test]
 fn engine_sine_gives_the_closed_form_comfort_figures() {
+    // The vehicle and its filters start in the sine's periodic steady state and the record holds whole periods,
+    // so every figure is exact up to rounding (measured ≤ 1e-12): 1e-9 leaves room for that and no more.
+    const ROUNDING: f64 = 1e-9;
     for f in [2.0, 4.0, 8.0, 12.5, 25.0, 40.0, 60.0] {
         let mut p = VehicleParams::default();
         p.engine.order = 1;
@@ -35,20 +52,30 @@ fn engine_sine_gives_the_closed_form_comfort_figures() {
         let t_end = periods / f;
         sim.advance_to(t_end);
         let c = sim.comfort();
-        let amplitude = seat_amplitude(&p) * Weighting::Wk.gain(f);
+        let amplitude = seat_amplitude(&p) * iso_wk_gain(f);
         let aw = amplitude / 2f64.sqrt();
-        assert!((c.aw / aw - 1.0).abs() < 1e-3, "{f} Hz: a_w {} vs {aw}", c.aw);
         // VDV of a sine: (∫ A⁴ sin⁴ dt)^¼ = A (3T/8)^¼; the record has whole periods.
         let vdv = amplitude * (3.0 * t_end / 8.0).powf(0.25);
-        assert!((c.vdv / vdv - 1.0).abs() < 1e-3, "{f} Hz: VDV {} vs {vdv}", c.vdv);
+        let rel = |x: f64, y: f64| (x / y - 1.0).abs();
+        println!(
+            "{f:5.1} Hz: a_w {:+.1e}, VDV {:+.1e}, running RMS {:+.1e}, MTVV {:+.1e}",
+            c.aw / aw - 1.0,
+            c.vdv / vdv - 1.0,
+            c.running_rms / aw - 1.0,
+            c.mtvv / aw - 1.0
+        );
+        assert!(rel(c.aw, aw) < ROUNDING, "{f} Hz: a_w {} vs {aw}", c.aw);
+        assert!(rel(c.vdv, vdv) < ROUNDING, "{f} Hz: VDV {} vs {vdv}", c.vdv);
         // Sampled peak of a sine: at 1 kHz within 1 − cos(π f/1000) of the amplitude.
         let slack = 1.0 - (std::f64::consts::PI * f / 1000.0).cos();
         assert!(
-            c.crest_factor <= 2f64.sqrt() * (1.0 + 1e-3) && c.crest_factor >= 2f64.sqrt() * (1.0 - slack) - 1e-3,
+            c.crest_factor <= 2f64.sqrt() * (1.0 + ROUNDING)
+                && c.crest_factor >= 2f64.sqrt() * (1.0 - slack) * (1.0 - ROUNDING),
             "{f} Hz: crest {}",
             c.crest_factor
         );
-        assert!((c.running_rms / aw - 1.0).abs() < 1e-3 && (c.mtvv / aw - 1.0).abs() < 2e-3, "{f} Hz: {c:?}");
+        // A 1 s window holds whole periods of sin² (period 1/(2f)) at every f here: the running RMS is flat at a_w.
+        assert!(rel(c.running_rms, aw) < ROUNDING && rel(c.mtvv, aw) < ROUNDING, "{f} Hz: {c:?}");
     }
 }
 
