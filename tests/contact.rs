@@ -441,6 +441,7 @@ fn a_state_saved_in_the_air_restores_exactly() {
     restored.after_deserialize().unwrap();
     assert_eq!((restored.in_contact(0), restored.in_contact(1)), (m.in_contact(0), m.in_contact(1)));
     assert_eq!(restored.lift_off_count(), m.lift_off_count());
+    let lift_offs_at_save = m.lift_off_count();
     let outputs = |m: &RideModel| {
         let s = m.simulation().unwrap();
         (
@@ -456,5 +457,9 @@ fn a_state_saved_in_the_air_restores_exactly() {
         restored.do_step(restored.time(), 0.001, &mut NoLog).unwrap();
         assert_eq!(outputs(&m), outputs(&restored));
     }
-    assert!(m.lift_off_count() > restored.simulation().map_or(0, |_| 0), "the continuation saw more events");
+    // Without new lift-offs after the save, the counters compared above would not have been exercised.
+    assert!(
+        restored.lift_off_count() > lift_offs_at_save,
+        "the continuation saw no lift-off after the save ({lift_offs_at_save} before it)"
+    );
 }

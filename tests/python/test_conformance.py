@@ -82,13 +82,11 @@ def test_standard_list_matches_the_standard_header():
 
 
 def exported_fmi2_symbols(so_path):
+    # nm, not dlsym: looking up known names could never find an fmi* symbol nobody listed.
     nm = shutil.which("nm")
-    if nm:
-        out = subprocess.run([nm, "-D", "--defined-only", str(so_path)], capture_output=True, text=True,
-                             check=True).stdout
-        return {line.split()[-1] for line in out.splitlines() if line.split() and line.split()[-1].startswith("fmi")}
-    lib = C.CDLL(str(so_path))  # pragma: no cover - binutils missing: only presence can be checked
-    return {n for n in FMI2_COMMON + FMI2_CS + FMI2_ME if hasattr(lib, n)}
+    assert nm, "nm (binutils) is needed to list the library's exported symbols"
+    out = subprocess.run([nm, "-D", "--defined-only", str(so_path)], capture_output=True, text=True, check=True).stdout
+    return {line.split()[-1] for line in out.splitlines() if line.split() and line.split()[-1].startswith("fmi")}
 
 
 def test_exported_symbols(so_path):
