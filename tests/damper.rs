@@ -178,6 +178,16 @@ fn a_straight_curve_never_switches_and_is_the_linear_damper() {
     }
 }
 
+/// The curve from its definition, written apart from `DamperCurve::force` (the code under test): rate c in
+/// compression and r·c in rebound up to the knee speed vk, h times that rate beyond it.
+fn curve_force(curve: &DamperCurve, c: f64, v: f64) -> f64 {
+    let rate = if v >= 0.0 { c } else { c * curve.rebound_ratio };
+    let speed = v.abs();
+    let below_knee = speed.min(curve.knee_velocity);
+    let beyond_knee = (speed - curve.knee_velocity).max(0.0);
+    v.signum() * rate * (below_knee + curve.high_speed_ratio * beyond_knee)
+}
+
 /// At every 1 ms point of a class E ride at 80 km/h with r = 2.5, vk = 0.1, h = 0.4 the damper force output is the
 /// curve at the suspension velocity (from the state's velocities), within 1e-9 of c·vk, on all four pieces of both axles.
 #[test]
@@ -193,7 +203,7 @@ fn the_damper_force_output_is_the_curve_at_the_suspension_velocity() {
         for (axle, force) in [(0, Signal::FrontDamperForce), (1, Signal::RearDamperForce)] {
             let v = suspension_velocity(&p, x, axle);
             let c = p.damping(axle);
-            let expected = curve.force(c, v);
+            let expected = curve_force(&curve, c, v);
             let got = sim.output(force);
             assert!(
                 (got - expected).abs() <= 1e-9 * c * curve.knee_velocity,
