@@ -2,7 +2,6 @@
 //! weighting of the seat's response to a pure engine sine, and the figures their closed forms.
 
 use nalgebra::{Complex, DMatrix, DVector};
-use vehicle_ride::ride::comfort::Weighting;
 use vehicle_ride::ride::{dof, Generator, Matrices, RoadParams, Signal, Simulation, VehicleParams};
 
 #[test]
@@ -24,7 +23,7 @@ fn seat_amplitude(p: &VehicleParams) -> f64 {
 }
 
 /// ISO 2631-1's Wk gain written out from the standard's formula (f1 0.4, f2 100, f3 = f4 12.5, Q4 0.63, f5 2.37,
-/// Q5 0.91, f6 3.35, Q6 0.91), not from the crate's `Weighting`, so a wrong filter constant there cannot cancel.
+/// Q5 0.91, f6 3.35, Q6 0.91), not from the crate's weighting code, so a wrong filter constant there cannot cancel.
 fn iso_wk_gain(f: f64) -> f64 {
     let s = Complex::new(0.0, std::f64::consts::TAU * f);
     let w = |hz: f64| std::f64::consts::TAU * hz;
