@@ -221,6 +221,29 @@ pub fn fmu_entries_for<M: Model>(binaries: &[(&str, &[u8])]) -> Result<BTreeMap<
     Ok(files)
 }
 
+/// The generated variable list's name in `documentation/` once the pages of [`add_documentation`] take `index.html`.
+pub const VARIABLES_PAGE: &str = "variables.html";
+
+/// Puts the Markdown pages under `dir` into the FMU's `documentation/` (see [`super::pages`]): `dir/index.md`
+/// becomes the entry page `index.html`, the generated variable list moves to [`VARIABLES_PAGE`], which the
+/// entry page must link, and a `variables.md` holding the generated Markdown table is left to it.
+#[cfg(feature = "package")]
+pub fn add_documentation(files: &mut BTreeMap<String, Vec<u8>>, dir: &Path) -> Result<(), String> {
+    let variables = files.remove("documentation/index.html").ok_or("no generated documentation/index.html")?;
+    let generated = std::collections::BTreeSet::from([VARIABLES_PAGE.to_owned()]);
+    let pages = super::pages::render_folder(dir, &generated, super::markdown::BEGIN, super::html::CSS)
+        .map_err(|e| format!("documentation {}: {e}", dir.display()))?;
+    let index = pages.get("index.html").ok_or_else(|| format!("{} has no index.md", dir.display()))?;
+    if !String::from_utf8_lossy(index).contains(&format!("href=\"{VARIABLES_PAGE}\"")) {
+        return Err(format!("{}/index.md does not link the variable list (variables.md)", dir.display()));
+    }
+    for (name, bytes) in pages {
+        files.insert(format!("documentation/{name}"), bytes);
+    }
+    files.insert(format!("documentation/{VARIABLES_PAGE}"), variables);
+    Ok(())
+}
+
 /// Adds every file under `dir` (recursively) to `files` as `prefix/relative/path` ('/'-separated); refuses
 /// anything but folders and regular files, and names that are not UTF-8.
 pub fn add_tree(files: &mut BTreeMap<String, Vec<u8>>, prefix: &str, dir: &Path) -> Result<(), String> {
@@ -270,16 +293,21 @@ pub fn zip_bytes(files: &BTreeMap<String, Vec<u8>>) -> Result<Vec<u8>, String> {
 #[cfg(feature = "package")]
 pub fn package_main<M: Model>() -> ExitCode {
     const P: &str = "fmu-package";
-    const USAGE: &str = "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... [--resources DIR] --out PATH [--description PATH]\n\
+    const USAGE: &str =
+        "usage: fmu-package [--lib PATH] [--binary PLATFORM PATH]... [--resources DIR] [--documentation DIR]\n\
+        \x20      --out PATH [--description PATH]\n\
         Writes the FMU (modelDescription.xml generated from the variable table, the shared library\n\
         PATH as binaries/<platform>/<modelIdentifier>.<ext>, documentation/index.html) to --out.\n\
         --lib is the library of the platform this tool runs on; --binary PLATFORM PATH adds one of another\n\
         (linux64, win64, darwin64, linux32, win32, darwin32, aarch64-linux); give at least one.\n\
         --resources DIR: the files under DIR go into the FMU's resources/ folder.\n\
+        --documentation DIR: the Markdown pages under DIR, rendered, are documentation/ (DIR/index.md its\n\
+        index.html, linking variables.md), the generated variable list documentation/variables.html.\n\
         Refuses when the committed description (default modelDescription/modelDescription.xml) is out of date.";
     let mut lib: Option<PathBuf> = None;
     let mut out: Option<PathBuf> = None;
     let mut resources: Option<PathBuf> = None;
+    let mut documentation: Option<PathBuf> = None;
     let mut description: PathBuf = DEFAULT_DESCRIPTION_PATH.into();
     let mut binaries: Vec<(String, PathBuf)> = Vec::new();
     let mut args = std::env::args_os().skip(1);
@@ -292,6 +320,7 @@ pub fn package_main<M: Model>() -> ExitCode {
             Some("--lib") => &mut lib,
             Some("--out") => &mut out,
             Some("--resources") => &mut resources,
+            Some("--documentation") => &mut documentation,
             Some("--description") => match args.next() {
                 Some(v) => {
                     description = v.into();
@@ -337,10 +366,15 @@ pub fn package_main<M: Model>() -> ExitCode {
         }
     }
     let libraries: Vec<(&str, &[u8])> = libraries.iter().map(|(p, b)| (*p, b.as_slice())).collect();
-    let entries = fmu_entries_for::<M>(&libraries).and_then(|mut files| match &resources {
-        Some(dir) => add_tree(&mut files, "resources", dir).map(|()| files),
-        None => Ok(files),
-    });
+    let entries = fmu_entries_for::<M>(&libraries)
+        .and_then(|mut files| match &resources {
+            Some(dir) => add_tree(&mut files, "resources", dir).map(|()| files),
+            None => Ok(files),
+        })
+        .and_then(|mut files| match &documentation {
+            Some(dir) => add_documentation(&mut files, dir).map(|()| files),
+            None => Ok(files),
+        });
     let bytes = match entries.and_then(|files| zip_bytes(&files)) {
         Ok(b) => b,
         Err(e) => return fail(P, e),

@@ -23,7 +23,7 @@ pub(crate) fn escape(s: &str) -> String {
     out
 }
 
-const CSS: &str = "\
+pub(crate) const CSS: &str = "\
 body{font-family:system-ui,-apple-system,'Segoe UI',Roboto,sans-serif;margin:2em auto;max-width:80em;padding:0 1em;color:#222;line-height:1.4}
 h1{margin-bottom:.2em}h2{margin-top:2em;border-bottom:1px solid #ccc}h3{margin-top:1.5em}
 table{border-collapse:collapse;width:100%;margin:.5em 0;font-size:.92em}

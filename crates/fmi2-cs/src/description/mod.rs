@@ -10,6 +10,8 @@
 pub mod cli;
 mod html;
 pub mod markdown;
+#[cfg(feature = "package")]
+pub mod pages;
 mod table;
 mod xml;
 
