@@ -1,4 +1,4 @@
-//! What a curved damper (spec §9) costs on a rough drive: the default model (tyre contact, stops, linear damper)
+//! What a curved damper (docs/model/dampers.md) costs on a rough drive: the default model (tyre contact, stops, linear damper)
 //! against the same with r = 2.5, vk = 0.1 m/s, h = 0.4 on both axles, on the same road, printing wall time per
 //! internal step, the modes built (each one matrix exponential and its caches), the damper switches and the
 //! contact events. Figures are printed, never asserted.

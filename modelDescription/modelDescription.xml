@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{54c6f848-9e7d-5eb2-97c2-4a9b090bcb3f}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{3e6645d3-22ab-5c1e-be80-537af55534e2}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -203,10 +203,10 @@
     <ScalarVariable name="suspension.rear.reboundTravel" valueReference="32" description="Free extension travel of the rear suspension from static to the rebound stop" causality="parameter" variability="fixed" initial="exact">
       <Real unit="m" min="0" start="0.1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.front.reboundRatio" valueReference="34" description="Rebound / compression damping rate of the front damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="suspension.front.reboundRatio" valueReference="34" description="Rebound / compression damping rate of the front damper below the knee (documentation: model/dampers.md#damper-curve)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="suspension.rear.reboundRatio" valueReference="35" description="Rebound / compression damping rate of the rear damper below the knee (model spec section 9)" causality="parameter" variability="tunable" initial="exact">
+    <ScalarVariable name="suspension.rear.reboundRatio" valueReference="35" description="Rebound / compression damping rate of the rear damper below the knee (documentation: model/dampers.md#damper-curve)" causality="parameter" variability="tunable" initial="exact">
       <Real unit="1" min="0" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.front.kneeVelocity" valueReference="36" description="Knee of the front damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity" causality="parameter" variability="tunable" initial="exact">
@@ -224,7 +224,7 @@
     <ScalarVariable name="suspension.stopStiffness" valueReference="33" description="Stop spring rate (whole axle), bump and rebound, acting on the travel beyond the stop" causality="parameter" variability="tunable" initial="exact">
       <Real unit="N/m" min="0" start="250000"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.unilateralContact" valueReference="2" description="The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre of the model spec section 1" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tire.unilateralContact" valueReference="2" description="The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre, which also pulls (documentation: model/vehicle.md#equations-of-motion)" causality="parameter" variability="fixed" initial="exact">
       <Boolean start="true"/>
     </ScalarVariable>
     <ScalarVariable name="suspension.stops" valueReference="3" description="Bump and rebound stops act beyond the free travel; false: no stops (the linear model)" causality="parameter" variability="fixed" initial="exact">
@@ -236,7 +236,7 @@
     <ScalarVariable name="road.class" valueReference="2" description="ISO 8608 road class (sets Gd(n0)); Custom uses road.roughness" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RoadClass" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="road.generator" valueReference="3" description="How the road profile is made (model spec section 4)" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="road.generator" valueReference="3" description="How the road profile is made (documentation: model/road.md#generators)" causality="parameter" variability="fixed" initial="exact">
       <Enumeration declaredType="RoadGenerator" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road.classCode" valueReference="11" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom)" causality="parameter" variability="fixed" initial="exact">

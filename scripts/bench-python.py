@@ -54,7 +54,7 @@ COMPARED = ["body.heave", "body.pitch", "seat.acceleration", "tire.front.load", 
 ROAD = ["road.front.height", "road.rear.height"]
 
 
-# Tyre contact and stops off: the linear model of spec §1, which lsim and solve_ivp integrate here.
+# Tyre contact and stops off: the linear model of docs/model/vehicle.md, which lsim and solve_ivp integrate here.
 LINEAR = {"tire.unilateralContact": False, "suspension.stops": False}
 
 
@@ -154,7 +154,7 @@ def main():
     # 1. fmpy
     unzipped = fmpy.extract(fmu)
     outputs = ROAD + COMPARED
-    # The user's model below is the linear one (spec §1), so the FMU runs with tyre contact and stops off.
+    # The user's model below is the linear one (docs/model/vehicle.md), so the FMU runs with tyre contact and stops off.
     res, t_fmpy = timed(fmpy.simulate_fmu, unzipped, fmi_type="CoSimulation", stop_time=stop, output_interval=h,
                         output=outputs, start_values=LINEAR)
     T = np.ascontiguousarray(res["time"], float)  # a field of fmpy's record array is strided: np.interp would copy it

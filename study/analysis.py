@@ -4,7 +4,7 @@ Welch PSD: Hann window (periodic), segment `nperseg` samples (a power of two by 
 per segment, one-sided density in (m/s²)²/Hz. Σ PSD·Δf is the variance of the record (Parseval, exact for a sine that
 sits on a bin).
 
-Wk (ISO 2631-1:1997, vertical) from the analog prototype of the model spec §6: Hh · Hl · Ht · Hs, each a second-order
+Wk (ISO 2631-1:1997, vertical) from the analog prototype of docs/model/comfort.md: Hh · Hl · Ht · Hs, each a second-order
 section written in poles and zeros here. Two realisations:
 * `wk_gain(f)`: the analog |H(j2πf)|, used on a PSD (a_w² = Σ G(f) |Wk(f)|² Δf);
 * `wk_sos(fs)`: a digital cascade of second-order sections, each section discretised with
@@ -27,7 +27,7 @@ from scipy import signal as sps
 
 WEIGHTING_RATE = 2000.0  # Hz, rate of the time-domain Wk filter
 
-# f1, f2, f3, f4, Q4, f5, Q5, f6, Q6 of the spec's table (§6)
+# f1, f2, f3, f4, Q4, f5, Q5, f6, Q6 of the spec's table (docs/model/comfort.md)
 WK = dict(f1=0.4, f2=100.0, f3=12.5, f4=12.5, Q4=0.63, f5=2.37, Q5=0.91, f6=3.35, Q6=0.91)
 
 

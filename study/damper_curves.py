@@ -1,4 +1,4 @@
-"""Damper curves (model spec §9): the figure of the README's "Damper curves" section and the measured effect of a
+"""Damper curves (docs/model/dampers.md): the figure of the README's "Damper curves" section and the measured effect of a
 typical digressive, rebound-stiff setting on seat a_w and on the RMS dynamic tyre load, with the FMU.
 
     .venv/bin/python -m study.damper_curves [--fmu build/VehicleRide.fmu] [--seeds 4] [--duration 60]
@@ -6,7 +6,7 @@ typical digressive, rebound-stiff setting on seat a_w and on the RMS dynamic tyr
 
 Default vehicle (tyre contact and stops on, engine at 750 rpm) on class C at 60 km/h, Spectral road, the same road
 seeds for both dampers (a paired comparison); comfort.startTime = 1 s and the RMS from 1 s on (the curved damper's
-start settles within about a second, model spec §9). Prints a table and the paired differences with their 95 %
+start settles within about a second, docs/model/dampers.md). Prints a table and the paired differences with their 95 %
 half-width over the seeds."""
 
 from __future__ import annotations
@@ -21,13 +21,13 @@ from .runner import DEFAULT_FMU, RunSpec, run_one
 
 KMH = 1 / 3.6
 DAMPING = {"front": 3400.0, "rear": 2500.0}  # the FMU's defaults, N·s/m
-CURVE = {"reboundRatio": 2.5, "kneeVelocity": 0.1, "highSpeedRatio": 0.4}  # the typical setting of §9
+CURVE = {"reboundRatio": 2.5, "kneeVelocity": 0.1, "highSpeedRatio": 0.4}  # the typical setting of docs/model/dampers.md
 SETTLE = 1.0
 OUTPUTS = ("tire.front.load", "tire.rear.load", "suspension.front.travel", "suspension.rear.travel")
 
 
 def curve_force(v, c, r=1.0, vk=0.1, h=1.0):
-    """§9's curve, compression +: c·v up to vk, slope c·h beyond; rebound r times that."""
+    """docs/model/dampers.md's curve, compression +: c·v up to vk, slope c·h beyond; rebound r times that."""
     v = np.asarray(v, float)
     comp = np.where(v <= vk, c * v, c * vk + c * h * (v - vk))
     reb = np.where(v >= -vk, c * r * v, -c * r * vk + c * r * h * (v + vk))
@@ -52,7 +52,7 @@ def figure(path: Path):
     ax.axhline(0, color="0.6", lw=0.6), ax.axvline(0, color="0.6", lw=0.6)
     ax.set_xlabel("suspension compression velocity v, m/s (compression +)")
     ax.set_ylabel("damper force, kN (compression +)")
-    ax.set_title("Damper curves per axle (model spec §9)", fontsize=10)
+    ax.set_title("Damper curves per axle (docs/model/dampers.md)", fontsize=10)
     ax.grid(alpha=0.3), ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -1,4 +1,4 @@
-"""Natural frequencies of the 5-DOF half vehicle (model spec §1–§3), to explain the PSD peaks.
+"""Natural frequencies of the 5-DOF half vehicle (docs/model/vehicle.md–docs/model/tyre.md), to explain the PSD peaks.
 
 Computed here from the same parameter names as the FMU's start values (defaults of the interface), so a study can
 say where each mode moved when a factor changed. Undamped: eig(K, M); damped: |λ|/2π and ζ of the state matrix.
@@ -77,7 +77,7 @@ def engine_frequency(values: dict | None = None) -> float:
 
 def static_axle_loads(values: dict | None = None) -> tuple[float, float]:
     """Static tyre loads (N) of the front and rear axle: body and engine weight shared by their lever arms, plus the
-    axle's own weight (the defaults give 800.5 / 532.5 kg, spec §2)."""
+    axle's own weight (the defaults give 800.5 / 532.5 kg, docs/model/vehicle.md#default-vehicle)."""
     p = dict(DEFAULTS, **(values or {}))
     a, b, e = p["geometry.frontAxle"], p["geometry.rearAxle"], p["geometry.engineMount"]
     L = a + b

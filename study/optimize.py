@@ -105,7 +105,7 @@ DEFAULT_VARIABLES = [  # name, lower, upper (defaults of the FMU inside: 45000, 
     ("suspension.rear.damping", 1000.0, 4500.0),
     ("tire.pressure", 180000.0, 320000.0),
 ]
-# Bounds a damper-curve variable takes when --var names it without any (model spec §9; FMU defaults r = 1, vk = 0.1,
+# Bounds a damper-curve variable takes when --var names it without any (docs/model/dampers.md; FMU defaults r = 1, vk = 0.1,
 # h = 1): rebound from linear to 3.5× compression, the knee over the usual valving range, digressive to linear.
 CURVE_BOUNDS = {f"suspension.{a}.{p}": b for a in ("front", "rear") for p, b in
                 (("reboundRatio", (1.0, 3.5)), ("kneeVelocity", (0.03, 0.3)), ("highSpeedRatio", (0.2, 1.0)))}

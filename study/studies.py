@@ -300,14 +300,14 @@ FACTORS = [  # factor, label, levels (label, start-value builder), baseline leve
     ("damping", "suspension damping", [("×0.75", 0.75), ("×1", 1.0), ("×1.25", 1.25)]),
     ("pressure", "tyre pressure", [("0.20 MPa", 0.20e6), ("0.25 MPa", 0.25e6), ("0.30 MPa", 0.30e6)]),
     ("speed", "speed", [("50 km/h", 50.0), ("60 km/h", 60.0), ("70 km/h", 70.0)]),
-    # Damper curves (model spec §9; "damping" above scales the whole curve). The baseline damper is linear (r = 1,
+    # Damper curves (docs/model/dampers.md; "damping" above scales the whole curve). The baseline damper is linear (r = 1,
     # h = 1), so the rebound ratio goes ±25 % about it, and the knee levels carry the typical digressive slope
     # h = 0.4 (a knee has no effect on a straight line: the linear baseline is the knee at infinity).
     ("rebound", "damper rebound ratio", [("r = 0.75", 0.75), ("r = 1", 1.0), ("r = 1.25", 1.25)]),
     ("knee", "damper knee (h = 0.4)", [("vk = 0.05 m/s", 0.05), ("linear", None), ("vk = 0.2 m/s", 0.2)]),
 ]
 
-# spec §7 derived seat a_w, cut-off road, class B, 60 km/h; ×2 for class C (a_w ∝ √Gd). Reference only.
+# Exact seat a_w (docs/model/verification.md#parametric-study), cut-off road, class B, 60 km/h; ×2 for class C (a_w ∝ √Gd). Reference only.
 SPEC_AW_B = {("stiffness", 0): 0.529, ("stiffness", 2): 0.551, ("damping", 0): 0.504, ("damping", 2): 0.575,
              ("pressure", 0): 0.479, ("pressure", 2): 0.587, ("speed", 0): 0.484, ("speed", 2): 0.449, "base": 0.539}
 
@@ -415,11 +415,11 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
                 row[name] = float(np.mean(vals)) if vals and len(vals) == len(ms) else None
             row["level shown"] = lab + (f" {LIFTOFF_MARK}" if n_lift else "")
             ref = SPEC_AW_B["base"] if li == 1 else SPEC_AW_B.get((factor, li))
-            row["spec §7 a_w (class C, cut-off road)"] = 2 * ref if road_class == 3 and ref is not None else None
+            row["exact a_w (class C, cut-off road)"] = 2 * ref if road_class == 3 and ref is not None else None
             table.append(row)
     cols = ["factor", "level", "seeds ok"] + [k for k, _ in METRICS] + [k + "_sd" for k, _ in METRICS] + [
         "tyre lift-off", "runs with lift-off", "airborne F, s", "airborne R, s", "lift-offs per run",
-        "stop contacts per run", "spec §7 a_w (class C, cut-off road)"]
+        "stop contacts per run", "exact a_w (class C, cut-off road)"]
     has_contact = any(r["airborne F, s"] is not None for r in table)
     write_csv(out / "parametric_table.csv", table, cols)
 
@@ -498,9 +498,9 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
         ax.errorbar(pos, [r["aw"] for r in rows], yerr=[r["aw_sd"] for r in rows], fmt="o-", capsize=4,
                     color="tab:blue", label="simulated (mean ± SD over seeds)" if k == 0 else None)
         if road_class == 3:
-            spec = [r["spec §7 a_w (class C, cut-off road)"] for r in rows]
+            spec = [r["exact a_w (class C, cut-off road)"] for r in rows]
             ax.plot(pos, [np.nan if v is None else v for v in spec], "k_", ms=16, mew=2,
-                    label="spec §7 exact (cut-off road)" if k == 0 else None)
+                    label="exact (cut-off road)" if k == 0 else None)
         ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
         xs += list(pos)
         labels += [r["level shown"].replace(f" {LIFTOFF_MARK}", f"\n{LIFTOFF_MARK}") for r in rows]
@@ -520,12 +520,12 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
     rep.p(f"Default vehicle on an ISO 8608 class {'ABCDEFGH'[road_class - 1]} road (Spectral generator), 60 km/h and "
           f"0.25 MPa unless varied; engine {'running' if engine else 'off (engine.unbalance = 0: road excitation only, as in the paper)'}. "
           f"Springs and dampers are scaled front and rear together (damping scales the whole damper curve; the rebound ratio "
-          f"and the knee, with the digressive slope h = 0.4, are the curve's own factors, model spec §9). {seeds} road seeds × {duration:g} s per level; the "
+          f"and the knee, with the digressive slope h = 0.4, are the curve's own factors, docs/model/dampers.md). {seeds} road seeds × {duration:g} s per level; the "
           f"same seeds at every level (the same road, paired comparison). {st.welch_text(1 / st.interval)}")
     show = ["factor", "level shown", "aw", "aw_psd", "body_rms", "travel_f", "travel_r", "load_f", "load_r", "peak_main",
             "f_main", "f_hop", "runs with lift-off"] + (
         ["airborne F, s", "airborne R, s", "lift-offs per run", "stop contacts per run"] if has_contact else []) + [
-        "spec §7 a_w (class C, cut-off road)"]
+        "exact a_w (class C, cut-off road)"]
     rep.table(table, show, headers=dict(METRICS, **{"level shown": "level"}))
     n_marked = sum(LIFTOFF_MARK in r["level shown"] for r in table)
     if has_contact:
@@ -559,7 +559,7 @@ def _trend_reason(factor, metric, sign, means, verdict, base):
         return ("Front and rear wheels see the same road L/v apart: the heave input is filtered by "
                 "|1 + e^(−j2πfL/v)|, with notches at f = (2k+1)·v/(2L). The second notch (" + notch + ") lands on "
                 "wheel hop (11.8–12.5 Hz) at 70 km/h, and hop dominates the Wk-weighted seat a_w, so a_w falls from "
-                "60 to 70 km/h although the road input grows with v (spec §7: 0.968 / 1.078 / 0.898 m/s² for class C).")
+                "60 to 70 km/h although the road input grows with v (exact, docs/model/verification.md#parametric-study: 0.968 / 1.078 / 0.898 m/s² for class C).")
     if factor == "speed" and metric == "peak_main":
         return ("Road input velocity PSD grows ∝ v, so the body-mode peak grows with speed except where the "
                 "wheelbase filter's first notch f = v/(2L) (3.2–3.7 Hz) moves; the paper's falling peak is not what a "
@@ -568,7 +568,7 @@ def _trend_reason(factor, metric, sign, means, verdict, base):
     if factor == "damping" and metric == "aw":
         return ("Not reproduced for a_w: more damping lowers the body-mode peak but passes more road input through "
                 "the dampers above the body modes (4–12 Hz, where Wk is largest), so Wk-weighted a_w rises "
-                "(spec §7: 1.008 / 1.078 / 1.150 m/s²). The paper's own Fig. 12 also shows acceleration rising."
+                "(exact, docs/model/verification.md#parametric-study: 1.008 / 1.078 / 1.150 m/s²). The paper's own Fig. 12 also shows acceleration rising."
                 if verdict != "reproduced" else "Reproduced.")
     if factor == "pressure" and metric == "peak_main":
         return ("Tyre stiffness hardly touches the body modes (they are set by the springs in series with much "

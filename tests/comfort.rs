@@ -1,5 +1,5 @@
 //! ISO 2631-1 comfort: weightings against the standard's table, the state-space realisation, its exact
-//! discretisation, the running statistics, the comfort scale, the PSD route (spec §6).
+//! discretisation, the running statistics, the comfort scale, the PSD route (docs/model/comfort.md).
 use std::f64::consts::{PI, SQRT_2, TAU};
 
 use nalgebra::{Complex, DMatrix, DVector, SymmetricEigen};

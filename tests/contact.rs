@@ -1,4 +1,4 @@
-//! Unilateral tyre contact and suspension stops (spec §8) against independent answers: the linear model's own
+//! Unilateral tyre contact and suspension stops (docs/model/contact.md) against independent answers: the linear model's own
 //! stepping, a closed-form free flight, the bound on the tyre load, an energy balance, step-size independence and
 //! a state saved in the air.
 
@@ -22,7 +22,7 @@ fn linear() -> VehicleParams {
     VehicleParams { limits: LimitParams::linear(), ..VehicleParams::default() }
 }
 
-/// Static axle loads from the moments about the body CG, written out here (spec §2: 800.5 / 532.5 kg).
+/// Static axle loads from the moments about the body CG, written out here (docs/model/vehicle.md#default-vehicle: 800.5 / 532.5 kg).
 fn static_loads(p: &VehicleParams) -> [f64; 2] {
     let sprung = p.body_mass + p.engine_mass;
     let front = (p.rear_axle * sprung + p.engine_mount * p.engine_mass) / (p.front_axle + p.rear_axle);
@@ -56,7 +56,10 @@ fn linear_setting_steps_bit_for_bit_like_the_linear_model() {
         let same = sim.state().iter().zip(x.iter()).all(|(a, b)| a.to_bits() == b.to_bits());
         assert!(same, "state differs at step {n}");
     }
-    assert!(sim.lift_off(), "the linear model's tyre pulls on this road (spec §1), which sets tire.liftOff");
+    assert!(
+        sim.lift_off(),
+        "the linear model's tyre pulls on this road (docs/model/vehicle.md), which sets tire.liftOff"
+    );
     assert_eq!(sim.lift_off_count(), 0);
 }
 
@@ -78,7 +81,7 @@ fn a_run_without_switches_is_the_linear_run() {
     assert_eq!(run(&VehicleParams::default()), run(&linear()));
 }
 
-/// The vehicle matrices of spec §1 assembled independently (element energy), with the front tyre off the road:
+/// The vehicle matrices of docs/model/vehicle.md assembled independently (element energy), with the front tyre off the road:
 /// `ẋ = A x + c` over the 10 vehicle states, with the rear road at height 0 and the engine off.
 fn front_airborne_system(p: &VehicleParams) -> (DMatrix<f64>, DVector<f64>) {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);

@@ -1,4 +1,4 @@
-//! Damper curves (spec §9) against independent answers: switch instants against the closed-form solution of the
+//! Damper curves (docs/model/dampers.md) against independent answers: switch instants against the closed-form solution of the
 //! mode before them (matrix exponential, bisection), the straight curve against the linear damper bit for bit,
 //! the force output against the curve, the parameter rules and a state saved on a curved damper.
 

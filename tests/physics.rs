@@ -13,7 +13,7 @@ fn close(a: f64, b: f64, rel: f64) -> bool {
     (a - b).abs() <= rel * b.abs()
 }
 
-/// K from the potential energy `V = ½ Σ k Δ²`: each element contributes `k dᵀd` with `Δ = d·q` (spec §1).
+/// K from the potential energy `V = ½ Σ k Δ²`: each element contributes `k dᵀd` with `Δ = d·q` (docs/model/vehicle.md).
 fn stiffness_from_energy(front: f64, rear: f64, mount: f64, tire: f64, p: &VehicleParams) -> Mat5 {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);
     let rows: [([f64; 5], f64); 5] = [
@@ -55,7 +55,7 @@ fn stiffness_and_damping_are_symmetric_and_follow_from_the_element_energy() {
 
 #[test]
 fn tyre_stiffness_follows_rhyne_law_at_the_papers_pressures() {
-    // Spec §3: 183.5 / 220.9 / 258.4 kN/m per tyre at 0.20 / 0.25 / 0.30 MPa for a 195/65R15.
+    // docs/model/tyre.md: 183.5 / 220.9 / 258.4 kN/m per tyre at 0.20 / 0.25 / 0.30 MPa for a 195/65R15.
     for (pressure, expected) in [(0.20e6, 183.5e3), (0.25e6, 220.9e3), (0.30e6, 258.4e3)] {
         let mut p = VehicleParams::default();
         p.tire.pressure = pressure;

@@ -3,7 +3,7 @@
 //!
 //! - The entries set to zero are rounding in the matrix exponential computed densely (≤ 1e-15 of the block's size),
 //!   so the structure found from `A`'s graph is the true one.
-//! - In every mode of spec §8 and for parameter sets that change the couplings (tyre damping, engine off, a curved
+//! - In every mode of docs/model/contact.md and for parameter sets that change the couplings (tyre damping, engine off, a curved
 //!   damper), the kernel runs by blocks, and one step equals the dense step within the bound on reordering a sum of 31
 //!   products (2·31·ε of the sum of their magnitudes).
 //! - Over 200 000 steps (200 s at 1 ms) on a road of many wavelengths, in modes with the tyres on the road, the two
@@ -15,7 +15,7 @@ use vehicle_ride::ride::{
     StateSpace, StopState, VehicleParams, NA, NA1, NU, NX,
 };
 
-/// The tyre and stop modes of spec §8 on the straight damper, and each piece of a curved damper (§9) on the front
+/// The tyre and stop modes of docs/model/contact.md on the straight damper, and each piece of a curved damper (docs/model/dampers.md) on the front
 /// axle against each on the rear.
 fn all_modes() -> Vec<Mode> {
     let axle = |k: usize| AxleMode {
@@ -107,7 +107,7 @@ fn one_blocked_step_equals_the_dense_step() {
             let ss = StateSpace::new(&Matrices::for_mode(&p, mode), &p);
             for h in [1e-3, 3.7e-4, 1e-3 / (1u64 << 20) as f64] {
                 let d = Discrete::new(&ss, h);
-                assert!(d.is_blocked(), "{mode:?}: the structure of spec §1 should hold in every mode");
+                assert!(d.is_blocked(), "{mode:?}: the structure of docs/model/vehicle.md should hold in every mode");
                 for seed in 0..20 {
                     let x = some_state(seed);
                     let u = Input::new(0.01 * (seed as f64).sin(), -0.02);

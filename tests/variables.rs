@@ -35,14 +35,15 @@ fn every_rule_is_enforced_by_the_setter() {
 }
 
 #[test]
-fn readme_variable_table_is_current() {
+fn variables_page_is_current() {
     use vehicle_ride::description::{markdown, variables_markdown};
-    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/README.md");
-    let text = std::fs::read_to_string(path).expect("README.md");
-    let spliced = markdown::splice(&text, &variables_markdown::<RideModel>()).expect("README.md has the table marks");
+    let path = concat!(env!("CARGO_MANIFEST_DIR"), "/docs/variables.md");
+    let text = std::fs::read_to_string(path).expect("docs/variables.md");
+    let spliced =
+        markdown::splice(&text, &variables_markdown::<RideModel>()).expect("docs/variables.md has the table marks");
     assert!(
         spliced == text,
-        "README.md's variable table is stale: run `cargo run --bin model-description -- --readme`"
+        "docs/variables.md's variable table is stale: run `cargo run --bin model-description -- --readme docs/variables.md`"
     );
 }
 

@@ -122,7 +122,7 @@ const ZERO: Option<f64> = Some(0.0);
 const EXTERNAL_ROAD: &[&str] = &["road.heightInput"];
 
 pub static VARIABLES: &[Variable<RideModel>] = &[
-    // Vehicle parameters (spec §2).
+    // Vehicle parameters (docs/model/vehicle.md#default-vehicle).
     vehicle_parameter!("body.mass", 1, Fixed, KG, None, ZERO, "Sprung mass without the engine", body_mass),
     vehicle_parameter!("body.pitchInertia", 2, Fixed, Some("kg.m2"), None, ZERO, "Body pitch inertia about its CG", pitch_inertia),
     vehicle_parameter!("engine.mass", 3, Fixed, KG, None, ZERO, "Engine (powertrain) mass on its mounts", engine_mass),
@@ -144,7 +144,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     vehicle_parameter!("tire.width", 19, Fixed, M, None, ZERO, "Tyre section width, for the stiffness law", tire.width),
     vehicle_parameter!("tire.rimDiameter", 20, Fixed, M, None, ZERO, "Rim diameter, for the stiffness law", tire.rim_diameter),
     vehicle_parameter!("tire.damping", 21, Fixed, NS_PER_M, None, ZERO, "Tyre damping per axle (0 by default: with a white road velocity it makes axle accelerations unbounded)", tire.damping),
-    // Road parameters (spec §4).
+    // Road parameters (docs/model/road.md).
     road_parameter!("road.roughness", 22, Some("m3"), ZERO, "Displacement PSD Gd(n0) at n0 = 0.1 cycle/m, used when road.class = Custom", roughness),
     road_parameter!("road.waviness", 23, Some("1"), ZERO, "Waviness w in Gd(n) = Gd(n0) (n/n0)^-w", waviness),
     road_parameter!("road.minFrequency", 24, Some("1/m"), ZERO, "Lower end of the generated band (spatial frequency)", min_frequency),
@@ -156,14 +156,14 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     real_parameter!("comfort.startTime", 28, Fixed, Some("s"), None, None, None, "ISO 2631-1 figures ignore what comes before this time",
         get: |m: &RideModel| m.comfort_start,
         set: |m: &mut RideModel, v: f64| m.set_comfort_start(v)),
-    // Contact and travel limits (spec section 8).
+    // Contact and travel limits (docs/model/contact.md).
     vehicle_parameter!("suspension.front.bumpTravel", 29, Fixed, M, None, ZERO, "Free compression travel of the front suspension from static to the bump stop", limits.bump_travel[0]),
     vehicle_parameter!("suspension.rear.bumpTravel", 30, Fixed, M, None, ZERO, "Free compression travel of the rear suspension from static to the bump stop", limits.bump_travel[1]),
     vehicle_parameter!("suspension.front.reboundTravel", 31, Fixed, M, None, ZERO, "Free extension travel of the front suspension from static to the rebound stop", limits.rebound_travel[0]),
     vehicle_parameter!("suspension.rear.reboundTravel", 32, Fixed, M, None, ZERO, "Free extension travel of the rear suspension from static to the rebound stop", limits.rebound_travel[1]),
-    // Damper curves (spec section 9): the defaults r = 1, h = 1 are the linear damper.
-    vehicle_parameter!("suspension.front.reboundRatio", 34, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the front damper below the knee (model spec section 9)", dampers[0].rebound_ratio),
-    vehicle_parameter!("suspension.rear.reboundRatio", 35, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the rear damper below the knee (model spec section 9)", dampers[1].rebound_ratio),
+    // Damper curves (docs/model/dampers.md): the defaults r = 1, h = 1 are the linear damper.
+    vehicle_parameter!("suspension.front.reboundRatio", 34, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the front damper below the knee (documentation: model/dampers.md#damper-curve)", dampers[0].rebound_ratio),
+    vehicle_parameter!("suspension.rear.reboundRatio", 35, Tunable, Some("1"), None, ZERO, "Rebound / compression damping rate of the rear damper below the knee (documentation: model/dampers.md#damper-curve)", dampers[1].rebound_ratio),
     vehicle_parameter!("suspension.front.kneeVelocity", 36, Tunable, Some("m/s"), None, ZERO, "Knee of the front damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity", dampers[0].knee_velocity),
     vehicle_parameter!("suspension.rear.kneeVelocity", 37, Tunable, Some("m/s"), None, ZERO, "Knee of the rear damper curve: the slopes change by highSpeedRatio beyond +-kneeVelocity", dampers[1].knee_velocity),
     vehicle_parameter!("suspension.front.highSpeedRatio", 38, Tunable, Some("1"), None, ZERO, "Slope of the front damper curve above the knee / slope below it (below 1: digressive)", dampers[0].high_speed_ratio),
@@ -172,7 +172,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     Variable {
         name: "tire.unilateralContact",
         value_reference: 2,
-        description: "The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre of the model spec section 1",
+        description: "The tyre pushes but cannot pull: off the road the wheel flies; false: the linear tyre, which also pulls (documentation: model/vehicle.md#equations-of-motion)",
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
@@ -232,7 +232,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     Variable {
         name: "road.generator",
         value_reference: 3,
-        description: "How the road profile is made (model spec section 4)",
+        description: "How the road profile is made (documentation: model/road.md#generators)",
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
@@ -371,7 +371,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     output!("road.front.height", 119, M, "Road height under the front wheel", get: |m: &RideModel| m.road_height(0), depends_on: EXTERNAL_ROAD),
     output!("road.rear.height", 120, M, "Road height under the rear wheel", get: |m: &RideModel| m.road_height(1)),
     output!("vehicle.distance", 121, M, "Distance travelled by the front wheel", get: |m: &RideModel| m.distance()),
-    // ISO 2631-1 comfort at the seat (spec section 6); figures count internal-grid samples from comfort.startTime.
+    // ISO 2631-1 comfort at the seat (docs/model/comfort.md); figures count internal-grid samples from comfort.startTime.
     output!("comfort.seat.weightedAcceleration", 130, Some("m/s2"), "Wk-weighted vertical seat acceleration (ISO 2631-1, filter integrated exactly with the vehicle)", WeightedSeat),
     output!("comfort.seat.runningRms", 131, Some("m/s2"), "Running RMS of the weighted seat acceleration, linear integration over tau = 1 s (ISO 2631-1 eq. 2)",
         get: |m: &RideModel| m.comfort_figure(|c| c.running_rms)),

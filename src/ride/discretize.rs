@@ -1,5 +1,5 @@
 //! Exact discretisation of `ẋ = A x + B u + Bw u̇` for an input that is linear in time over the step
-//! (first-order hold), by the matrix exponential of the Van Loan block matrix (spec §5).
+//! (first-order hold), by the matrix exponential of the Van Loan block matrix (docs/model/discretisation.md).
 
 use super::half_car::{Input, InputMatrix, State, StateMatrix, StateSpace, NU, NX, N_WE, N_WK, WE0, WK0};
 use nalgebra::SMatrix;
@@ -98,7 +98,7 @@ impl Discrete {
         }
     }
 
-    /// Whether [`Discrete::step`] runs by blocks (the structure of spec §1 confirmed) rather than densely.
+    /// Whether [`Discrete::step`] runs by blocks (the structure of docs/model/vehicle.md confirmed) rather than densely.
     pub fn is_blocked(&self) -> bool {
         matches!(self.kernel, Kernel::Blocked(_))
     }

@@ -1,4 +1,4 @@
-//! The 5-DOF half vehicle as matrices (spec §1) and as a continuous-time state space.
+//! The 5-DOF half vehicle as matrices (docs/model/vehicle.md) and as a continuous-time state space.
 //!
 //! Coordinates `q = [zb, θ, ze, zf, zr]` (m, rad; up and nose-up positive), road input `u = [qf, qr]` (m).
 //! `M q̈ + C q̇ + K q = Kq u + Cq u̇ + e₃ P(t)`. State `x = [q, q̇, c, s]` where `(c, s) = (cos ωt, sin ωt)`
@@ -56,7 +56,7 @@ pub struct Matrices {
     pub kq: Mat5x2,
     pub cq: Mat5x2,
     /// Constant generalised forces of the mode (N, N·m): minus the static load on an airborne axle, the preload
-    /// of an engaged stop (spec §8), the offset of a damper piece that does not pass through 0 (spec §9). Zero in the
+    /// of an engaged stop (docs/model/contact.md), the offset of a damper piece that does not pass through 0 (docs/model/dampers.md). Zero in the
     /// linear model.
     pub f0: Vec5,
 }
@@ -70,7 +70,7 @@ pub fn suspension_row(axle: usize, p: &VehicleParams) -> Vec5 {
     }
 }
 
-/// The damper of `axle` in `mode` as the line `F = rate·v + offset` (N·s/m, N) of its piece of the curve (spec §9);
+/// The damper of `axle` in `mode` as the line `F = rate·v + offset` (N·s/m, N) of its piece of the curve (docs/model/dampers.md);
 /// on the default curve's first piece exactly `(c, 0)`.
 pub fn damper_line(p: &VehicleParams, mode: Mode, axle: usize) -> (f64, f64) {
     let curve = &p.dampers[axle];
@@ -81,7 +81,7 @@ pub fn damper_line(p: &VehicleParams, mode: Mode, axle: usize) -> (f64, f64) {
     (rate, offset)
 }
 
-/// Assemble `K` (or `C`) from the element values: the same pattern for stiffness and damping (spec §1).
+/// Assemble `K` (or `C`) from the element values: the same pattern for stiffness and damping (docs/model/vehicle.md).
 fn assemble(front: f64, rear: f64, mount: f64, tire_front: f64, tire_rear: f64, p: &VehicleParams) -> Mat5 {
     let (a, b, e) = (p.front_axle, p.rear_axle, p.engine_mount);
     let (f, r, m) = (front, rear, mount);
@@ -96,12 +96,12 @@ fn assemble(front: f64, rear: f64, mount: f64, tire_front: f64, tire_rear: f64, 
 }
 
 impl Matrices {
-    /// The linear model of spec §1 (both tyres on the road, both suspensions free).
+    /// The linear model of docs/model/vehicle.md (both tyres on the road, both suspensions free).
     pub fn new(p: &VehicleParams) -> Self {
         Self::for_mode(p, Mode::BASE)
     }
 
-    /// The matrices of one mode of spec §8: an airborne axle loses its tyre spring and damper and carries minus
+    /// The matrices of one mode of docs/model/contact.md: an airborne axle loses its tyre spring and damper and carries minus
     /// its static load; an engaged stop adds its rate to the suspension's and its preload to `f0`.
     pub fn for_mode(p: &VehicleParams, mode: Mode) -> Self {
         let kt_road = 2.0 * p.tire.stiffness();
@@ -165,7 +165,7 @@ impl Matrices {
 }
 
 /// `ẋ = A x + B u + Bw u̇ + c0`, with the engine oscillator inside `A`; `c0` is the constant term of a mode of
-/// spec §8 (zero in the linear model).
+/// docs/model/contact.md (zero in the linear model).
 #[derive(Clone, Debug, PartialEq)]
 pub struct StateSpace {
     pub a: StateMatrix,
@@ -460,7 +460,7 @@ pub enum Quantity {
     /// Force of the front / rear bump (+) or rebound (−) stop, N.
     FrontStopForce,
     RearStopForce,
-    /// Force of the front / rear damper, compression +, N (spec §9).
+    /// Force of the front / rear damper, compression +, N (docs/model/dampers.md).
     FrontDamperForce,
     RearDamperForce,
 }

@@ -1,5 +1,5 @@
-//! The linear modes of spec §8: per axle, the tyre on or off the road and the suspension free, on its bump stop or
-//! on its rebound stop, and its damper on one piece of its curve (spec §9). Each mode is one affine system
+//! The linear modes of docs/model/contact.md: per axle, the tyre on or off the road and the suspension free, on its bump stop or
+//! on its rebound stop, and its damper on one piece of its curve (docs/model/dampers.md). Each mode is one affine system
 //! `ẋ = A x + B u + Bw u̇ + c`.
 
 use serde::{Deserialize, Serialize};
@@ -16,7 +16,7 @@ pub enum StopState {
     Rebound,
 }
 
-/// The piece of the damper curve an axle is on (spec §9). Where the curve does not bend, neighbouring pieces are one
+/// The piece of the damper curve an axle is on (docs/model/dampers.md). Where the curve does not bend, neighbouring pieces are one
 /// line and the run stays on the first: with r = 1, `CompressionLow` reaches down to −vk (then `ReboundHigh`); with
 /// h = 1 the low pieces extend without end; with both, `CompressionLow` is the whole line.
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Hash, Serialize, Deserialize)]
@@ -60,7 +60,7 @@ pub struct Mode {
 }
 
 impl Mode {
-    /// Both tyres on the road, both suspensions free: the linear model of spec §1.
+    /// Both tyres on the road, both suspensions free: the linear model of docs/model/vehicle.md.
     pub const BASE: Mode =
         Mode { axles: [AxleMode { airborne: false, stop: StopState::Free, damper: DamperRegion::CompressionLow }; 2] };
     /// Modes per axle: 2 tyre × 3 stop × 4 damper states.
@@ -80,7 +80,7 @@ impl Mode {
 }
 
 /// One boundary a mode can cross, per axle: the tyre's contact, the bump stop's, the rebound stop's, and the damper
-/// curve's bends at v = 0, v = +vk and v = −vk (spec §9).
+/// curve's bends at v = 0, v = +vk and v = −vk (docs/model/dampers.md).
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Hash, Serialize, Deserialize)]
 pub enum Boundary {
     Tyre,

@@ -1,4 +1,4 @@
-//! Vehicle, engine and solver parameters with their defaults (spec §2) and rules.
+//! Vehicle, engine and solver parameters with their defaults (docs/model/vehicle.md#default-vehicle) and rules.
 //!
 //! All values in SI units. Every field has one rule; [`VehicleParams::validate`] checks them all, and
 //! [`VehicleParams::check_one`] checks the one a caller has just changed.
@@ -66,7 +66,7 @@ impl Rule {
     }
 }
 
-/// Tyre of one wheel; the stiffness follows from the inflation pressure by Rhyne's law (spec §3).
+/// Tyre of one wheel; the stiffness follows from the inflation pressure by Rhyne's law (docs/model/tyre.md).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct TireParams {
     /// Inflation pressure, Pa (default 0.25 MPa).
@@ -76,7 +76,7 @@ pub struct TireParams {
     /// Rim diameter, m (default 0.381 = 15 in).
     pub rim_diameter: f64,
     /// Tyre damping per axle, N·s/m (default 0: with a white road velocity, tyre damping makes the axle
-    /// acceleration variance unbounded; spec §7).
+    /// acceleration variance unbounded; docs/model/verification.md#exact-answers).
     pub damping: f64,
 }
 
@@ -126,7 +126,7 @@ impl EngineParams {
     }
 }
 
-/// The 5-DOF half vehicle (spec §1, §2). Axle values lump both wheels of that axle.
+/// The 5-DOF half vehicle (docs/model/vehicle.md, docs/model/vehicle.md#default-vehicle). Axle values lump both wheels of that axle.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct VehicleParams {
     /// Sprung mass without the engine, kg (1013).
@@ -161,13 +161,13 @@ pub struct VehicleParams {
     pub mount_damping: f64,
     pub tire: TireParams,
     pub engine: EngineParams,
-    /// Unilateral tyre contact and suspension stops (spec §8).
+    /// Unilateral tyre contact and suspension stops (docs/model/contact.md).
     pub limits: LimitParams,
-    /// Damper curves [front, rear] (spec §9); the defaults are the linear damper.
+    /// Damper curves [front, rear] (docs/model/dampers.md); the defaults are the linear damper.
     pub dampers: [DamperCurve; 2],
 }
 
-/// The force–velocity curve of one axle's damper (spec §9), relative to its low-speed compression rate `c`:
+/// The force–velocity curve of one axle's damper (docs/model/dampers.md), relative to its low-speed compression rate `c`:
 /// compression `c·v` up to the knee, rebound `r·c·v`, and `h` times those slopes beyond `±vk`.
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 pub struct DamperCurve {
@@ -228,7 +228,7 @@ impl DamperCurve {
     }
 }
 
-/// Unilateral tyre contact and bump/rebound stops (spec §8); both off is the linear model of §1.
+/// Unilateral tyre contact and bump/rebound stops (docs/model/contact.md); both off is the linear model of docs/model/vehicle.md.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct LimitParams {
     /// The tyre pushes but cannot pull: off the road the wheel flies (default true).
@@ -256,7 +256,7 @@ impl Default for LimitParams {
 }
 
 impl LimitParams {
-    /// Neither contact nor stops: the linear model of spec §1.
+    /// Neither contact nor stops: the linear model of docs/model/vehicle.md.
     pub fn linear() -> Self {
         Self { unilateral_contact: false, stops: false, ..Self::default() }
     }

@@ -124,7 +124,7 @@ struct Derived {
     rear_tire: OutputMap,
     /// Static axle loads, N.
     static_loads: [f64; 2],
-    /// The modes visited so far, by [`Mode::index`]: built when first entered (spec §8), kept until a parameter
+    /// The modes visited so far, by [`Mode::index`]: built when first entered (docs/model/contact.md), kept until a parameter
     /// changes.
     modes: Vec<Option<Box<ModeData>>>,
     limits: Limits,
@@ -343,7 +343,7 @@ fn series_at(d: &[BlockVector; SERIES_TERMS + 1], tau: f64) -> (BlockVector, Blo
     (y, dy)
 }
 
-/// The switching quantities of one axle (spec §8) at one instant.
+/// The switching quantities of one axle (docs/model/contact.md) at one instant.
 #[derive(Clone, Copy, Debug)]
 struct AxleSignals {
     /// Tyre force kt·δ + ct·δ̇ (total, N) and its rate.
@@ -358,7 +358,7 @@ struct AxleSignals {
     dds: f64,
 }
 
-/// Where the damper curve of one axle bends (spec §9), for the switch search.
+/// Where the damper curve of one axle bends (docs/model/dampers.md), for the switch search.
 #[derive(Clone, Copy, Debug)]
 struct CurveBends {
     /// At v = 0 (r ≠ 1).
@@ -447,7 +447,7 @@ impl Limits {
             let bump = (self.stops && am.stop != StopState::Rebound).then_some(Boundary::Bump);
             let rebound = (self.stops && am.stop != StopState::Bump).then_some(Boundary::Rebound);
             let c = self.curves[axle];
-            // The bends next to the piece the damper is on (spec §9: only where the curve really bends).
+            // The bends next to the piece the damper is on (docs/model/dampers.md: only where the curve really bends).
             let (zero, comp_knee, reb_knee) = match am.damper {
                 DamperRegion::CompressionLow => (c.zero, c.knee, c.knee && !c.zero),
                 DamperRegion::CompressionHigh => (false, true, false),
@@ -641,7 +641,7 @@ pub struct Simulation {
     /// A tyre has left the road (with unilateral contact), or its dynamic load has reached minus its static load
     /// (in the linear setting).
     lift_off: bool,
-    /// The mode of spec §8 (always the linear one with contact and stops off).
+    /// The mode of docs/model/contact.md (always the linear one with contact and stops off).
     mode: Mode,
     /// The boundary crossed at the current time, if any: it is not crossed back before the run has moved on.
     just_switched: Option<Watch>,
@@ -651,7 +651,7 @@ pub struct Simulation {
     flight_start: [f64; 2],
     lift_off_count: u64,
     stop_contact_count: u64,
-    /// Moves of either damper onto another piece of its curve since the start (spec §9).
+    /// Moves of either damper onto another piece of its curve since the start (docs/model/dampers.md).
     damper_switch_count: u64,
     /// Events since the last [`Simulation::take_events`].
     #[serde(skip)]
@@ -1012,7 +1012,7 @@ impl Simulation {
         Some(-self.params.static_axle_loads()[axle])
     }
 
-    /// The mode of spec §8 now.
+    /// The mode of docs/model/contact.md now.
     pub fn mode(&self) -> Mode {
         self.mode
     }
@@ -1037,7 +1037,7 @@ impl Simulation {
         self.stop_contact_count
     }
 
-    /// Moves of either damper onto another piece of its curve since the start (spec §9).
+    /// Moves of either damper onto another piece of its curve since the start (docs/model/dampers.md).
     pub fn damper_switch_count(&self) -> u64 {
         self.damper_switch_count
     }
@@ -1167,7 +1167,7 @@ impl Simulation {
     }
 
     /// One step of `dt` (a whole cell if `full`) from the current time with the input `u_t + w·τ`, through the modes
-    /// of spec §8. Each piece is exact in its mode; where a switching function crosses 0 the instant is located on
+    /// of docs/model/contact.md. Each piece is exact in its mode; where a switching function crosses 0 the instant is located on
     /// the exact solution (the block's Taylor series), the state is taken there by exact steps of dyadic lengths
     /// `h/2ᵏ` (matrix exponentials cached per mode), and the step is continued in the new mode.
     fn integrate_switching(&mut self, dt: f64, full: bool, w: &Input) {
@@ -1441,7 +1441,7 @@ fn find_switch(
 /// Whether the piece `[0, T]` from `x` (reaching `x1`) is far from every boundary of its mode: [`Screen::clear`] of
 /// the switching quantities at both ends. Almost every piece is: that answer stays in this small function, and the
 /// search with its Taylor series (kilobytes of stack) is entered only for a piece that needs it (a boundary just
-/// crossed is always searched; it is on the mode's list, spec §8/§9).
+/// crossed is always searched; it is on the mode's list, docs/model/contact.md/docs/model/dampers.md).
 #[inline]
 fn screen_clear(limits: &Limits, sw: &Switching, x: &State, x1: &State, u0: &Input, w: &Input, t_piece: f64) -> bool {
     let u1 = u0 + w * t_piece;

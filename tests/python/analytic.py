@@ -1,11 +1,12 @@
 """Exact ride answers for the 5-DOF half vehicle, computed from the model equations.
 
-Everything here follows `../shared/spec/ride-model.md`:
-  §1 equations  M q'' + C q' + K q = Kq u + Cq u'  with q = [zb, theta, ze, zf, zr], u = [qf, qr]
-  §2 default vehicle, §3 tyre stiffness law (Rhyne 2005), §4 road PSD (ISO 8608), §7 verification.
+Everything here follows the model as docs/model/ defines it:
+  the equations (docs/model/vehicle.md)  M q'' + C q' + K q = Kq u + Cq u'  with q = [zb, theta, ze, zf, zr], u = [qf, qr];
+  the default vehicle (docs/model/vehicle.md#default-vehicle), the tyre stiffness law (Rhyne 2005, docs/model/tyre.md),
+  the road PSD (ISO 8608, docs/model/road.md), the exact answers (docs/model/verification.md#exact-answers).
 
-Nothing in this module is a pasted result: the numbers printed in the spec are only used by
-`test_analytic.py` to check that this module reproduces the spec's own closed forms and eigenvalues.
+Nothing in this module is a pasted result: the numbers printed in the documentation are only used by
+`test_analytic.py` to check that this module reproduces the documented closed forms and eigenvalues.
 
 Two independent routes to an output variance:
   * frequency domain: one-sided PSD  G_y(f) = |H_f(j2πf) + H_r(j2πf) e^{-j2πf L/v}|² G_q(f), integrated on a
@@ -29,17 +30,17 @@ import scipy.linalg as sla
 G0 = 9.80665  # m/s², standard gravity (kgf → N)
 N0 = 0.1  # cycle/m, ISO 8608 reference spatial frequency
 
-# ISO 8608 class means Gd(n0), m³ (spec §4): A = 16e-6, each class ×4.
+# ISO 8608 class means Gd(n0), m³ (docs/model/road.md): A = 16e-6, each class ×4.
 ROAD_CLASSES = {c: 16e-6 * 4**i for i, c in enumerate("ABCDEFGH")}
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# Vehicle (spec §2, §3)
+# Vehicle (docs/model/vehicle.md#default-vehicle, docs/model/tyre.md)
 # --------------------------------------------------------------------------------------------------------------------
 
 
 def tire_stiffness(pressure: float = 250e3, width: float = 0.195, rim_diameter: float = 0.381) -> float:
-    """Per-tyre vertical stiffness in N/m (Rhyne 2005, spec §3).
+    """Per-tyre vertical stiffness in N/m (Rhyne 2005, docs/model/tyre.md).
 
     k [kgf/mm] = 0.00028 · p[kPa] · sqrt(W[mm] · D_rim[mm]) + 3.45
     """
@@ -49,7 +50,7 @@ def tire_stiffness(pressure: float = 250e3, width: float = 0.195, rim_diameter: 
 
 @dataclass
 class Vehicle:
-    """Half-vehicle parameters, SI units; axle values lump both wheels of the axle (spec §2)."""
+    """Half-vehicle parameters, SI units; axle values lump both wheels of the axle (docs/model/vehicle.md#default-vehicle)."""
 
     mb: float = 1013.0
     Iy: float = 1670.0
@@ -71,7 +72,7 @@ class Vehicle:
     tire_rim: float = 0.381
     ctf: float = 0.0
     ctr: float = 0.0
-    # None: two tyres per axle at the pressure law's stiffness (spec §2: ktf = ktr = 2 × tyre stiffness)
+    # None: two tyres per axle at the pressure law's stiffness (docs/model/vehicle.md#default-vehicle: ktf = ktr = 2 × tyre stiffness)
     ktf: float | None = None
     ktr: float | None = None
 
@@ -95,7 +96,7 @@ class Vehicle:
     def L(self) -> float:
         return self.a + self.b
 
-    # --- matrices (spec §1) ---------------------------------------------------------------------------------------
+    # --- matrices (docs/model/vehicle.md) ---------------------------------------------------------------------------------------
 
     def _pattern(self, kf, kr, km, ktf, ktr) -> np.ndarray:
         a, b, e = self.a, self.b, self.e
@@ -176,7 +177,7 @@ def _unit(i, n=5):
 
 
 def outputs(veh: Vehicle) -> dict[str, OutputRow]:
-    """The FMU's outputs (names of `fmu-interface.md`) as linear combinations of q, q', q'', u, u'."""
+    """The FMU's outputs (names of docs/variables.md) as linear combinations of q, q', q'', u, u'."""
     a, b, e, s = veh.a, veh.b, veh.e, veh.s
     zb, th, ze, zf, zr = (_unit(i) for i in range(5))
     out = {
@@ -230,7 +231,7 @@ def frequency_response(veh: Vehicle, f, names=None) -> dict[str, np.ndarray]:
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# Road (spec §4) and output PSD (spec §7)
+# Road (docs/model/road.md) and output PSD (docs/model/verification.md#exact-answers)
 # --------------------------------------------------------------------------------------------------------------------
 
 
@@ -380,7 +381,7 @@ def rms_freq(veh: Vehicle, road: Road, names=None, **kw) -> dict[str, float]:
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# Lyapunov / Sylvester route (spec §7), cut-off road
+# Lyapunov / Sylvester route (docs/model/verification.md#exact-answers), cut-off road
 # --------------------------------------------------------------------------------------------------------------------
 
 
@@ -397,7 +398,7 @@ def variance_lyapunov(veh: Vehicle, road: Road, names=None) -> dict[str, float]:
         raise ValueError("the Lyapunov route needs a rational road PSD (cut-off road)")
     if veh.ctf != 0 or veh.ctr != 0:
         # u' = −α q + g w has a white part: accelerations and tyre loads would have infinite variance.
-        raise ValueError("tyre damping with a white road velocity gives unbounded variances (spec §7)")
+        raise ValueError("tyre damping with a white road velocity gives unbounded variances (docs/model/verification.md#exact-answers)")
     if road.v <= 0:
         raise ValueError("speed must be positive")
     names = list(OUTPUT_NAMES if names is None else names)
@@ -461,13 +462,13 @@ def damped_modes(veh: Vehicle) -> list[tuple[float, float]]:
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# Quarter car closed forms (spec §7)
+# Quarter car closed forms (docs/model/verification.md#exact-answers)
 # --------------------------------------------------------------------------------------------------------------------
 
 
 def quarter_car_closed_form(ms, mu, ks, cs, kt, Gd, v):
     """(var(zs''), var(zs − zu)) for a white road velocity of two-sided intensity W = 2π² Gd n0² v
-    (one-sided G_q' = 4π² Gd n0² v = 2W, spec §4/§7)."""
+    (one-sided G_q' = 4π² Gd n0² v = 2W, docs/model/road.md/docs/model/verification.md#exact-answers)."""
     W = 2 * np.pi**2 * Gd * N0**2 * v
     var_acc = (W / 2) * (kt * cs / ms**2 + (ms + mu) * ks**2 / (cs * ms**2))
     var_travel = (W / 2) * (ms + mu) / cs
@@ -558,7 +559,7 @@ if __name__ == "__main__":
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# ISO 2631-1:1997 frequency weightings (spec §6), written from the formulas of the spec, not from the Rust code
+# ISO 2631-1:1997 frequency weightings (docs/model/comfort.md), written from the formulas of the spec, not from the Rust code
 # --------------------------------------------------------------------------------------------------------------------
 
 
@@ -582,7 +583,7 @@ WD = WeightingParams(0.4, 100.0, 2.0, 2.0, 0.63)  # horizontal (x, y)
 WE = WeightingParams(0.4, 100.0, 1.0, 1.0, 0.63)  # rotational (rx, ry, rz)
 WEIGHTINGS = {"Wk": WK, "Wd": WD, "We": WE}
 
-# The standard's table, factor × 1000 at the nominal 1/3-octave frequencies 0.1 … 400 Hz (spec §6).
+# The standard's table, factor × 1000 at the nominal 1/3-octave frequencies 0.1 … 400 Hz (docs/model/comfort.md).
 ISO2631_NOMINAL_HZ = (0.1, 0.125, 0.16, 0.2, 0.25, 0.315, 0.4, 0.5, 0.63, 0.8, 1, 1.25, 1.6, 2, 2.5, 3.15, 4, 5, 6.3,
                       8, 10, 12.5, 16, 20, 25, 31.5, 40, 50, 63, 80, 100, 125, 160, 200, 250, 315, 400)
 ISO2631_TABLE = {
@@ -594,7 +595,7 @@ ISO2631_TABLE = {
 
 
 def weighting_response(w: WeightingParams, f) -> np.ndarray:
-    """Complex H(j2πf) = Hh·Hl·Ht·Hs, term by term as printed in spec §6 (p = j2πf, ωi = 2π fi)."""
+    """Complex H(j2πf) = Hh·Hl·Ht·Hs, term by term as printed in docs/model/comfort.md (p = j2πf, ωi = 2π fi)."""
     f = np.atleast_1d(np.asarray(f, dtype=float))
     p = 2j * np.pi * f
     w1, w2, w3, w4 = (2 * np.pi * x for x in (w.f1, w.f2, w.f3, w.f4))
@@ -659,7 +660,7 @@ COMFORT_SIGNALS = {
     "comfort.seat.aw": (WK, "seat.acceleration"),
     "comfort.pitch.aw": (WE, "body.pitchAcceleration"),
 }
-PITCH_K = 0.4  # m/rad, ISO 2631-1 comfort factor for ry on the seat (spec §6)
+PITCH_K = 0.4  # m/rad, ISO 2631-1 comfort factor for ry on the seat (docs/model/comfort.md)
 
 
 def comfort_psd(veh: Vehicle, road: Road, f, names=None) -> dict[str, np.ndarray]:
@@ -736,7 +737,7 @@ def expected_comfort_aw_and_sigma(veh: Vehicle, road: Road, T: float, dt: float 
 
 def engine_frequency_response(veh: Vehicle, f, names=None) -> dict[str, np.ndarray]:
     """Complex response of each output (of `outputs`, road held at zero) to a unit engine force P = e^{jωt} on the
-    engine mass (spec §1: e₃ P)."""
+    engine mass (docs/model/vehicle.md: e₃ P)."""
     f = np.atleast_1d(np.asarray(f, dtype=float))
     w = 2 * np.pi * f
     M, C, K = veh.M(), veh.C(), veh.K()

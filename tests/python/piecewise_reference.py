@@ -1,19 +1,19 @@
-"""An independent event-located integration of the piecewise-linear half vehicle (model spec §1, §2, §3, §8, §9).
+"""An independent event-located integration of the piecewise-linear half vehicle (docs/model/vehicle.md, docs/model/vehicle.md#default-vehicle, docs/model/tyre.md, docs/model/contact.md, docs/model/dampers.md).
 
-Written from `../shared/spec/ride-model.md`, not from the Rust code: the FMU integrates each linear mode by the
+Written from the equations of docs/model/, not from the Rust code: the FMU integrates each linear mode by the
 matrix exponential and locates switches on the exact solution; this module writes the equations of motion element
 by element (forces of springs, dampers, stops, tyres on the bodies), integrates them with scipy's `solve_ivp`
 (DOP853, tight tolerances) and stops at every switch with its event functions, then restarts in the new mode.
 
-Equations (coordinates from static equilibrium, spec §1): q = [zb, θ, ze, zf, zr].
+Equations (coordinates from static equilibrium, docs/model/vehicle.md): q = [zb, θ, ze, zf, zr].
   suspension compression  s_f = zf − zb − a θ,  s_r = zr − zb + b θ  (compression +, the output's sign)
   suspension force        F_f = kf s_f + D_f(ṡ_f) + S_f(s_f)   (pushes the body up at x = a and the axle down)
   engine mount extension  Δm = ze − zb − e θ,  F_m = km Δm + cm Δ̇m  (pulls the engine down, the body up at x = e)
-  tyre (§8)               T = max(0, kt δ + ct δ̇) − W_static on the axle,  δ = W_static/kt + q_road − zu
+  tyre (docs/model/contact.md)               T = max(0, kt δ + ct δ̇) − W_static on the axle,  δ = W_static/kt + q_road − zu
   mb z̈b = F_f + F_r + F_m,   Iy θ̈ = a F_f − b F_r + e F_m,   me z̈e = −F_m + P(t),
   mf z̈f = −F_f + T_f,        mr z̈r = −F_r + T_r,             P(t) = U ω² cos ωt.
-Stops (§8): S = kstop (s − bumpTravel) beyond the bump stop, kstop (s + reboundTravel) beyond the rebound stop.
-Damper curve (§9): D(v) = c v (0 ≤ v ≤ vk), c vk + c h (v − vk) (v > vk), c r v (−vk ≤ v < 0),
+Stops (docs/model/contact.md): S = kstop (s − bumpTravel) beyond the bump stop, kstop (s + reboundTravel) beyond the rebound stop.
+Damper curve (docs/model/dampers.md): D(v) = c v (0 ≤ v ≤ vk), c vk + c h (v − vk) (v > vk), c r v (−vk ≤ v < 0),
 −c r vk + c r h (v + vk) (v < −vk).
 
 A *mode* fixes, per axle, the tyre state (contact / airborne), the stop state (rebound / free / bump) and the damper
@@ -132,7 +132,7 @@ def external_road(profile, speed, h, t_end, wheelbase):
     """The road an External FMU sees when `road.heightInput` = profile(x) is fed at every grid point t_k = k h with
     its first-order hold (input derivative = slope to the next sample): the front height is the straight line
     between the samples q(v t_k); the rear wheel replays the front record one wheelbase behind, linearly
-    interpolated in distance, at its own grid points (spec §4 External; before the record reaches it, the first
+    interpolated in distance, at its own grid points (docs/model/road.md External; before the record reaches it, the first
     recorded height)."""
     n = int(round(t_end / h))
     t = np.arange(n + 1) * h
@@ -239,13 +239,13 @@ class PiecewiseModel:
         return self.unbalance * self.omega**2 * math.cos(self.omega * t)
 
     def curve_bends(self, i):
-        """(bends at v = 0, bends at v = ±vk) for axle i (spec §9: only where the curve really bends)."""
+        """(bends at v = 0, bends at v = ±vk) for axle i (docs/model/dampers.md: only where the curve really bends)."""
         return self.rebound_ratio[i] != 1.0, self.high_speed_ratio[i] != 1.0
 
     # --- element laws -----------------------------------------------------------------------------------------------
 
     def damper_force(self, i, v, region=None):
-        """Damper force (compression +) of axle i at compression velocity v: the §9 curve, or the affine piece of
+        """Damper force (compression +) of axle i at compression velocity v: the docs/model/dampers.md curve, or the affine piece of
         `region` (extended beyond its edges)."""
         c, r, vk, h = self.c[i], self.rebound_ratio[i], self.knee_velocity[i], self.high_speed_ratio[i]
         if region is None:
@@ -259,7 +259,7 @@ class PiecewiseModel:
         return -c * r * vk + c * r * h * (v + vk)
 
     def damper_region(self, i, v, direction=0.0):
-        """Region of the §9 curve at velocity v (exactly on a boundary: the side `direction` leads into). Where the
+        """Region of the docs/model/dampers.md curve at velocity v (exactly on a boundary: the side `direction` leads into). Where the
         curve does not bend (r = 1 at v = 0, h = 1 at ±vk) the neighbouring pieces are one line and one region."""
         bend0, bendk = self.curve_bends(i)
         vk = self.knee_velocity[i]
@@ -503,7 +503,7 @@ class PiecewiseModel:
 
     def engine_periodic(self, t):
         """(q, q̇) of the linear model's periodic response to P = U ω² cos ωt (static equilibrium added by the
-        caller): Re(Z⁻¹ e₃ U ω² e^{jωt}), Z = K − ω² M + jω C (dampers at their rate c, spec §9's start)."""
+        caller): Re(Z⁻¹ e₃ U ω² e^{jωt}), Z = K − ω² M + jω C (dampers at their rate c, docs/model/dampers.md's start)."""
         if self.unbalance == 0.0:
             return np.zeros(5), np.zeros(5)
         veh, w = self.veh, self.omega
@@ -515,7 +515,7 @@ class PiecewiseModel:
 
     def start_state(self, t0, road):
         """Static equilibrium on the initial road heights (rigid lift of qf, qr: zb, ze, θ follow the axles) plus
-        the engine's periodic response: the FMU's start (spec §9 'Start', README 'The state starts at the static
+        the engine's periodic response: the FMU's start (docs/model/dampers.md 'Start', README 'The state starts at the static
         equilibrium on the initial road heights')."""
         u, _ = road(t0)
         veh = self.veh
@@ -599,7 +599,7 @@ class Trajectory:
         return np.array([te for te, k, a in self.events if k == kind and (axle is None or a == axle)])
 
     def outputs(self, names=None) -> dict[str, np.ndarray]:
-        """The FMU's outputs (names of fmu-interface.md) at the sample times."""
+        """The FMU's outputs (names of docs/variables.md) at the sample times."""
         m = self.model
         veh = m.veh
         cols: dict[str, list] = {}

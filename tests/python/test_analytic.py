@@ -18,7 +18,7 @@ def test_tire_stiffness_law():
     # Rhyne law evaluated by hand: sqrt(195·381) = 272.58, 0.00028·250·272.58 + 3.45 = 22.53 kgf/mm
     k = an.tire_stiffness(250e3, 0.195, 0.381)
     assert k == pytest.approx((0.00028 * 250 * math.sqrt(195 * 381) + 3.45) * 9.80665e3, rel=1e-12)
-    # spec §3 printed values (kN/m per tyre) at 0.20 / 0.25 / 0.30 MPa
+    # docs/model/tyre.md printed values (kN/m per tyre) at 0.20 / 0.25 / 0.30 MPa
     for p, printed in [(200e3, 183.5), (250e3, 220.9), (300e3, 258.4)]:
         assert an.tire_stiffness(p) / 1e3 == pytest.approx(printed, abs=0.06)
 
@@ -49,20 +49,20 @@ def test_static_axle_loads(veh):
 
 
 def test_undamped_natural_frequencies(veh):
-    # spec §2 derived: 1.198, 1.354, 10.33, 12.06, 12.71 Hz
+    # docs/model/vehicle.md#default-vehicle derived: 1.198, 1.354, 10.33, 12.06, 12.71 Hz
     f = an.undamped_frequencies(veh)
     assert f == pytest.approx([1.198, 1.354, 10.33, 12.06, 12.71], abs=0.006)
 
 
 def test_damped_modes(veh):
-    # spec §2 derived: 1.216 (0.259), 1.372 (0.276), 10.38 (0.094), 11.82 (0.286), 12.55 (0.216)
+    # docs/model/vehicle.md#default-vehicle derived: 1.216 (0.259), 1.372 (0.276), 10.38 (0.094), 11.82 (0.286), 12.55 (0.216)
     modes = an.damped_modes(veh)
     assert [m[0] for m in modes] == pytest.approx([1.216, 1.372, 10.38, 11.82, 12.55], abs=0.006)
     assert [m[1] for m in modes] == pytest.approx([0.259, 0.276, 0.094, 0.286, 0.216], abs=0.0006)
 
 
 def test_parameter_variants_frequencies(veh):
-    # spec §2: hop modes at 0.20 / 0.30 MPa; first mode with springs ×0.75 / ×1.25
+    # docs/model/vehicle.md#default-vehicle: hop modes at 0.20 / 0.30 MPa; first mode with springs ×0.75 / ×1.25
     f20 = an.undamped_frequencies(veh.replace(tire_pressure=200e3))
     f30 = an.undamped_frequencies(veh.replace(tire_pressure=300e3))
     assert f20[3:] == pytest.approx([11.11, 11.68], abs=0.006)
@@ -74,7 +74,7 @@ def test_parameter_variants_frequencies(veh):
 
 
 def test_quarter_car_closed_form():
-    # spec §7 example; closed form, its own Lyapunov solution, and the printed numbers (the spec's closed form
+    # docs/model/verification.md#exact-answers example; closed form, its own Lyapunov solution, and the printed numbers (the spec's closed form
     # evaluated) must agree.
     p = dict(ms=400.0, mu=40.0, ks=20e3, cs=1500.0, kt=200e3, Gd=an.ROAD_CLASSES["C"], v=20.0)
     va, vt = an.quarter_car_closed_form(**p)
@@ -118,7 +118,7 @@ def test_gridded_wiener_road(veh):
 
 
 def test_uncorrelated_wheels_differ(veh):
-    # spec §7: treating front and rear as uncorrelated is off by several % (checks the coherence term matters)
+    # docs/model/verification.md#exact-answers: treating front and rear as uncorrelated is off by several % (checks the coherence term matters)
     road = an.Road(kind="cutoff")
     f = np.logspace(-4, 4, 200001)
     H = an.frequency_response(veh, f, ["seat.acceleration"])["seat.acceleration"]
@@ -130,7 +130,7 @@ def test_uncorrelated_wheels_differ(veh):
 
 def test_road_variance():
     road = an.Road(kind="cutoff")
-    assert math.sqrt(road.variance()) == pytest.approx(0.0191, abs=5e-5)  # spec §4: σ = 19.1 mm
+    assert math.sqrt(road.variance()) == pytest.approx(0.0191, abs=5e-5)  # docs/model/road.md: σ = 19.1 mm
     f = np.logspace(-6, 6, 400001)
     assert np.trapezoid(road.Gq(f), f) == pytest.approx(road.variance(), rel=1e-4)
     ar1 = an.Road(kind="ar1", dx=0.01)
@@ -143,7 +143,7 @@ def test_road_variance():
 
 
 def test_reference_cases_sanity(veh):
-    """The spec's derived RMS values for the §7 reference case, as a cross-check of the module (not of the FMU)."""
+    """The spec's derived RMS values for the docs/model/verification.md#exact-answers reference case, as a cross-check of the module (not of the FMU)."""
     cut = an.rms_freq(veh, an.Road(kind="cutoff"))
     band = an.rms_freq(veh, an.Road(kind="band"))
     printed_cut = {"body.heaveAcceleration": 1.2702, "seat.acceleration": 1.2640, "body.pitchAcceleration": 0.8318,

@@ -1,10 +1,10 @@
-"""ISO 2631-1 comfort outputs of the FMU (spec §6, §7; fmu-interface.md `comfort.*`) against exact answers.
+"""ISO 2631-1 comfort outputs of the FMU (docs/model/comfort.md, docs/model/verification.md#exact-answers; the `comfort.*` variables) against exact answers.
 
 Expected values come from `analytic.py`: the weightings Wk/We written from the spec's formulas (Hh·Hl·Ht·Hs,
 p = j2πf; checked against the standard's table here), the model's frequency response to the engine force, and the
 variance integral of |W(f)|² G_y(f) with the coherent front/rear road PSD (cut-off road also by Lyapunov).
 
-What the FMU does (model description, fmu-interface.md): the comfort figures are taken from the weighted signals
+What the FMU does (model description, docs/variables.md): the comfort figures are taken from the weighted signals
 sampled at the internal grid t0 + n h (h = solver.internalStep = 1 ms), counting the grid points t ≥
 comfort.startTime; a_w = RMS of those samples, running RMS over the last τ = 1 s (linear), MTVV = largest running
 RMS, VDV = (Σ a⁴ h)^¼, crest factor = peak / a_w, overall a_v = √(a_w² + (0.4 a_w,pitch)²), reaction from a_v.
@@ -33,9 +33,9 @@ V = 60 / 3.6
 T_REF = 600.0
 DT_REF = 0.01
 N_SIGMA = 4.0
-BIAS_ALLOWANCE = 0.0005  # spec §5: first-order hold at 1 ms, ≤ 0.04 % in body/seat signals
+BIAS_ALLOWANCE = 0.0005  # docs/model/discretisation.md: first-order hold at 1 ms, ≤ 0.04 % in body/seat signals
 
-SPEC_PRINTED = {"band": 1.0788, "cutoff": 1.0778}  # spec §7 seat a_w, sanity print only
+SPEC_PRINTED = {"band": 1.0788, "cutoff": 1.0778}  # docs/model/verification.md#exact-answers seat a_w, sanity print only
 
 COMFORT = ["comfort.seat.weightedAcceleration", "comfort.seat.runningRms", "comfort.seat.aw", "comfort.seat.mtvv",
            "comfort.seat.vdv", "comfort.seat.crestFactor", "comfort.pitch.aw", "comfort.overall"]
@@ -46,7 +46,7 @@ SINE_AW = 0.5  # m/s², weighted seat level the engine unbalance is chosen for
 
 REACTION_NAMES = ["NotUncomfortable", "ALittleUncomfortable", "FairlyUncomfortable", "Uncomfortable",
                   "VeryUncomfortable", "ExtremelyUncomfortable"]
-# Comfort scale of the spec §6; the overlapping bands are split at the geometric means of their overlaps.
+# Comfort scale of docs/model/comfort.md; the overlapping bands are split at the geometric means of their overlaps.
 _OVERLAPS = [(0.5, 0.63), (0.8, 1.0), (1.25, 1.6), (2.0, 2.5)]
 THRESHOLDS = [0.315] + [math.sqrt(lo * hi) for lo, hi in _OVERLAPS]
 
@@ -159,10 +159,10 @@ def test_engine_sine(unzipdir, model_description, f):
 
 
 # --------------------------------------------------------------------------------------------------------------------
-# 2. + 7. Reference case (spec §7), 600 s
+# 2. + 7. Reference case (docs/model/verification.md#exact-answers), 600 s
 # --------------------------------------------------------------------------------------------------------------------
 
-# The exact answers are for the linear model (spec §7): tyre contact and stops off.
+# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off.
 REF_BASE = {"engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "road.minFrequency": 0.011,
             "road.maxFrequency": 2.83, "solver.internalStep": H, "tire.unilateralContact": False,
             "suspension.stops": False}

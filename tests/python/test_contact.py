@@ -1,8 +1,8 @@
-"""Unilateral tyre contact and suspension stops (model spec §8, issue 9), each against an independent answer:
+"""Unilateral tyre contact and suspension stops (docs/model/contact.md, issue 9), each against an independent answer:
 the closed-form free flight of a lifted wheel, the event-located solve_ivp reference of `piecewise_reference.py`,
 the energy balance, the spec's bounds on loads and flags, and the FMI contract (statuses, states).
 
-Every test skips, naming the variable, while the FMU under test does not have the §8 interface yet."""
+Every test skips, naming the variable, while the FMU under test does not have the docs/model/contact.md interface yet."""
 
 from __future__ import annotations
 
@@ -24,7 +24,7 @@ CONTACT_VARS = ("tire.unilateralContact", "suspension.stops", "tire.front.inCont
 EVENT_TOL = 1e-4
 # Trajectories, FMU vs reference, relative to each signal's peak. The reference's own error is ~1e-10 (rtol
 # 1e-11, test_piecewise_reference.py) and a switch located to 1e-9 s moves the state by far less (forces are
-# continuous across every §8 switch with ct = 0): 1e-7 leaves room for both and still sees a mislocated switch
+# continuous across every docs/model/contact.md switch with ct = 0): 1e-7 leaves room for both and still sees a mislocated switch
 # (a 10 µs late lift-off changes the axle acceleration by ~1e-3 of its peak). Measured at 98cde07: 1.4e-10 (bump),
 # 2.3e-10 (hop), 5.2e-11 (class E, first 2 s).
 TRAJ_TOL = 1e-7

@@ -1,8 +1,8 @@
-"""Asymmetric, digressive damper curves (model spec §9, issue 15) against independent answers: the event-located
+"""Asymmetric, digressive damper curves (docs/model/dampers.md, issue 15) against independent answers: the event-located
 reference of `piecewise_reference.py` (the curve's regions as modes beside contact and stops), the curve itself
 at every communication point, the linear model at the defaults, the dissipated work, and the refusal of bad values.
 
-Every test skips, naming the variable, while the FMU under test does not have the §9 interface yet."""
+Every test skips, naming the variable, while the FMU under test does not have the docs/model/dampers.md interface yet."""
 
 from __future__ import annotations
 
@@ -22,7 +22,7 @@ H = 0.001
 AXLES = fr.AXLES
 CURVE_VARS = tuple(f"suspension.{a}.{p}" for a in AXLES
                    for p in ("reboundRatio", "kneeVelocity", "highSpeedRatio", "damperForce"))
-R, VK, HS = 2.5, 0.1, 0.4  # the typical passenger-car setting of §9
+R, VK, HS = 2.5, 0.1, 0.4  # the typical passenger-car setting of docs/model/dampers.md
 CURVE = {f"suspension.{a}.{p}": v for a in AXLES for p, v in (("reboundRatio", R), ("kneeVelocity", VK),
                                                                ("highSpeedRatio", HS))}
 BUMP = pr.cosine_bump(0.05, 0.5, 2.0)
@@ -91,7 +91,7 @@ def test_reference_matches_fmu_on_rough_road(slave, model_description):
 
 
 def test_damper_force_is_the_curve_at_every_point(slave):
-    """At every 1 ms point of a class E ride at 80 km/h the damper force output equals the §9 curve at the
+    """At every 1 ms point of a class E ride at 80 km/h the damper force output equals the docs/model/dampers.md curve at the
     suspension velocity (the travel's exact output derivative), within 1e-9 of c·vk, on every piece."""
     s = slave({**CURVE, "road.class": 5}, initialize=False)
     s.initialize({**CURVE, "road.class": 5}, inputs={"vehicle.speed": 80 / 3.6})

@@ -17,7 +17,7 @@ from checks import assert_finite
 
 HERE = Path(__file__).resolve().parent
 
-# Contract of ../shared/spec/fmu-interface.md: name → (causality, spec default or None)
+# The public interface (docs/variables.md): name → (causality, documented default or None)
 PARAMETERS = {
     "body.mass": 1013, "body.pitchInertia": 1670, "engine.mass": 160, "axle.front.mass": 85, "axle.rear.mass": 75,
     "geometry.frontAxle": 1.19, "geometry.rearAxle": 1.41, "geometry.engineMount": 1.29, "geometry.seat": -0.15,

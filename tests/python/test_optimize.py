@@ -289,7 +289,7 @@ def test_bad_options_give_one_line_and_write_nothing(fmu, tmp_path, extra, words
 
 
 def test_damper_curve_variables_take_their_default_bounds(model_description, variables):
-    """A damper-curve parameter (model spec §9) may be named without bounds and gets CURVE_BOUNDS, inside the FMU's
+    """A damper-curve parameter (docs/model/dampers.md) may be named without bounds and gets CURVE_BOUNDS, inside the FMU's
     range; explicit bounds still win; any other parameter still needs its bounds."""
     from study.optimize import CURVE_BOUNDS
     if "suspension.front.reboundRatio" not in variables:

@@ -1,8 +1,8 @@
-"""The event-located reference of `piecewise_reference.py` checked on its own (spec §1 matrices, energy, tolerance)
+"""The event-located reference of `piecewise_reference.py` checked on its own (docs/model/vehicle.md matrices, energy, tolerance)
 and, in its linear mode, against the FMU over a speed bump fed through `road.heightInput`.
 
-With tire.unilateralContact = false and suspension.stops = false (spec §8 'Checks') the FMU is the linear model of
-§1; an FMU that predates those switches is that model anyway, so the comparison holds for both."""
+With tire.unilateralContact = false and suspension.stops = false (docs/model/contact.md 'Checks') the FMU is the linear model of
+docs/model/vehicle.md; an FMU that predates those switches is that model anyway, so the comparison holds for both."""
 
 from __future__ import annotations
 
@@ -25,7 +25,7 @@ def _names(model_description):
 
 
 def test_linear_mode_is_the_spec_matrices():
-    """Element-by-element forces (this module) and the energy-derived matrices of spec §1 (analytic.py) agree."""
+    """Element-by-element forces (this module) and the energy-derived matrices of docs/model/vehicle.md (analytic.py) agree."""
     veh = an.Vehicle()
     m = pr.PiecewiseModel(veh, unilateral=False, stops=False)
     A, Bu, Bd, Bp, b = m.mode_matrices(pr.Mode())
@@ -34,7 +34,7 @@ def test_linear_mode_is_the_spec_matrices():
     assert np.allclose(Bu, B_ref, rtol=1e-12, atol=1e-9)
     assert np.array_equal(b, np.zeros(10)) and np.array_equal(Bd, np.zeros((10, 2)))
     assert Bp[7] == pytest.approx(1 / veh.me) and np.count_nonzero(Bp) == 1  # P acts on the engine only
-    # front tyre off the road (§8): its stiffness column is gone and the axle carries −W_static/mf
+    # front tyre off the road (docs/model/contact.md): its stiffness column is gone and the axle carries −W_static/mf
     A2, Bu2, _, _, b2 = pr.PiecewiseModel(veh).mode_matrices(pr.Mode(contact=(False, True)))
     Wf = m.static_loads[0]
     assert A2[8, 3] == pytest.approx(A_ref[8, 3] + veh.ktf / veh.mf, rel=1e-12)
@@ -71,7 +71,7 @@ def test_reference_energy_closes_over_a_bump():
 
 
 def test_reference_energy_closes_with_damper_curves_and_engine():
-    """Digressive, asymmetric dampers (§9: r = 2.5, vk = 0.1, h = 0.4) and the engine force on a bump: stored
+    """Digressive, asymmetric dampers (docs/model/dampers.md: r = 2.5, vk = 0.1, h = 0.4) and the engine force on a bump: stored
     energy change = road work + engine work − dissipation, each damper's dissipation never decreasing."""
     m = pr.PiecewiseModel(rebound_ratio=(2.5, 2.5), knee_velocity=(0.1, 0.1), high_speed_ratio=(0.4, 0.4),
                           unbalance=0.00645)
@@ -85,7 +85,7 @@ def test_reference_energy_closes_with_damper_curves_and_engine():
     assert err.max() <= 1e-11 * np.abs(o["work.road"]).max() + 1e-7, f"energy mismatch {err.max():.3e} J"
     for a in ("front", "rear"):
         assert np.all(np.diff(o[f"work.damper.{a}"]) >= -1e-12)
-        # the damper force is the §9 curve of the velocity at every sample (the mode's piece is the right one)
+        # the damper force is the docs/model/dampers.md curve of the velocity at every sample (the mode's piece is the right one)
         curve = [m.damper_force(("front", "rear").index(a), v) for v in o[f"suspension.{a}.velocity"]]
         assert np.allclose(o[f"suspension.{a}.damperForce"], curve, rtol=0, atol=1e-6)
 

@@ -1,9 +1,9 @@
-"""Spec §7 reference case against the exact answers of `analytic.py`, with bounds from the statistics of a finite
+"""docs/model/verification.md#exact-answers reference case against the exact answers of `analytic.py`, with bounds from the statistics of a finite
 record.
 
 Bound: |RMS_measured / RMS_exact − 1| ≤ 4 σ + 0.0005, where σ is the relative standard deviation of an RMS estimate
 of a Gaussian process with the output's PSD over the record length (Bendat & Piersol, PSD folded for the 10 ms
-sampling: `analytic.rms_relative_std`), and 0.0005 allows for the discretisation bias of spec §5 (first-order hold
+sampling: `analytic.rms_relative_std`), and 0.0005 allows for the discretisation bias of docs/model/discretisation.md (first-order hold
 at 1 ms: ≤ 0.04 %). The default Spectral road (random phase, fixed amplitudes) scatters less than a Gaussian process
 of the same PSD, so for it the bound is conservative; the Wiener road is Gaussian and the bound applies directly.
 Sampled RMS of a stationary signal is unbiased whatever the sampling interval, so 10 ms output keeps the runs fast.
@@ -29,13 +29,13 @@ SIGNALS = ["seat.acceleration", "body.heaveAcceleration", "body.pitchAcceleratio
 BIAS_ALLOWANCE = 0.0005
 N_SIGMA = 4.0
 
-# Spec §7 printed values, for a sanity print only (never the expected value).
+# docs/model/verification.md#exact-answers printed values, for a sanity print only (never the expected value).
 SPEC_BAND = {"seat.acceleration": 1.2665, "body.heaveAcceleration": 1.2726, "axle.front.acceleration": 16.150,
              "suspension.front.travel": 9.960e-3, "suspension.rear.travel": 9.440e-3}
 SPEC_CUTOFF = {"seat.acceleration": 1.2640, "body.heaveAcceleration": 1.2702, "axle.front.acceleration": 16.92,
                "suspension.front.travel": 9.866e-3, "suspension.rear.travel": 9.372e-3}
 
-# The exact answers are for the linear model (spec §7): tyre contact and stops off.
+# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off.
 BASE = {"tire.unilateralContact": False, "suspension.stops": False,
         "engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "solver.internalStep": 0.001,
         "road.minFrequency": 0.011, "road.maxFrequency": 2.83}

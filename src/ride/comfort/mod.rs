@@ -1,6 +1,6 @@
 //! ISO 2631-1:1997 whole-body vibration: frequency weightings as exact state-space filters, the figures of a
 //! weighted record (a_w, running RMS, MTVV, VDV, crest factor), the combined value a_v, the comfort scale, and the
-//! PSD route (including the simplified GB/T 4970 weighting). Spec §6. Plain Rust, SI units (m/s², rad/s², s, Hz).
+//! PSD route (including the simplified GB/T 4970 weighting). docs/model/comfort.md. Plain Rust, SI units (m/s², rad/s², s, Hz).
 //!
 //! * [`Weighting`]: the analog weightings `H = Hh · Hl · Ht · Hs` as cascades of second-order sections in `s`
 //!   ([`Biquad`]), their gain, and a minimal, well-scaled real realisation [`FilterStateSpace`] for exact

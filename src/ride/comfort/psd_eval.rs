@@ -1,4 +1,4 @@
-//! a_w from a one-sided PSD, and the simplified GB/T 4970 weighting (spec §6).
+//! a_w from a one-sided PSD, and the simplified GB/T 4970 weighting (docs/model/comfort.md).
 
 /// `a_w = √(Σ W(fᵢ)² G(fᵢ) Δf)` over the PSD lines: `freqs` equally spaced (Hz, as from
 /// [`crate::ride::spectrum::welch`]), `psd` one-sided (unit²/Hz), `weight` the gain |W(f)| (e.g.

@@ -1,4 +1,4 @@
-//! ISO 2631-1:1997 frequency weightings (spec §6; the standard's Table 3 parameters) as cascades of analog
+//! ISO 2631-1:1997 frequency weightings (docs/model/comfort.md; the standard's Table 3 parameters) as cascades of analog
 //! second-order sections, and their minimal, well-scaled state-space realisation.
 use std::f64::consts::{SQRT_2, TAU};
 

@@ -159,19 +159,19 @@ fn resolve(
         Some((p, f)) => (p, Some(f)),
         None => (url, None),
     };
-    let base = page.rsplit_once('/').map_or("", |(d, _)| d);
-    let target = if path.is_empty() {
-        page.to_owned()
-    } else {
-        normalize(&format!("{base}/{path}"))
-            .ok_or_else(|| format!("{page}: the link {url} leaves the documentation"))?
-    };
     let check_anchor = |md: &str| match (fragment, anchors.get(md)) {
         (Some(f), Some(list)) if !list.iter().any(|a| a == f) => {
             Err(format!("{page}: the link {url} names no heading of {md}"))
         }
         _ => Ok(()),
     };
+    if path.is_empty() {
+        check_anchor(page)?;
+        return Ok(url.to_owned());
+    }
+    let base = page.rsplit_once('/').map_or("", |(d, _)| d);
+    let target = normalize(&format!("{base}/{path}"))
+        .ok_or_else(|| format!("{page}: the link {url} leaves the documentation"))?;
     if target.ends_with(".md") {
         if generated.contains(&html_name(&target)) {
             // The generated page's anchors are the packager's own.
@@ -185,10 +185,6 @@ fn resolve(
             Some(f) => format!("{rendered}#{f}"),
             None => rendered,
         });
-    }
-    if path.is_empty() {
-        check_anchor(page)?;
-        return Ok(url.to_owned());
     }
     if !generated.contains(&target) {
         assets.insert(target);
@@ -257,6 +253,27 @@ mod tests {
         assert_eq!(slug("Tyre contact and stops"), "tyre-contact-and-stops");
         assert_eq!(slug("ISO 2631-1: the figures (a_w, VDV)"), "iso-2631-1-the-figures-a_w-vdv");
         assert_eq!(page_anchors("# A\n## B b\n## B b\n"), ["a", "b-b", "b-b-1"]);
+    }
+
+    #[test]
+    fn links_point_at_rendered_pages_and_are_checked() {
+        let anchors = BTreeMap::from([
+            ("model/a.md".to_owned(), vec!["x".to_owned()]),
+            ("b.md".to_owned(), vec!["y".to_owned()]),
+        ]);
+        let generated = BTreeSet::from(["variables.html".to_owned()]);
+        let mut assets = BTreeSet::new();
+        let mut link = |url: &str| resolve("model/a.md", url, &anchors, &generated, &mut assets);
+        assert_eq!(link("#x").unwrap(), "#x");
+        assert_eq!(link("../b.md#y").unwrap(), "../b.html#y");
+        assert_eq!(link("a.md").unwrap(), "a.html");
+        assert_eq!(link("../variables.md#anything").unwrap(), "../variables.html#anything");
+        assert_eq!(link("https://example.org/a.md").unwrap(), "https://example.org/a.md");
+        assert_eq!(link("../figures/f.png").unwrap(), "../figures/f.png");
+        for bad in ["#nowhere", "../b.md#x", "c.md", "../../README.md"] {
+            assert!(link(bad).is_err(), "{bad} was accepted");
+        }
+        assert_eq!(assets, BTreeSet::from(["figures/f.png".to_owned()]));
     }
 
     #[test]
