@@ -1,4 +1,4 @@
-"""Unilateral tyre contact and suspension stops, each against an independent answer:
+"""Unilateral tyre contact and suspension stops (docs/model/contact.md), each against an independent answer:
 the closed-form free flight of a lifted wheel, the event-located solve_ivp reference of `piecewise_reference.py`,
 the energy balance, the spec's bounds on loads and flags, and the FMI contract (statuses, states).
 
@@ -22,7 +22,7 @@ H = 0.001
 EVENT_TOL = 1e-4
 # Trajectories, FMU vs reference, relative to each signal's peak. The reference's own error is ~1e-10 (rtol
 # 1e-11, test_piecewise_reference.py) and a switch located to 1e-9 s moves the state by far less (forces are
-# continuous across every §8 switch with ct = 0): 1e-7 leaves room for both and still sees a mislocated switch
+# continuous across every docs/model/contact.md switch with ct = 0): 1e-7 leaves room for both and still sees a mislocated switch
 # (a 10 µs late lift-off changes the axle acceleration by ~1e-3 of its peak). Measured at 98cde07: 1.4e-10 (bump),
 # 2.3e-10 (hop), 5.2e-11 (class E, first 2 s).
 TRAJ_TOL = 1e-7

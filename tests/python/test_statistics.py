@@ -4,7 +4,7 @@ record.
 Wiener road (Gaussian): |RMS_measured / RMS_exact − 1| ≤ 4 σ + 0.0005, where σ is the relative standard deviation of
 an RMS estimate of a Gaussian process with the output's PSD over the record length (Bendat & Piersol, PSD folded for
 the 10 ms sampling: `analytic.rms_relative_std`), and 0.0005 allows for the discretisation bias of the first-order
-hold at 1 ms (≤ 0.04 %). The default Spectral road (random phase, fixed amplitudes, windowed segments) is not a
+hold at 1 ms, docs/model/discretisation.md (≤ 0.04 %). The default Spectral road (random phase, fixed amplitudes, windowed segments) is not a
 Gaussian process, so its bound is its own spread, measured over several roads (seeds).
 Sampled RMS of a stationary signal is unbiased whatever the sampling interval, so 10 ms output keeps the runs fast.
 The FMU starts at static equilibrium; the start transient (a few tenths of a second of body-mode decay) is kept.
@@ -30,13 +30,13 @@ SIGNALS = ["seat.acceleration", "body.heaveAcceleration", "body.pitchAcceleratio
 BIAS_ALLOWANCE = 0.0005
 N_SIGMA = 4.0
 
-# Spec §7 printed values, for a sanity print only (never the expected value).
+# docs/model/verification.md#exact-answers printed values, for a sanity print only (never the expected value).
 SPEC_BAND = {"seat.acceleration": 1.2665, "body.heaveAcceleration": 1.2726, "axle.front.acceleration": 16.150,
              "suspension.front.travel": 9.960e-3, "suspension.rear.travel": 9.440e-3}
 SPEC_CUTOFF = {"seat.acceleration": 1.2640, "body.heaveAcceleration": 1.2702, "axle.front.acceleration": 16.92,
                "suspension.front.travel": 9.866e-3, "suspension.rear.travel": 9.372e-3}
 
-# The exact answers are for the linear model (spec §7): tyre contact and stops off.
+# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off.
 BASE = {"tire.unilateralContact": False, "suspension.stops": False,
         "engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "solver.internalStep": 0.001,
         "road.minFrequency": 0.011, "road.maxFrequency": 2.83}
