@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{54c6f848-9e7d-5eb2-97c2-4a9b090bcb3f}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{854c63a7-027e-54b7-b1ab-5eac84483fd8}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -395,6 +395,132 @@
     <ScalarVariable name="suspension.damperSwitchCount" valueReference="8" description="Moves of either damper onto another piece of its curve since the start" causality="output" variability="discrete" initial="calculated">
       <Integer min="0"/>
     </ScalarVariable>
+    <ScalarVariable name="stats.seat.acceleration.rms" valueReference="200" description="RMS of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.seat.acceleration.min" valueReference="201" description="Least value of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.seat.acceleration.max" valueReference="202" description="Greatest value of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.heaveAcceleration.rms" valueReference="203" description="RMS of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.heaveAcceleration.min" valueReference="204" description="Least value of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.heaveAcceleration.max" valueReference="205" description="Greatest value of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.pitchAcceleration.rms" valueReference="206" description="RMS of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.pitchAcceleration.min" valueReference="207" description="Least value of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.body.pitchAcceleration.max" valueReference="208" description="Greatest value of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="rad/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.engine.acceleration.rms" valueReference="209" description="RMS of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.engine.acceleration.min" valueReference="210" description="Least value of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.engine.acceleration.max" valueReference="211" description="Greatest value of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.front.acceleration.rms" valueReference="212" description="RMS of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.front.acceleration.min" valueReference="213" description="Least value of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.front.acceleration.max" valueReference="214" description="Greatest value of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.rear.acceleration.rms" valueReference="215" description="RMS of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.rear.acceleration.min" valueReference="216" description="Least value of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.axle.rear.acceleration.max" valueReference="217" description="Greatest value of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m/s2"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.travel.rms" valueReference="218" description="RMS of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.travel.min" valueReference="219" description="Least value of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.travel.max" valueReference="220" description="Greatest value of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.travel.rms" valueReference="221" description="RMS of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.travel.min" valueReference="222" description="Least value of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.travel.max" valueReference="223" description="Greatest value of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="m"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.front.load.rms" valueReference="224" description="RMS of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.front.load.min" valueReference="225" description="Least value of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.front.load.max" valueReference="226" description="Greatest value of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.rear.load.rms" valueReference="227" description="RMS of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.rear.load.min" valueReference="228" description="Least value of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.tire.rear.load.max" valueReference="229" description="Greatest value of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.damperForce.rms" valueReference="230" description="RMS of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.damperForce.min" valueReference="231" description="Least value of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.damperForce.max" valueReference="232" description="Greatest value of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.damperForce.rms" valueReference="233" description="RMS of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.damperForce.min" valueReference="234" description="Least value of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.damperForce.max" valueReference="235" description="Greatest value of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.stopForce.rms" valueReference="236" description="RMS of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.stopForce.min" valueReference="237" description="Least value of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.front.stopForce.max" valueReference="238" description="Greatest value of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.stopForce.rms" valueReference="239" description="RMS of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.stopForce.min" valueReference="240" description="Least value of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
+    <ScalarVariable name="stats.suspension.rear.stopForce.max" valueReference="241" description="Greatest value of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)" causality="output" variability="continuous" initial="calculated">
+      <Real unit="N"/>
+    </ScalarVariable>
   </ModelVariables>
   <ModelStructure>
     <Outputs>
@@ -442,6 +568,48 @@
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
+      <Unknown index="102" dependencies=""/>
+      <Unknown index="103" dependencies=""/>
+      <Unknown index="104" dependencies=""/>
+      <Unknown index="105" dependencies=""/>
+      <Unknown index="106" dependencies=""/>
+      <Unknown index="107" dependencies=""/>
+      <Unknown index="108" dependencies=""/>
+      <Unknown index="109" dependencies=""/>
+      <Unknown index="110" dependencies=""/>
+      <Unknown index="111" dependencies=""/>
+      <Unknown index="112" dependencies=""/>
+      <Unknown index="113" dependencies=""/>
+      <Unknown index="114" dependencies=""/>
+      <Unknown index="115" dependencies=""/>
+      <Unknown index="116" dependencies=""/>
+      <Unknown index="117" dependencies=""/>
+      <Unknown index="118" dependencies=""/>
+      <Unknown index="119" dependencies=""/>
+      <Unknown index="120" dependencies=""/>
+      <Unknown index="121" dependencies=""/>
+      <Unknown index="122" dependencies=""/>
+      <Unknown index="123" dependencies=""/>
+      <Unknown index="124" dependencies=""/>
+      <Unknown index="125" dependencies=""/>
+      <Unknown index="126" dependencies=""/>
+      <Unknown index="127" dependencies=""/>
+      <Unknown index="128" dependencies=""/>
+      <Unknown index="129" dependencies=""/>
+      <Unknown index="130" dependencies=""/>
+      <Unknown index="131" dependencies=""/>
+      <Unknown index="132" dependencies=""/>
+      <Unknown index="133" dependencies=""/>
+      <Unknown index="134" dependencies=""/>
+      <Unknown index="135" dependencies=""/>
+      <Unknown index="136" dependencies=""/>
+      <Unknown index="137" dependencies=""/>
+      <Unknown index="138" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
       <Unknown index="48" dependencies="18 19 20"/>
@@ -491,6 +659,48 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
+      <Unknown index="102"/>
+      <Unknown index="103"/>
+      <Unknown index="104"/>
+      <Unknown index="105"/>
+      <Unknown index="106"/>
+      <Unknown index="107"/>
+      <Unknown index="108"/>
+      <Unknown index="109"/>
+      <Unknown index="110"/>
+      <Unknown index="111"/>
+      <Unknown index="112"/>
+      <Unknown index="113"/>
+      <Unknown index="114"/>
+      <Unknown index="115"/>
+      <Unknown index="116"/>
+      <Unknown index="117"/>
+      <Unknown index="118"/>
+      <Unknown index="119"/>
+      <Unknown index="120"/>
+      <Unknown index="121"/>
+      <Unknown index="122"/>
+      <Unknown index="123"/>
+      <Unknown index="124"/>
+      <Unknown index="125"/>
+      <Unknown index="126"/>
+      <Unknown index="127"/>
+      <Unknown index="128"/>
+      <Unknown index="129"/>
+      <Unknown index="130"/>
+      <Unknown index="131"/>
+      <Unknown index="132"/>
+      <Unknown index="133"/>
+      <Unknown index="134"/>
+      <Unknown index="135"/>
+      <Unknown index="136"/>
+      <Unknown index="137"/>
+      <Unknown index="138"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -36,8 +36,8 @@ impl Model for RideModel {
     }
 
     /// 1: the first run; 2: the run carries its contact and stop mode, airborne times and event counters; 3: the
-    /// damper curves and each damper's piece of its curve.
-    const STATE_VERSION: u32 = 3;
+    /// damper curves and each damper's piece of its curve; 4: the run statistics of the outputs.
+    const STATE_VERSION: u32 = 4;
 
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;

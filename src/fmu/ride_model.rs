@@ -7,8 +7,8 @@ use super::start_probe::StartProbe;
 use crate::fmi2::{ModelError, ModelResult};
 use crate::ride::comfort::ComfortReaction;
 use crate::ride::{
-    check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator, InvalidParameter,
-    RoadClass, RoadParams, Signal, Simulation, VehicleParams,
+    check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Figure, Generator,
+    InvalidParameter, RoadClass, RoadParams, Signal, Simulation, VehicleParams,
 };
 
 /// Default internal step, s.
@@ -215,6 +215,12 @@ impl RideModel {
     /// A comfort figure, or 0 before the run has samples.
     pub fn comfort_figure(&self, f: impl Fn(&ComfortFigures) -> f64) -> f64 {
         self.comfort().as_ref().map_or(0.0, f)
+    }
+
+    /// `figure` of the run statistics of signal `i` of [`crate::ride::STATISTICS_SIGNALS`]; 0 before the run has
+    /// samples.
+    pub fn run_statistic(&self, i: usize, figure: Figure) -> f64 {
+        self.sim.get().map_or(0.0, |sim| sim.run_statistics().figure(i, figure))
     }
 
     pub fn comfort_reaction(&self) -> i32 {

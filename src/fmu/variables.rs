@@ -8,7 +8,7 @@ use crate::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Initial, Kind, ModelInfo, Unit,
     Variability, Variable,
 };
-use crate::ride::Signal;
+use crate::ride::{Figure, Signal};
 
 /// A parameter (initial exact) of type Real.
 macro_rules! real_parameter {
@@ -69,6 +69,14 @@ macro_rules! output {
     };
     ($name:literal, $vr:literal, $unit:expr, $desc:literal, $signal:ident, depends_on: $deps:expr) => {
         output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.signal(Signal::$signal), depends_on: $deps)
+    };
+}
+
+/// A run statistic (`figure` of signal `index` of `STATISTICS_SIGNALS`): changes only at grid points, so it
+/// depends on no input directly.
+macro_rules! run_statistic {
+    ($name:literal, $vr:literal, $unit:expr, $desc:literal, $index:literal, $figure:ident) => {
+        output!($name, $vr, $unit, $desc, get: |m: &RideModel| m.run_statistic($index, Figure::$figure))
     };
 }
 
@@ -427,6 +435,50 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
         |m: &RideModel| m.stop_contact_count()),
     discrete_output!("suspension.damperSwitchCount", 8, "Moves of either damper onto another piece of its curve since the start", Integer,
         |m: &RideModel| m.damper_switch_count()),
+    // Run statistics: every internal grid point from comfort.startTime on, so one fmi2DoStep over the whole run
+    // gives what reading every grid point would.
+    run_statistic!("stats.seat.acceleration.rms", 200, Some("m/s2"), "RMS of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 0, Rms),
+    run_statistic!("stats.seat.acceleration.min", 201, Some("m/s2"), "Least value of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 0, Min),
+    run_statistic!("stats.seat.acceleration.max", 202, Some("m/s2"), "Greatest value of seat.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 0, Max),
+    run_statistic!("stats.body.heaveAcceleration.rms", 203, Some("m/s2"), "RMS of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 1, Rms),
+    run_statistic!("stats.body.heaveAcceleration.min", 204, Some("m/s2"), "Least value of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 1, Min),
+    run_statistic!("stats.body.heaveAcceleration.max", 205, Some("m/s2"), "Greatest value of body.heaveAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 1, Max),
+    run_statistic!("stats.body.pitchAcceleration.rms", 206, Some("rad/s2"), "RMS of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 2, Rms),
+    run_statistic!("stats.body.pitchAcceleration.min", 207, Some("rad/s2"), "Least value of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 2, Min),
+    run_statistic!("stats.body.pitchAcceleration.max", 208, Some("rad/s2"), "Greatest value of body.pitchAcceleration over the comfort window (every internal grid point from comfort.startTime on)", 2, Max),
+    run_statistic!("stats.engine.acceleration.rms", 209, Some("m/s2"), "RMS of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 3, Rms),
+    run_statistic!("stats.engine.acceleration.min", 210, Some("m/s2"), "Least value of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 3, Min),
+    run_statistic!("stats.engine.acceleration.max", 211, Some("m/s2"), "Greatest value of engine.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 3, Max),
+    run_statistic!("stats.axle.front.acceleration.rms", 212, Some("m/s2"), "RMS of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 4, Rms),
+    run_statistic!("stats.axle.front.acceleration.min", 213, Some("m/s2"), "Least value of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 4, Min),
+    run_statistic!("stats.axle.front.acceleration.max", 214, Some("m/s2"), "Greatest value of axle.front.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 4, Max),
+    run_statistic!("stats.axle.rear.acceleration.rms", 215, Some("m/s2"), "RMS of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 5, Rms),
+    run_statistic!("stats.axle.rear.acceleration.min", 216, Some("m/s2"), "Least value of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 5, Min),
+    run_statistic!("stats.axle.rear.acceleration.max", 217, Some("m/s2"), "Greatest value of axle.rear.acceleration over the comfort window (every internal grid point from comfort.startTime on)", 5, Max),
+    run_statistic!("stats.suspension.front.travel.rms", 218, M, "RMS of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)", 6, Rms),
+    run_statistic!("stats.suspension.front.travel.min", 219, M, "Least value of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)", 6, Min),
+    run_statistic!("stats.suspension.front.travel.max", 220, M, "Greatest value of suspension.front.travel over the comfort window (every internal grid point from comfort.startTime on)", 6, Max),
+    run_statistic!("stats.suspension.rear.travel.rms", 221, M, "RMS of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)", 7, Rms),
+    run_statistic!("stats.suspension.rear.travel.min", 222, M, "Least value of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)", 7, Min),
+    run_statistic!("stats.suspension.rear.travel.max", 223, M, "Greatest value of suspension.rear.travel over the comfort window (every internal grid point from comfort.startTime on)", 7, Max),
+    run_statistic!("stats.tire.front.load.rms", 224, Some("N"), "RMS of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)", 8, Rms),
+    run_statistic!("stats.tire.front.load.min", 225, Some("N"), "Least value of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)", 8, Min),
+    run_statistic!("stats.tire.front.load.max", 226, Some("N"), "Greatest value of tire.front.load over the comfort window (every internal grid point from comfort.startTime on)", 8, Max),
+    run_statistic!("stats.tire.rear.load.rms", 227, Some("N"), "RMS of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)", 9, Rms),
+    run_statistic!("stats.tire.rear.load.min", 228, Some("N"), "Least value of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)", 9, Min),
+    run_statistic!("stats.tire.rear.load.max", 229, Some("N"), "Greatest value of tire.rear.load over the comfort window (every internal grid point from comfort.startTime on)", 9, Max),
+    run_statistic!("stats.suspension.front.damperForce.rms", 230, Some("N"), "RMS of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 10, Rms),
+    run_statistic!("stats.suspension.front.damperForce.min", 231, Some("N"), "Least value of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 10, Min),
+    run_statistic!("stats.suspension.front.damperForce.max", 232, Some("N"), "Greatest value of suspension.front.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 10, Max),
+    run_statistic!("stats.suspension.rear.damperForce.rms", 233, Some("N"), "RMS of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 11, Rms),
+    run_statistic!("stats.suspension.rear.damperForce.min", 234, Some("N"), "Least value of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 11, Min),
+    run_statistic!("stats.suspension.rear.damperForce.max", 235, Some("N"), "Greatest value of suspension.rear.damperForce over the comfort window (every internal grid point from comfort.startTime on)", 11, Max),
+    run_statistic!("stats.suspension.front.stopForce.rms", 236, Some("N"), "RMS of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 12, Rms),
+    run_statistic!("stats.suspension.front.stopForce.min", 237, Some("N"), "Least value of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 12, Min),
+    run_statistic!("stats.suspension.front.stopForce.max", 238, Some("N"), "Greatest value of suspension.front.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 12, Max),
+    run_statistic!("stats.suspension.rear.stopForce.rms", 239, Some("N"), "RMS of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 13, Rms),
+    run_statistic!("stats.suspension.rear.stopForce.min", 240, Some("N"), "Least value of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 13, Min),
+    run_statistic!("stats.suspension.rear.stopForce.max", 241, Some("N"), "Greatest value of suspension.rear.stopForce over the comfort window (every internal grid point from comfort.startTime on)", 13, Max),
 ];
 
 const fn base(kg: i8, m: i8, s: i8, rad: i8) -> [i8; 8] {

@@ -300,28 +300,6 @@ impl OutputMap {
     }
 }
 
-/// [`OutputMap::eval`] (or with `linear_only` [`OutputMap::eval_linear`]) of two maps at once: each row's [`dot`]
-/// as four-lane vector sums, which is the arithmetic of `dot` itself at any vector width (compiled also for AVX2,
-/// chosen at run time; no FMA), so each value has the bits the map gives it alone.
-pub fn eval_pair(maps: &[OutputMap; 2], x: &State, u: &Input, w: &Input, linear_only: bool) -> [f64; 2] {
-    let dots =
-        dot_pair([&maps[0].cx, &maps[1].cx].map(|c| c.as_slice().try_into().expect("a row of NX")), &x.data.0[0]);
-    std::array::from_fn(|i| {
-        let m = &maps[i];
-        let y = dots[i] + (m.du[0] * u[0] + m.du[1] * u[1]) + (m.dw[0] * w[0] + m.dw[1] * w[1]);
-        if linear_only || m.d0 == 0.0 {
-            y
-        } else {
-            y + m.d0
-        }
-    })
-}
-
-#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
-fn dot_pair(rows: [&[f64; NX]; 2], x: &[f64; NX]) -> [f64; 2] {
-    rows.map(|r| dot(r, x))
-}
-
 /// The output maps of one mode as one matrix, a row `[cx | du | dw | d0]` per output: [`OutputMatrix::eval`] evaluates
 /// one row by [`OutputMap::eval`]; [`OutputMatrix::eval_all`] evaluates every row in one pass, [`LANES`] rows at a time
 /// in the lanes of vector registers (rows interleaved in memory), each lane with the arithmetic of

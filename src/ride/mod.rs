@@ -19,9 +19,11 @@ pub use params::{
     DamperCurve, EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ,
 };
 mod ramp;
+mod run_statistics;
 mod simulation;
 
 pub use road::{Generator, Road, RoadClass, RoadParams};
+pub use run_statistics::{Figure, RunStatistics, N_STATISTICS, STATISTICS_SIGNALS};
 pub use simulation::{
     check_height, check_internal_step, check_speed, engine_steady_state, ComfortFigures, Signal, Simulation, StepReport,
 };

@@ -15,13 +15,13 @@ use nalgebra::{SMatrix, SVector};
 
 use super::discretize::Discrete;
 use super::half_car::{
-    dof, eval_pair, Input, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateSpace, NQ, NU, NX,
-    OSC_COS, OSC_SIN,
+    dof, Input, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateSpace, NQ, NU, NX, OSC_COS, OSC_SIN,
 };
 use super::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 use super::params::VehicleParams;
 use super::ramp::Ramp;
 use super::road::{Generator, Road, RoadParams};
+use super::run_statistics::{RunStatistics, N_STATISTICS, STATISTICS_SIGNALS};
 use super::InvalidParameter;
 
 /// The signals a run reports, each a linear function of state and road input.
@@ -167,7 +167,7 @@ impl Derived {
                 ss: md.ss.clone(),
                 discrete: md.discrete.clone(),
                 outputs: md.outputs.clone(),
-                weighted: md.weighted.clone(),
+                sampled: md.sampled.clone(),
                 max_piece: md.max_piece,
                 dyadic: (0..=DYADIC_LEVELS).map(|_| None).collect(),
                 switching: md.switching.clone(),
@@ -198,9 +198,9 @@ struct ModeData {
     discrete: DiscreteCache,
     /// Row `i`: signal `i` of [`Signal::ALL`].
     outputs: OutputMatrix,
-    /// The two maps the running comfort statistics take every grid point ([`WEIGHTED`]): the same as those rows of
-    /// `outputs`.
-    weighted: [OutputMap; 2],
+    /// The signals sampled at every grid point of the comfort window ([`SAMPLED`]), as one matrix evaluated in one
+    /// pass: the same maps as those rows of `outputs`, so the same bits.
+    sampled: OutputMatrix,
     /// Longest piece the switch search takes at once: ρ·T ≤ 1/2 with ρ the largest |eigenvalue| of the block,
     /// so that no switching function can turn twice unseen between its samples.
     max_piece: f64,
@@ -222,8 +222,25 @@ struct Switching {
     screen: Screen,
 }
 
-/// The signals the comfort statistics take at every grid point, in [`Simulation::weighted_signals`]'s order.
-const WEIGHTED: [Signal; 2] = [Signal::WeightedSeat, Signal::WeightedPitch];
+/// The signals taken at every grid point of the comfort window: the two weighted ones of the comfort figures, then
+/// [`STATISTICS_SIGNALS`] (sixteen rows: four full groups of the output matrix).
+const SAMPLED: [Signal; 2 + N_STATISTICS] = {
+    let mut all = [Signal::WeightedSeat; 2 + N_STATISTICS];
+    all[1] = Signal::WeightedPitch;
+    let mut i = 0;
+    while i < N_STATISTICS {
+        all[2 + i] = STATISTICS_SIGNALS[i];
+        i += 1;
+    }
+    all
+};
+
+/// Where the tyre loads are in [`SAMPLED`] (they are floored as their outputs are).
+const SAMPLED_TIRE_LOADS: [(usize, Signal); 2] = [(10, Signal::FrontTireLoad), (11, Signal::RearTireLoad)];
+const _: () = assert!(
+    matches!(SAMPLED[SAMPLED_TIRE_LOADS[0].0], Signal::FrontTireLoad)
+        && matches!(SAMPLED[SAMPLED_TIRE_LOADS[1].0], Signal::RearTireLoad)
+);
 
 /// Finest dyadic step `h/2³⁶` (1.5e-14 s at 1 ms): switching instants are resolved to it.
 const DYADIC_LEVELS: u32 = 36;
@@ -296,7 +313,7 @@ impl ModeData {
         let ss = StateSpace::new(&mats, p);
         let outs = Outputs::for_mode(&ss, p, mode);
         let outputs = OutputMatrix::new(Signal::ALL.iter().map(|s| outs.map(s.quantity())).collect());
-        let weighted = WEIGHTED.map(|s| outs.map(s.quantity()));
+        let sampled = OutputMatrix::new(SAMPLED.iter().map(|s| outs.map(s.quantity())).collect());
         let block = Block {
             a: ss.a.fixed_view::<NB, NB>(0, 0).into_owned(),
             b: ss.b.fixed_view::<NB, NU>(0, 0).into_owned(),
@@ -310,7 +327,7 @@ impl ModeData {
         let watches: Vec<Watch> = limits.watches(mode).collect();
         let screen = Screen::new(&limits, mode, &watches);
         let switching = Switching { block, watches, screen };
-        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, weighted, max_piece, dyadic, switching }
+        Self { discrete: DiscreteCache::new(&ss, h), ss, outputs, sampled, max_piece, dyadic, switching }
     }
 }
 
@@ -663,6 +680,8 @@ pub struct Simulation {
     comfort_start: f64,
     seat_comfort: RunningStatistics,
     pitch_comfort: RunningStatistics,
+    /// RMS, minimum and maximum of [`STATISTICS_SIGNALS`] over the same grid samples as the comfort figures.
+    run_statistics: RunStatistics,
     advisories_reported: Advisories,
     #[serde(skip)]
     derived: Option<Derived>,
@@ -718,6 +737,7 @@ impl Simulation {
             comfort_start: t0,
             seat_comfort: RunningStatistics::new(internal_step),
             pitch_comfort: RunningStatistics::new(internal_step),
+            run_statistics: RunStatistics::default(),
             advisories_reported: Advisories::default(),
             derived: Some(derived),
         })
@@ -748,6 +768,7 @@ impl Simulation {
         });
         if !finite
             || !mode_possible
+            || !self.run_statistics.is_valid()
             || self.airborne_time.iter().any(|t| *t < 0.0)
             || self.road.wheelbase() != self.params.wheelbase()
         {
@@ -873,6 +894,7 @@ impl Simulation {
             comfort_start: self.comfort_start,
             seat_comfort: RunningStatistics::new(self.h),
             pitch_comfort: RunningStatistics::new(self.h),
+            run_statistics: RunStatistics::default(),
             advisories_reported: self.advisories_reported,
             derived: Some(derived),
         }
@@ -987,9 +1009,24 @@ impl Simulation {
         })
     }
 
-    /// [`WEIGHTED`] now, in one pass: the bits [`Simulation::output`] gives each.
-    fn weighted_signals(&self) -> [f64; 2] {
-        self.with_mode_data(|md| eval_pair(&md.weighted, &self.x, &self.u_t, &self.w, self.rate_only))
+    /// [`SAMPLED`] now, in one pass: the bits [`Simulation::output`] gives each.
+    fn sampled_signals(&self) -> [f64; SAMPLED.len()] {
+        self.with_mode_data(|md| {
+            let mut y = [0.0; SAMPLED.len()];
+            md.sampled.eval_all(&self.x, &self.u_t, &self.w, self.rate_only, &mut y);
+            for (i, signal) in SAMPLED_TIRE_LOADS {
+                if let Some(floor) = self.tire_load_floor(signal as usize) {
+                    y[i] = y[i].max(floor);
+                }
+            }
+            y
+        })
+    }
+
+    /// RMS, minimum and maximum of [`STATISTICS_SIGNALS`] over the grid samples of the comfort window so far (in a
+    /// rate view: none, so every figure reads 0, their rate between grid samples).
+    pub fn run_statistics(&self) -> &RunStatistics {
+        &self.run_statistics
     }
 
     fn with_mode_data<T>(&self, f: impl FnOnce(&ModeData) -> T) -> T {
@@ -1126,9 +1163,11 @@ impl Simulation {
                     report.lift_off = self.check_lift_off();
                 }
                 if t_grid >= self.comfort_start - snap {
-                    let [seat, pitch] = self.weighted_signals();
-                    self.seat_comfort.push(seat);
-                    self.pitch_comfort.push(pitch);
+                    let y = self.sampled_signals();
+                    self.seat_comfort.push(y[0]);
+                    self.pitch_comfort.push(y[1]);
+                    let rest: &[f64; N_STATISTICS] = y[2..].try_into().expect("the statistics' signals follow");
+                    self.run_statistics.push(rest);
                 }
                 // Reached: the run stays on the grid time, not the importer's rounding of it.
                 if (target - t_grid).abs() <= snap {

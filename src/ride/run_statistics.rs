@@ -1,0 +1,147 @@
+//! Run statistics of the outputs a study scores: the RMS, least and greatest value of each over the comfort window,
+//! one sample per internal grid point, so that a run stepped in one communication step reports what a run read at
+//! every grid point would.
+use serde::{Deserialize, Serialize};
+
+use super::simulation::Signal;
+
+/// The signals with run statistics, in the order of [`RunStatistics`]'s lanes.
+pub const STATISTICS_SIGNALS: [Signal; 14] = [
+    Signal::SeatAcceleration,
+    Signal::BodyHeaveAcceleration,
+    Signal::PitchAcceleration,
+    Signal::EngineAcceleration,
+    Signal::FrontAxleAcceleration,
+    Signal::RearAxleAcceleration,
+    Signal::FrontTravel,
+    Signal::RearTravel,
+    Signal::FrontTireLoad,
+    Signal::RearTireLoad,
+    Signal::FrontDamperForce,
+    Signal::RearDamperForce,
+    Signal::FrontStopForce,
+    Signal::RearStopForce,
+];
+
+/// Number of signals with run statistics.
+pub const N_STATISTICS: usize = STATISTICS_SIGNALS.len();
+
+/// Running RMS, minimum and maximum of [`STATISTICS_SIGNALS`]: per signal a Neumaier (two-sum) compensated Σy², so
+/// the RMS is exact to rounding over any number of samples, and the extremes. Lanes side by side, so that a sample
+/// of all the signals is a few vector operations.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct RunStatistics {
+    count: u64,
+    sum2: [f64; N_STATISTICS],
+    comp: [f64; N_STATISTICS],
+    min: [f64; N_STATISTICS],
+    max: [f64; N_STATISTICS],
+}
+
+impl Default for RunStatistics {
+    fn default() -> Self {
+        Self {
+            count: 0,
+            sum2: [0.0; N_STATISTICS],
+            comp: [0.0; N_STATISTICS],
+            min: [f64::INFINITY; N_STATISTICS],
+            max: [f64::NEG_INFINITY; N_STATISTICS],
+        }
+    }
+}
+
+/// One figure of a signal's run statistics.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Figure {
+    Rms,
+    Min,
+    Max,
+}
+
+impl RunStatistics {
+    /// Take one sample of every signal, in [`STATISTICS_SIGNALS`] order.
+    #[inline]
+    pub fn push(&mut self, y: &[f64; N_STATISTICS]) {
+        for i in 0..N_STATISTICS {
+            let (s, x) = (self.sum2[i], y[i] * y[i]);
+            // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
+            let t = s + x;
+            let x_part = t - s;
+            self.comp[i] += (s - (t - x_part)) + (x - x_part);
+            self.sum2[i] = t;
+            self.min[i] = if y[i] < self.min[i] { y[i] } else { self.min[i] };
+            self.max[i] = if y[i] > self.max[i] { y[i] } else { self.max[i] };
+        }
+        self.count += 1;
+    }
+
+    /// Samples taken.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    /// `figure` of signal `i` (of [`STATISTICS_SIGNALS`]); 0 before the first sample.
+    pub fn figure(&self, i: usize, figure: Figure) -> f64 {
+        if self.count == 0 {
+            return 0.0;
+        }
+        match figure {
+            Figure::Rms => ((self.sum2[i] + self.comp[i]).max(0.0) / self.count as f64).sqrt(),
+            Figure::Min => self.min[i],
+            Figure::Max => self.max[i],
+        }
+    }
+
+    /// Whether every figure is a number (a deserialized state could hold anything).
+    pub fn is_valid(&self) -> bool {
+        let finite = self.sum2.iter().chain(&self.comp).all(|v| v.is_finite());
+        let extremes = self.min.iter().zip(&self.max).all(|(lo, hi)| {
+            if self.count == 0 {
+                *lo == f64::INFINITY && *hi == f64::NEG_INFINITY
+            } else {
+                lo.is_finite() && hi.is_finite() && lo <= hi
+            }
+        });
+        finite && extremes
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The compensated RMS of a series whose plain sum loses the small terms: 1e8 and 10⁶ ones, RMS² exactly
+    /// (1e16 + 10⁶)/(10⁶ + 1); the extremes exactly.
+    #[test]
+    fn rms_keeps_small_terms_and_extremes_are_exact() {
+        let mut stats = RunStatistics::default();
+        let mut y = [0.0; N_STATISTICS];
+        y[3] = 1e8;
+        y[5] = -2.5;
+        stats.push(&y);
+        for k in 0..1_000_000 {
+            y[3] = 1.0;
+            y[5] = if k == 500 { 7.25 } else { -1.0 };
+            stats.push(&y);
+        }
+        let n: f64 = 1_000_001.0;
+        let expected = ((1e16 + 1e6) / n).sqrt();
+        let rms = stats.figure(3, Figure::Rms);
+        assert!((rms - expected).abs() <= 2.0 * f64::EPSILON * expected, "{rms} against {expected}");
+        assert_eq!((stats.figure(5, Figure::Min), stats.figure(5, Figure::Max)), (-2.5, 7.25));
+        assert_eq!(
+            (stats.figure(0, Figure::Min), stats.figure(0, Figure::Max), stats.figure(0, Figure::Rms)),
+            (0.0, 0.0, 0.0)
+        );
+        assert!(stats.is_valid());
+    }
+
+    #[test]
+    fn no_sample_reads_zero() {
+        let stats = RunStatistics::default();
+        assert!(stats.is_valid());
+        for f in [Figure::Rms, Figure::Min, Figure::Max] {
+            assert_eq!(stats.figure(0, f), 0.0);
+        }
+    }
+}
