@@ -149,8 +149,7 @@ class Problem:
     fresh_seeds: tuple = tuple(range(1001, 1009))  # for the final re-evaluation, never seen by the optimiser
     duration: float = 40.0
     settle: float = 3.0
-    # fmpy's loop per communication step is most of a run's cost; the RMS of travel and tyre load from 50 Hz samples
-    # is unbiased (aliasing moves power in frequency, not its total), and a_w is the FMU's own at 1 ms
+    # only for an FMU without run statistics: each run is otherwise one fmi2DoStep, every figure the FMU's own at 1 ms
     interval: float = 0.02
     pop_size: int = 24
     generations: int = 30

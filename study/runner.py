@@ -7,6 +7,10 @@ step = the output interval, `solver.internalStep` = 1 ms inside the FMU) and ret
 (optional), a summary over the part after `settle` seconds, the FMU's log messages, and on failure the error with the
 FMU's own message. A failing run never raises out of `run_one`.
 
+A run that keeps no series is one communication step from start to stop: the RMS of each output comes from the FMU's
+own `stats.X.rms`, taken at every 1 ms grid point from `comfort.startTime` (= `settle`) on, so it is the RMS of 1 ms
+samples without fmpy's loop per sample (`statistics=False` keeps the sampled path).
+
 The FMU: workers receive its path and read the same file (extracted once per worker process, cached by path, size
 and modification time). For a cluster whose workers do not share this file system, pass `send_fmu=True`
 (`--send-fmu`): the FMU's bytes are scattered to every worker once and extracted there, cached by SHA-256. Workers of
@@ -52,6 +56,7 @@ class RunSpec:
     keep_series: bool = True
     meta: tuple = ()  # ((name, value), ...) free tags: factor, level, seed, speed …
     final: tuple = ()  # more outputs whose value at the end goes into the summary (counters, airborne times)
+    statistics: bool = True  # without series: one fmi2DoStep, RMS from the FMU's stats.X.rms
 
     @staticmethod
     def make(key, start_values=None, meta=None, **kw) -> "RunSpec":
@@ -107,6 +112,13 @@ def _prepared(fmu):
     return _CACHE[ident]
 
 
+def uses_statistics(spec: RunSpec, names) -> bool:
+    """Whether the run is one communication step read through the FMU's run statistics: no series kept, a window
+    inside the run, and a `stats.X.rms` in the FMU (`names`) for every output."""
+    return (spec.statistics and not spec.keep_series and spec.settle < spec.duration
+            and all(f"stats.{n}.rms" in names for n in spec.outputs))
+
+
 def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
     """Simulate one spec. Never raises: failures come back with ok=False, the error and the FMU's messages."""
     import fmpy
@@ -124,11 +136,15 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
     try:
         unzip, md = _prepared(fmu)
         names = {v.name for v in md.modelVariables}
-        want = [n for n in dict.fromkeys(tuple(spec.outputs) + FINAL + FLAGS + tuple(spec.final)) if n in names]
+        one_step = uses_statistics(spec, names)
+        series = tuple(f"stats.{n}.rms" for n in spec.outputs) if one_step else tuple(spec.outputs)
+        want = [n for n in dict.fromkeys(series + FINAL + FLAGS + tuple(spec.final)) if n in names]
         sv = {"solver.internalStep": 0.001, "comfort.startTime": spec.settle}
         sv.update(spec.values)
+        interval = spec.duration if one_step else spec.interval
+        out["path"] = "statistics" if one_step else "samples"
         res = fmpy.simulate_fmu(unzip, model_description=md, fmi_type="CoSimulation", start_time=0.0,
-                                stop_time=spec.duration, output_interval=spec.interval, start_values=sv,
+                                stop_time=spec.duration, output_interval=interval, start_values=sv,
                                 output=want, logger=logger, debug_logging=True, validate=False)
     except Exception as e:  # noqa: BLE001 - reported, not raised
         errors = [m for s, _, m in log if s in ("Error", "Fatal", "Discard")]
@@ -140,7 +156,9 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
     after = t >= spec.settle - 1e-9
     summ = {}
     for n in spec.outputs:
-        if n in res.dtype.names:
+        if one_step:
+            summ[f"rms:{n}"] = float(res[f"stats.{n}.rms"][-1])
+        elif n in res.dtype.names:
             x = np.asarray(res[n], float)[after]
             summ[f"rms:{n}"] = float(np.sqrt(np.mean(x * x))) if len(x) else float("nan")
     for n in FINAL + tuple(spec.final):
