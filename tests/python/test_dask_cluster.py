@@ -1,0 +1,141 @@
+"""A real distributed cluster started with Dask's own command line (`dask scheduler`, two `dask worker` processes on
+127.0.0.1): a small optimisation through `python -m study optimize --scheduler tcp://…` records the serial history
+bit for bit, and one with a worker killed mid-run loses no evaluation and records none twice.
+
+Bounded: every wait has a deadline, and every process started here is ended (its process group) when the test ends."""
+
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from contextlib import contextmanager
+from pathlib import Path
+
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+BIN = Path(sys.executable).parent
+SMALL = ["--var", "suspension.front.damping=1500:6000", "--var", "tire.pressure=180000:320000", "--speeds", "60",
+         "--no-constraints", "--seeds", "1", "--fresh-seeds", "2", "--duration", "20", "--pop", "6",
+         "--max-pareto", "3", "--no-progress"]
+GENERATIONS = 5  # 30 designs
+DEADLINE = 240.0  # s for any one optimisation on a busy 2-core machine
+
+
+def _env():
+    pp = os.pathsep.join([str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
+    return dict(os.environ, PYTHONPATH=pp)
+
+
+def _start(args, log: Path):
+    return subprocess.Popen(args, stdout=log.open("w"), stderr=subprocess.STDOUT, env=_env(), cwd=ROOT,
+                            start_new_session=True)
+
+
+def _end(proc):
+    if proc.poll() is None:
+        os.killpg(proc.pid, signal.SIGTERM)
+        try:
+            proc.wait(10)
+        except subprocess.TimeoutExpired:
+            os.killpg(proc.pid, signal.SIGKILL)
+            proc.wait(10)
+
+
+def _until(what, ready, timeout=60.0):
+    end = time.monotonic() + timeout
+    while time.monotonic() < end:
+        if ready():
+            return
+        time.sleep(0.1)
+    pytest.fail(f"{what} not within {timeout:g} s")
+
+
+@contextmanager
+def cluster(tmp: Path, workers=2):
+    """`dask scheduler` and `workers` × `dask worker` (one process, one thread each); yields (address, workers)."""
+    procs = []
+    try:
+        sched_file = tmp / "scheduler.json"
+        procs.append(_start([str(BIN / "dask"), "scheduler", "--host", "127.0.0.1", "--port", "0",
+                             "--no-dashboard", "--scheduler-file", str(sched_file)], tmp / "scheduler.log"))
+        _until("the scheduler's file", sched_file.is_file)
+        _until("the scheduler's address", lambda: "address" in json.loads(sched_file.read_text() or "{}"))
+        address = json.loads(sched_file.read_text())["address"]
+        ws = []
+        for i in range(workers):
+            ws.append(_start([str(BIN / "dask"), "worker", address, "--nworkers", "1", "--nthreads", "1",
+                              "--no-dashboard", "--name", f"w{i}", "--host", "127.0.0.1"], tmp / f"worker{i}.log"))
+        procs += ws
+        from distributed import Client
+
+        with Client(address, timeout=30) as c:
+            c.wait_for_workers(workers, timeout=60)
+        yield address, ws
+    finally:
+        for p in reversed(procs):
+            _end(p)
+
+
+def _optimize(out: Path, fmu: Path, extra, generations: int):
+    args = [sys.executable, "-m", "study", "optimize", "--out", str(out), "--fmu", str(fmu),
+            "--generations", str(generations), *SMALL, *extra]
+    return subprocess.Popen(args, stdout=(out.parent / f"{out.name}.log").open("w"), stderr=subprocess.STDOUT,
+                            env=_env(), cwd=ROOT, start_new_session=True)
+
+
+def _finish(proc, what):
+    try:
+        rc = proc.wait(DEADLINE)
+    except subprocess.TimeoutExpired:
+        _end(proc)
+        pytest.fail(f"{what}: not done within {DEADLINE:g} s")
+    assert rc == 0, f"{what}: exit {rc}"
+
+
+def _history(out: Path):
+    lines = (out / "history" / "evaluations.jsonl").read_text().splitlines()
+    recs = [json.loads(x) for x in lines]
+    return sorted(json.dumps({k: v for k, v in r.items() if k not in ("wall", "id")}, sort_keys=True) for r in recs)
+
+
+def _designs(out: Path):
+    lines = (out / "history" / "evaluations.jsonl").read_text().splitlines()
+    return [json.dumps(json.loads(x)["x"]) for x in lines]
+
+
+@pytest.fixture(scope="module")
+def serial_history(fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("serial") / "opt"
+    _finish(_optimize(out, fmu_path, ["--serial"], GENERATIONS), "serial optimisation")
+    return _history(out)
+
+
+def test_dask_command_line_cluster_gives_the_serial_history(fmu_path, tmp_path, serial_history):
+    with cluster(tmp_path) as (address, _):
+        assert address.startswith("tcp://127.0.0.1:")
+        out = tmp_path / "dist"
+        _finish(_optimize(out, fmu_path, ["--scheduler", address], GENERATIONS), "optimisation on the cluster")
+    assert _history(out) == serial_history
+
+
+def test_a_worker_killed_mid_run_loses_no_evaluation(fmu_path, tmp_path, serial_history):
+    with cluster(tmp_path) as (address, workers):
+        out = tmp_path / "killed"
+        proc = _optimize(out, fmu_path, ["--scheduler", address], GENERATIONS)
+        ev = out / "history" / "evaluations.jsonl"
+        _until("the first recorded design", lambda: ev.is_file() and ev.read_text().count("\n") >= 1, DEADLINE)
+        assert proc.poll() is None and ev.read_text().count("\n") < 6 * GENERATIONS, "premise: killed mid-run"
+        os.killpg(workers[0].pid, signal.SIGKILL)
+        workers[0].wait(10)
+        _finish(proc, "optimisation after a worker was killed")
+    designs = _designs(out)
+    assert len(designs) == len(set(designs)), "a design recorded twice"
+    assert _history(out) == serial_history
