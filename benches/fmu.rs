@@ -512,6 +512,16 @@ fn summary(test_mode: bool) {
         dstep * 3.6e6 / 1e9,
         0.36e9 / 3.6e6
     );
+    // The C-host hour (benches/c/hour_host.c) per internal step: the step, and every 10 steps a first read of all
+    // Real outputs after fmi2DoStep; against the kernel that every exact step of the 26 states runs.
+    let first_read = m("io/set_inputs_then_get_all_outputs") - m("io/set_inputs");
+    let hour_step = step + first_read / 10.0;
+    println!(
+        "   per internal step of the C-host hour (fmi2DoStep, all {n_out} Real outputs read every 10 ms) = {hour_step:.1} \
+         ns = {:.2} × the exact kernel alone (issue 25 target ≤ 2, printed only): {}",
+        hour_step / dstep,
+        verdict(hour_step / dstep <= 2.0)
+    );
     println!(
         "one simulated hour at 1 ms, extrapolated: {hour:.3} s (target < 0.5 s): {}  [measure: examples/hour_drive.rs]",
         verdict(hour < 0.5)
