@@ -117,8 +117,8 @@ fn statistics_equal_those_of_the_1ms_samples_on_the_default_road() {
     let sim = check_case("default", &VehicleParams::default(), &RoadParams::default(), 60.0 / 3.6, 0.0, 20.0);
     let stats = sim.run_statistics();
     // Premise: every signal moves (a figure that stayed 0 would prove nothing).
-    for i in 0..STATISTICS_SIGNALS.len() - 2 {
-        assert!(stats.figure(i, Figure::Max) > stats.figure(i, Figure::Min), "{:?} moves", STATISTICS_SIGNALS[i]);
+    for (i, signal) in STATISTICS_SIGNALS.iter().enumerate().take(STATISTICS_SIGNALS.len() - 2) {
+        assert!(stats.figure(i, Figure::Max) > stats.figure(i, Figure::Min), "{signal:?} moves");
     }
 }
 

@@ -62,15 +62,15 @@ impl RunStatistics {
     /// Take one sample of every signal, in [`STATISTICS_SIGNALS`] order.
     #[inline]
     pub fn push(&mut self, y: &[f64; N_STATISTICS]) {
-        for i in 0..N_STATISTICS {
-            let (s, x) = (self.sum2[i], y[i] * y[i]);
+        for (i, &yi) in y.iter().enumerate() {
+            let (s, x) = (self.sum2[i], yi * yi);
             // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
             let t = s + x;
             let x_part = t - s;
             self.comp[i] += (s - (t - x_part)) + (x - x_part);
             self.sum2[i] = t;
-            self.min[i] = if y[i] < self.min[i] { y[i] } else { self.min[i] };
-            self.max[i] = if y[i] > self.max[i] { y[i] } else { self.max[i] };
+            self.min[i] = if yi < self.min[i] { yi } else { self.min[i] };
+            self.max[i] = if yi > self.max[i] { yi } else { self.max[i] };
         }
         self.count += 1;
     }
