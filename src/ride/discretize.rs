@@ -3,6 +3,9 @@
 
 use super::half_car::{Input, InputMatrix, State, StateMatrix, StateSpace, NU, NX, N_WE, N_WK, WE0, WK0};
 use nalgebra::SMatrix;
+use std::sync::LazyLock;
+
+use super::shared_lru::{SharedLru, StoreStats};
 
 /// Size of the Van Loan block matrix `[[A, B, Bw], [0, 0, I], [0, 0, 0]]` acting on `[x; u; u̇]`.
 pub const NA: usize = NX + 2 * NU;
@@ -44,8 +47,46 @@ pub struct Discrete {
     kernel: Kernel,
 }
 
+/// Bound of the process-wide store of discretisations, bytes: some 950 of them (a key and its value: 17 KiB).
+pub const SHARED_DISCRETE_LIMIT: usize = 16 << 20;
+
+/// Discretisations by the exact bits of `(A, B, Bw, c0, h)`, shared by the instances of the process: a second
+/// instance with the same parameters (or a parameter set back to a value it had) pays no matrix exponential.
+static SHARED: LazyLock<SharedLru<Vec<u64>, Discrete>> = LazyLock::new(|| SharedLru::new(SHARED_DISCRETE_LIMIT));
+
+/// The store's key: every entry of the state space and the step, as bits (so −0 ≠ +0 and each NaN is its own).
+fn shared_key(ss: &StateSpace, h: f64) -> Vec<u64> {
+    let entries = ss.a.iter().chain(ss.b.iter()).chain(ss.bw.iter()).chain(ss.c0.iter());
+    entries.chain(std::iter::once(&h)).map(|v| v.to_bits()).collect()
+}
+
+/// What the store holds and has answered in this process.
+pub fn shared_discretizations() -> StoreStats {
+    SHARED.stats()
+}
+
+/// Sets the store's bound in bytes for the rest of the process (0: every discretisation computed afresh).
+pub fn set_shared_discretization_limit(bytes: usize) {
+    SHARED.set_limit(bytes);
+}
+
+/// Empties the store (for benchmarks of a first instance).
+pub fn clear_shared_discretizations() {
+    SHARED.clear();
+}
+
 impl Discrete {
+    /// The exact step of `h` for `ss`: from the process's store if an instance computed it already (the same bits:
+    /// the value is a pure function of the key), else computed and kept there.
     pub fn new(ss: &StateSpace, h: f64) -> Self {
+        let key = shared_key(ss, h);
+        let key_bytes = std::mem::size_of_val(&key[..]);
+        let bytes = |d: &Discrete| key_bytes + std::mem::size_of::<Discrete>() + d.kernel.heap_bytes();
+        (*SHARED.get_or_insert_with(key, || Self::compute(ss, h), bytes)).clone()
+    }
+
+    /// [`Discrete::new`] without the store.
+    pub fn compute(ss: &StateSpace, h: f64) -> Self {
         let (phi, gamma_u, gamma_w, gamma_c) = if ss.is_affine() {
             let e = augmented_affine(ss, h).exp();
             (
@@ -175,6 +216,13 @@ struct Blocked {
 }
 
 impl Kernel {
+    fn heap_bytes(&self) -> usize {
+        match self {
+            Kernel::Blocked(_) => std::mem::size_of::<Blocked>(),
+            Kernel::Dense => 0,
+        }
+    }
+
     fn new(d: &Discrete, reach: &Reach) -> Self {
         let blocks = [0..NV, WK0..WE0, WE0..NX];
         let block_of = |i: usize| blocks.iter().position(|b| b.contains(&i)).expect("the blocks cover the state");

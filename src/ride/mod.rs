@@ -10,7 +10,10 @@ mod mode;
 pub use mode::{AxleMode, Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 mod params;
 
-pub use discretize::{augmented, augmented_affine, Augmented, AugmentedAffine, Discrete, DiscreteCache, NA, NA1};
+pub use discretize::{
+    augmented, augmented_affine, clear_shared_discretizations, set_shared_discretization_limit, shared_discretizations,
+    Augmented, AugmentedAffine, Discrete, DiscreteCache, NA, NA1, SHARED_DISCRETE_LIMIT,
+};
 pub use half_car::{
     dof, suspension_row, Input, InputMatrix, Matrices, OutputMap, OutputMatrix, Outputs, Quantity, State, StateMatrix,
     StateSpace, NQ, NU, NX, N_WE, N_WK, OSC_COS, OSC_SIN, WE0, WK0,
@@ -19,7 +22,9 @@ pub use params::{
     DamperCurve, EngineParams, LimitParams, Rule, TireParams, VehicleParams, GRAVITY, MAX_ENGINE_FREQUENCY_HZ,
 };
 mod ramp;
+mod shared_lru;
 mod simulation;
+pub use shared_lru::StoreStats;
 
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use simulation::{

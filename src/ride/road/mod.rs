@@ -27,6 +27,7 @@ mod external;
 mod harmonic;
 mod params;
 mod rng;
+mod segment_store;
 mod spectral;
 mod wiener;
 
@@ -38,6 +39,9 @@ pub use external::MERGE_DISTANCE;
 pub use harmonic::HarmonicComponent;
 pub use params::{Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0};
 pub use rng::seed_uniforms;
+pub use segment_store::{
+    clear_shared_segments, set_shared_segment_limit, shared_segments, DEFAULT_LIMIT_MIB, LIMIT_VARIABLE,
+};
 pub use spectral::{SegmentLayout, CACHE_HALVES, MAX_SEGMENT, MIN_WAVES, PENDING_HALVES, SAMPLE_FRACTION};
 pub use wiener::WIENER_DX;
 

@@ -53,6 +53,7 @@ use serde::{Deserialize, Serialize};
 
 use super::params::{Generator, RoadParams};
 use super::rng::{stream_rng, uniform};
+use super::segment_store::{SegmentKey, SEGMENTS};
 
 /// Samples per shortest wave is 1 / SAMPLE_FRACTION: `dx = SAMPLE_FRACTION / n_hi`.
 pub const SAMPLE_FRACTION: f64 = 0.1;
@@ -121,7 +122,8 @@ struct Cache {
     amplitudes: Vec<f64>,
     /// Each wheel's ([`Wheel`]) half.
     cursors: [Cursor; 2],
-    /// Segments generated so far (for tests).
+    /// Segments fetched (from the shared store or generated) and generated here, so far (for tests).
+    fetched: u64,
     generated: u64,
 }
 
@@ -132,6 +134,23 @@ struct Half {
     /// Clock of the insertion.
     used: u64,
     data: Vec<f64>,
+}
+
+/// A raw half-segment for a blend: taken from the pending ones, or in place in its segment from its start.
+enum Raw {
+    Pending(Vec<f64>),
+    InSegment(Arc<Vec<f64>>, usize),
+}
+
+impl std::ops::Deref for Raw {
+    type Target = [f64];
+
+    fn deref(&self) -> &[f64] {
+        match self {
+            Raw::Pending(v) => v,
+            Raw::InSegment(segment, start) => &segment[*start..*start + segment.len() / 2],
+        }
+    }
 }
 
 /// Which wheel a lookup is for: each keeps its own cursor, since the two are a wheelbase apart.
@@ -424,47 +443,65 @@ impl Band {
         let upper = upper.unwrap_or_else(|| self.generate_raw(2 * j - 1));
         let h = self.n / 2;
         let c = &mut self.cache;
-        let s = if c.halves.len() < CACHE_HALVES {
+        let blend = lower.iter().zip(upper.iter()).map(|(a, b)| a + b);
+        if c.halves.len() < CACHE_HALVES {
             c.halves.push((j, clock));
-            c.blended.resize(c.halves.len() * h, 0.0);
-            c.halves.len() - 1
-        } else {
-            let held = |s: usize| c.cursors.iter().any(|k| k.room > 0 && k.slot == s);
-            let s = (0..c.halves.len()).filter(|&s| !held(s)).min_by_key(|&s| c.halves[s].1).unwrap();
-            c.halves[s] = (j, clock);
-            s
-        };
-        for ((v, a), b) in c.blended[s * h..(s + 1) * h].iter_mut().zip(&lower).zip(&upper) {
-            *v = a + b;
+            c.blended.extend(blend);
+            return c.halves.len() - 1;
+        }
+        let held = |s: usize| c.cursors.iter().any(|k| k.room > 0 && k.slot == s);
+        let s = (0..c.halves.len()).filter(|&s| !held(s)).min_by_key(|&s| c.halves[s].1).unwrap();
+        c.halves[s] = (j, clock);
+        for (v, b) in c.blended[s * h..(s + 1) * h].iter_mut().zip(blend) {
+            *v = b;
         }
         s
     }
 
     /// Raw half `r` (`seg_{r/2}`, lower half if r is even, upper if odd) if it is pending, taken out.
-    fn take_pending(&mut self, r: i64) -> Option<Vec<f64>> {
+    fn take_pending(&mut self, r: i64) -> Option<Raw> {
         let p = self.cache.pending.iter().position(|h| h.index == r)?;
-        Some(self.cache.pending.swap_remove(p).data)
+        Some(Raw::Pending(self.cache.pending.swap_remove(p).data))
     }
 
-    /// Raw half `r` generated; the other half of the segment is kept pending (evicting the oldest pending one).
-    fn generate_raw(&mut self, r: i64) -> Vec<f64> {
-        let (lower, upper) = self.generate(r.div_euclid(2));
-        let (want, other) = if r.rem_euclid(2) == 0 { (lower, upper) } else { (upper, lower) };
+    /// Raw half `r`, in its segment; the other half of the segment is kept pending (evicting the oldest pending
+    /// one), copied, so that an instance's memory stays its own bound whatever the shared store keeps.
+    fn generate_raw(&mut self, r: i64) -> Raw {
+        let segment = self.segment(r.div_euclid(2));
+        let h = self.n / 2;
+        let (want, other) = if r.rem_euclid(2) == 0 { (0, h) } else { (h, 0) };
         let c = &mut self.cache;
         c.clock += 1;
-        let keep = Half { index: r ^ 1, used: c.clock, data: other };
+        let keep = Half { index: r ^ 1, used: c.clock, data: segment[other..other + h].to_vec() };
         if c.pending.len() < PENDING_HALVES {
             c.pending.push(keep);
         } else {
             let s = (0..c.pending.len()).min_by_key(|&s| c.pending[s].used).unwrap();
             c.pending[s] = keep;
         }
-        want
+        Raw::InSegment(segment, want)
     }
 
-    /// Segment `j`: windowed real part of one inverse FFT, as its lower and upper halves.
+    /// Segment `j` from the process's shared store (`segment_store`), generated and kept there if missing.
+    fn segment(&mut self, j: i64) -> Arc<Vec<f64>> {
+        self.cache.fetched += 1;
+        let key = SegmentKey {
+            seed: self.seed,
+            band: self.index,
+            roughness: self.roughness.to_bits(),
+            waviness: self.waviness.to_bits(),
+            dx: self.dx.to_bits(),
+            n: self.n,
+            k_lo: self.k_lo,
+            k_hi: self.k_hi,
+            segment: j,
+        };
+        SEGMENTS.get_or_insert_with(key, || self.generate(j), |s| std::mem::size_of_val(&s[..]))
+    }
+
+    /// Segment `j`: windowed real part of one inverse FFT.
     #[inline(never)]
-    fn generate(&mut self, j: i64) -> (Vec<f64>, Vec<f64>) {
+    fn generate(&mut self, j: i64) -> Vec<f64> {
         let n = self.n;
         if self.cache.window.len() != n {
             self.tables();
@@ -479,10 +516,7 @@ impl Band {
         }
         let plan = self.cache.plan.get_or_insert_with(|| FftPlannerScalar::new().plan_fft_inverse(n)).clone();
         plan.process(&mut buf);
-        let (b0, b1) = buf.split_at(n / 2);
-        let (w0, w1) = self.cache.window.split_at(n / 2);
-        let windowed = |b: &[Complex<f64>], w: &[f64]| b.iter().zip(w).map(|(c, w)| c.re * w).collect();
-        (windowed(b0, w0), windowed(b1, w1))
+        buf.iter().zip(&self.cache.window).map(|(c, w)| c.re * w).collect()
     }
 
     /// The band's window and line amplitudes ([`Cache::window`], [`Cache::amplitudes`]).
@@ -510,11 +544,17 @@ mod tests {
     use rustfft::num_complex::Complex;
     use rustfft::FftPlannerScalar;
 
-    use super::super::params::{Generator, RoadParams, N0};
+    use std::sync::Mutex;
+
+    use super::super::params::{Generator, RoadClass, RoadParams, N0};
     use super::super::rng::{stream_rng, uniform};
+    use super::super::segment_store::{set_shared_segment_limit, shared_segments, DEFAULT_LIMIT_MIB};
     use super::{grid_split, Band, Spectral, Wheel, CACHE_HALVES, PENDING_HALVES};
 
     const WHEELBASE: f64 = 2.6;
+
+    /// The tests that fill or bound the process's shared segment store, one at a time.
+    static STORE_TESTS: Mutex<()> = Mutex::new(());
 
     /// Segment `j` as the generator computed it before the window and the amplitudes were tables (the window
     /// `sin` and the line amplitudes per sample and line of every segment).
@@ -601,9 +641,9 @@ mod tests {
             let mut s = Spectral::new(&p);
             for b in &mut s.bands {
                 for j in [-3, -1, 0, 1, 7] {
-                    let (lower, upper) = b.generate(j);
                     let reference = reference_segment(b, j);
-                    assert_eq!(bits(&[lower, upper].concat()), bits(&reference), "{name}: band {} seg {j}", b.index);
+                    assert_eq!(bits(&b.generate(j)), bits(&reference), "{name}: band {} seg {j}", b.index);
+                    assert_eq!(bits(&b.segment(j)), bits(&reference), "{name}: band {} seg {j}, shared", b.index);
                 }
             }
         }
@@ -612,10 +652,12 @@ mod tests {
     /// The lookups (`profile_at` for each wheel, the front at `x` and the rear a wheelbase behind, and the fresh
     /// `profile`) equal [`Reference`] bit for bit, over drives that cross several half-segment boundaries of every
     /// sub-band from negative x: forward at a speed that varies, crawls and stops; backward; jumps back and
-    /// forth; and sweeps of a few grid cells around every boundary. Forward, each segment is generated once
+    /// forth; and sweeps of a few grid cells around every boundary. Forward, each segment is fetched once
     /// (once per wheel where the halves are shorter than the wheelbase), and the cache stays within its bound.
     #[test]
     fn lookups_equal_the_blend_of_fresh_raw_segments() {
+        // Its sub-bands would fill the shared store with hundreds of segments.
+        let _alone = STORE_TESTS.lock().unwrap_or_else(|e| e.into_inner());
         for (name, p) in cases() {
             let mut road = Spectral::new(&p);
             let mut fresh = Spectral::new(&p);
@@ -646,7 +688,7 @@ mod tests {
                 s.bands.iter().map(|b| (CACHE_HALVES + PENDING_HALVES) * b.n / 2 + b.n + b.n / 10).sum::<usize>()
             };
             assert!(road.cached_samples() <= bound(&road), "{name}: {} cached", road.cached_samples());
-            // Each segment the wheels' stencils need is generated once; once per wheel where the wheels are in
+            // Each segment the wheels' stencils need is fetched once; once per wheel where the wheels are in
             // different halves (a half one wheel blended, evicted before the other wheel comes, is blended anew).
             let generated_once = |s: &Spectral, (a, b): (f64, f64), what: &str| {
                 for band in &s.bands {
@@ -659,8 +701,8 @@ mod tests {
                     let mut both: Vec<i64> = front.chain(rear).collect();
                     both.sort();
                     both.dedup();
-                    let n = band.cache.generated as usize;
-                    eprintln!("{name}: {what}: band {}: {n} segments generated, {} needed", band.index, both.len());
+                    let n = band.cache.fetched as usize;
+                    eprintln!("{name}: {what}: band {}: {n} segments fetched, {} needed", band.index, both.len());
                     if h as f64 * band.dx > 2.0 * WHEELBASE {
                         assert_eq!(n, both.len(), "{name}: {what}: band {}", band.index);
                     } else {
@@ -699,6 +741,96 @@ mod tests {
             }
             assert!(road.cached_samples() <= bound(&road), "{name}: {} cached", road.cached_samples());
         }
+    }
+
+    /// Roads that differ in one thing each that their segments depend on (seed, class, waviness, band, grid).
+    fn shared_cases() -> Vec<(&'static str, RoadParams)> {
+        let p = RoadParams::default();
+        let mut all = cases();
+        all.push(("other seed", RoadParams { seed: 2, ..p.clone() }));
+        all.push(("class E", RoadParams { class: RoadClass::E, ..p.clone() }));
+        all.push(("waviness 2.5", RoadParams { waviness: 2.5, ..p.clone() }));
+        all.push(("same grid, other lowest line", RoadParams { min_frequency: 0.012, ..p }));
+        all
+    }
+
+    /// Steps of one drive: both wheels over 2.5 of the shortest half-segments of the road, from behind x = 0.
+    const SHARED_STEPS: usize = 1500;
+
+    fn drive_length(s: &Spectral) -> f64 {
+        2.5 * s.bands.iter().map(|b| (b.n / 2) as f64 * b.dx).fold(f64::INFINITY, f64::min)
+    }
+
+    /// Step `k` of the drive on `road` compared with `reference` bit for bit.
+    fn check_step(road: &mut Spectral, reference: &mut Reference, k: usize, what: &str) {
+        let x = -WHEELBASE + drive_length(road) * k as f64 / SHARED_STEPS as f64;
+        let [front, rear] = road.heights(x, x - WHEELBASE);
+        assert_eq!(front.to_bits(), reference.profile(x).to_bits(), "{what}: front at {x}");
+        assert_eq!(rear.to_bits(), reference.profile(x - WHEELBASE).to_bits(), "{what}: rear at {x}");
+    }
+
+    fn generated(s: &Spectral) -> u64 {
+        s.bands.iter().map(|b| b.cache.generated).sum()
+    }
+
+    /// Threads each drive every road at once, one step on each in turn (interleaved instances on different roads);
+    /// every height equals [`Reference`] (its own generator, no store). Returns the segments the instances generated.
+    fn drive_interleaved(threads: usize, what: &str) -> u64 {
+        std::thread::scope(|scope| {
+            let drives: Vec<_> = (0..threads)
+                .map(|t| {
+                    scope.spawn(move || {
+                        let mut roads: Vec<_> = shared_cases()
+                            .into_iter()
+                            .map(|(name, p)| (name, Spectral::new(&p), Reference::new(&p)))
+                            .collect();
+                        let n = roads.len();
+                        roads.rotate_left(t % n);
+                        for k in 0..=SHARED_STEPS {
+                            for (name, road, reference) in &mut roads {
+                                check_step(road, reference, k, &format!("{what}, thread {t}, {name}"));
+                            }
+                        }
+                        roads.iter().map(|(_, road, _)| generated(road)).sum::<u64>()
+                    })
+                })
+                .collect();
+            drives.into_iter().map(|d| d.join().expect("a drive failed")).sum()
+        })
+    }
+
+    /// The process's segment store: instances on one road generate its segments once, a restored (deserialized)
+    /// instance finds them, and every height, in threads, interleaved, with room for all or for two segments (so
+    /// that the store evicts all the time), is the reference generator's, bit for bit.
+    #[test]
+    fn shared_segments_give_the_bits_of_fresh_generation() {
+        let _alone = STORE_TESTS.lock().unwrap_or_else(|e| e.into_inner());
+        // Room for everything, so that no other test's roads evict these while the counts are checked.
+        set_shared_segment_limit(1 << 30);
+        let first = drive_interleaved(1, "first");
+        assert!(first > 0, "the first instances generate their segments");
+        assert_eq!(drive_interleaved(3, "repeated"), 0, "repeated instances generate nothing");
+
+        let p = RoadParams::default();
+        let (mut road, mut reference) = (Spectral::new(&p), Reference::new(&p));
+        for k in 0..SHARED_STEPS / 2 {
+            check_step(&mut road, &mut reference, k, "before the round trip");
+        }
+        let bytes = postcard::to_allocvec(&road).expect("serializes");
+        let mut restored: Spectral = postcard::from_bytes(&bytes).expect("deserializes");
+        assert_eq!(restored.cached_samples(), 0, "the state holds no segment");
+        for k in SHARED_STEPS / 2..=SHARED_STEPS {
+            check_step(&mut restored, &mut reference, k, "restored");
+        }
+        assert_eq!(generated(&restored), 0, "the restored instance found its segments");
+
+        let default_segment = 65536 * 8 + 96;
+        set_shared_segment_limit(2 * default_segment);
+        let evicting = drive_interleaved(2, "evicting");
+        assert!(evicting > first, "with room for two segments, instances generate again: {evicting}");
+        let stats = shared_segments();
+        assert!(stats.bytes <= 2 * default_segment, "{stats:?}");
+        set_shared_segment_limit(DEFAULT_LIMIT_MIB << 20);
     }
 
     /// The floor the lookup used before [`grid_split`]: `f.floor()` for |f| < 2⁶³ (tested below), the
