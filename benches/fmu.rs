@@ -17,8 +17,12 @@
 //!   proposed form (products through references, no copy of Φ).
 //! * `init/exit_60m`, `init/exit_60km`: `fmi2ExitInitializationMode` with the stop time of a 60 m and a 60 km drive
 //!   (road generation included: it is lazy, so both cost the same); `init/whole_60km`: instantiate to free.
+//! * `setup/first_*`, `setup/repeated_*`: instantiate → `fmi2ExitInitializationMode` (`_exit`), and the same
+//!   followed by one `fmi2DoStep` of 40 s (`_run_40s`, its step alone `_step_40s`), for a first instance (the
+//!   process's shared road segments and discretisations emptied before each) and a repeated one.
 //! * `param/set_stiffness`: `fmi2SetReal(suspension.front.stiffness)` after initialisation (rebuilds the
-//!   discretisation), alone and followed by one 1 ms `fmi2DoStep`; `param/step_1ms` beside it.
+//!   discretisation: a new value each time, never in the shared store), alone and followed by one 1 ms
+//!   `fmi2DoStep`; `param/step_1ms` beside it.
 //! * `io/get_all_outputs`: one `fmi2GetReal` of every Real output; `io/set_inputs`: `fmi2SetReal` of both Real inputs.
 //!
 //! After the run it prints the issue's targets against the medians it measured (never asserted). Run:
@@ -34,8 +38,10 @@ use std::time::{Duration, Instant};
 use criterion::{Criterion, Throughput};
 
 use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
+use vehicle_ride::ride::road::{clear_shared_segments, shared_segments};
 use vehicle_ride::ride::{
-    Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX,
+    clear_shared_discretizations, shared_discretizations, Discrete, Input, Matrices, Road, RoadParams, Simulation,
+    State, StateSpace, VehicleParams, NU, NX,
 };
 
 #[path = "support/capi.rs"]
@@ -46,6 +52,8 @@ use capi::{real_output_vrs, stop_time_for, vr, Fmu, Setting};
 const STEPS_PER_COMM: u64 = 10;
 const H: f64 = DEFAULT_INTERNAL_STEP;
 const COMM: f64 = STEPS_PER_COMM as f64 * H;
+/// The short run of `setup/*`, s.
+const RUN: f64 = 40.0;
 
 /// ns per element of every sample criterion took, by benchmark id (for the target summary).
 static SAMPLES: Mutex<BTreeMap<&'static str, Vec<f64>>> = Mutex::new(BTreeMap::new());
@@ -338,6 +346,75 @@ fn bench_init(c: &mut Criterion) {
     g.finish();
 }
 
+/// Empties the process's shared road segments and discretisations: the next instance is a first one.
+fn clear_shared() {
+    clear_shared_segments();
+    clear_shared_discretizations();
+}
+
+/// Set-up and a whole short run, for a first instance (shared stores emptied before each) and a repeated one
+/// (another instance on the same parameters ran before): instantiate → `fmi2ExitInitializationMode`, the same
+/// followed by one `fmi2DoStep` of 40 s, and that step alone.
+fn bench_setup(c: &mut Criterion) {
+    let mut g = c.benchmark_group("setup");
+    g.sample_size(20);
+    for first in [true, false] {
+        let which = if first { "first" } else { "repeated" };
+        let id_exit: &'static str = if first { "setup/first_exit" } else { "setup/repeated_exit" };
+        let id_run: &'static str = if first { "setup/first_run_40s" } else { "setup/repeated_run_40s" };
+        let id_step: &'static str = if first { "setup/first_step_40s" } else { "setup/repeated_step_40s" };
+        // One run ahead, so that a repeated instance has one before it.
+        Fmu::running(Some(RUN)).step(0.0, RUN);
+        g.bench_function(format!("{which}_exit"), |b| {
+            b.iter_custom(|iters| {
+                let mut total = Duration::ZERO;
+                for _ in 0..iters {
+                    if first {
+                        clear_shared();
+                    }
+                    let start = Instant::now();
+                    let fmu = Fmu::initializing(Some(RUN));
+                    fmu.exit_init();
+                    total += start.elapsed();
+                    drop(fmu);
+                }
+                record(id_exit, iters, 1, total)
+            })
+        });
+        g.bench_function(format!("{which}_run_40s"), |b| {
+            b.iter_custom(|iters| {
+                let (mut total, mut stepping) = (Duration::ZERO, Duration::ZERO);
+                for _ in 0..iters {
+                    if first {
+                        clear_shared();
+                    }
+                    let start = Instant::now();
+                    let fmu = Fmu::running(Some(RUN));
+                    let before_step = Instant::now();
+                    fmu.step(0.0, RUN);
+                    stepping += before_step.elapsed();
+                    total += start.elapsed();
+                    drop(fmu);
+                }
+                record(id_step, iters, 1, stepping);
+                record(id_run, iters, 1, total)
+            })
+        });
+    }
+    g.finish();
+    let (segments, discretizations) = (shared_segments(), shared_discretizations());
+    println!(
+        "shared stores after the set-up benchmarks: {} road segments ({:.1} MiB of {:.0}), {} discretisations \
+         ({:.1} MiB of {:.0})",
+        segments.entries,
+        segments.bytes as f64 / 1048576.0,
+        segments.limit as f64 / 1048576.0,
+        discretizations.entries,
+        discretizations.bytes as f64 / 1048576.0,
+        discretizations.limit as f64 / 1048576.0
+    );
+}
+
 fn bench_param(c: &mut Criterion) {
     let mut g = c.benchmark_group("param");
     let k_vr = vr("suspension.front.stiffness");
@@ -349,15 +426,12 @@ fn bench_param(c: &mut Criterion) {
         fmu.step(n as f64 * H, H);
         n += 1;
     }
-    let mut flip = false;
-    // Alternate two values, so every set really changes the parameter (an unchanged value rebuilds nothing).
+    // A new value each time, so every set really changes the parameter (an unchanged value rebuilds nothing) and
+    // finds no discretisation of it in the shared store: the figure is a rebuild.
+    let mut count = 0u32;
     let mut next_k = move || {
-        flip = !flip;
-        if flip {
-            k0 * 1.01
-        } else {
-            k0
-        }
+        count = count.wrapping_add(1);
+        k0 * (1.0 + 1e-9 * f64::from(count))
     };
     g.bench_function("set_stiffness", |b| {
         b.iter_custom(|iters| {
@@ -517,6 +591,25 @@ fn summary(test_mode: bool) {
         verdict(hour < 0.5)
     );
     println!("fmi2ExitInitializationMode, 60 km drive: {init:.3} ms (60 m: {init60m:.3} ms; whole lifecycle {whole:.3} ms) (target < 50 ms): {}", verdict(init < 50.0));
+    let ms = |id: &str| m(id) / 1e6;
+    let (first_exit, repeated_exit) = (ms("setup/first_exit"), ms("setup/repeated_exit"));
+    println!(
+        "instantiate → fmi2ExitInitializationMode: first instance {first_exit:.3} ms, repeated {repeated_exit:.3} ms \
+         (target ≤ 2 ms): {}",
+        verdict(repeated_exit <= 2.0)
+    );
+    let (first_run, run) = (ms("setup/first_run_40s"), ms("setup/repeated_run_40s"));
+    let (first_step, step40) = (ms("setup/first_step_40s"), ms("setup/repeated_step_40s"));
+    let floor40 = m("step/capi_10ms") * RUN / H / 1e6;
+    println!(
+        "a {RUN:.0} s run (instantiate → one fmi2DoStep → before free): first {first_run:.2} ms (its step \
+         {first_step:.2} ms), repeated {run:.2} ms (its step {step40:.2} ms) = {:.2} × the repeated step alone, \
+         {:.2} × {:.0} steady internal steps ({floor40:.2} ms) (target ≤ 1.2): {}",
+        run / step40,
+        run / floor40,
+        RUN / H,
+        verdict(run <= 1.2 * step40)
+    );
     println!("parameter change (fmi2SetReal stiffness → rebuild): {set:.2} µs; with one 1 ms step {set_step:.2} µs (step alone {step1:.0} ns)");
     let first = m("io/set_inputs_then_get_all_outputs") - m("io/set_inputs");
     println!(
@@ -532,6 +625,7 @@ fn main() {
     bench_step(&mut c);
     bench_floor(&mut c);
     bench_init(&mut c);
+    bench_setup(&mut c);
     bench_param(&mut c);
     bench_io(&mut c);
     c.final_summary();
