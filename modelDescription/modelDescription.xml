@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{54c6f848-9e7d-5eb2-97c2-4a9b090bcb3f}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{55c4eb84-a555-596c-a3d5-27de876aeaf8}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -94,6 +94,15 @@
         <Item name="Harmonic" value="2" description="One sine per 1/3-octave band (third source paper)"/>
         <Item name="Wiener" value="3" description="Wiener process, optionally with a cut-off (first source paper)"/>
         <Item name="External" value="4" description="Front height from road.heightInput; rear replays it one wheelbase later"/>
+        <Item name="OpenCRG" value="5" description="A wheel track of an ASAM OpenCRG surface (road.crg.*); rear a wheelbase behind"/>
+      </Enumeration>
+    </SimpleType>
+    <SimpleType name="CrgBorderMode" description="OpenCRG surface beyond its data in u">
+      <Enumeration>
+        <Item name="Keep" value="1" description="The height at the nearest end"/>
+        <Item name="Repeat" value="2" description="The data repeated end to end"/>
+        <Item name="Reflect" value="3" description="The data mirrored at its ends"/>
+        <Item name="Zero" value="4" description="Height 0"/>
       </Enumeration>
     </SimpleType>
   </TypeDefinitions>
@@ -242,11 +251,26 @@
     <ScalarVariable name="road.classCode" valueReference="11" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom)" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="9" start="3"/>
     </ScalarVariable>
-    <ScalarVariable name="road.generatorCode" valueReference="12" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="4" start="1"/>
+    <ScalarVariable name="road.generatorCode" valueReference="12" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External, 5 OpenCRG" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.crg.file" valueReference="300" description="OpenCRG file: an absolute path, a file: URI or a name in the FMU's resources folder; &quot;&quot; = the shipped Belgian block (opencrg/belgian_block.crg)" causality="parameter" variability="fixed" initial="exact">
+      <String start=""/>
+    </ScalarVariable>
+    <ScalarVariable name="road.crg.v" valueReference="300" description="Lateral position of the wheel track on the OpenCRG surface, left +" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="0"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.crg.uStart" valueReference="301" description="u of the front wheel at distance 0 on the OpenCRG surface; unset: the data set's first u (730 m for the shipped Belgian block)" causality="parameter" variability="fixed" initial="exact">
+      <Real unit="m" start="730"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.crg.borderMode" valueReference="300" description="Beyond the OpenCRG data in u: Keep (the last value), Repeat (end to end), Reflect, Zero" causality="parameter" variability="fixed" initial="exact">
+      <Enumeration declaredType="CrgBorderMode" start="1"/>
+    </ScalarVariable>
+    <ScalarVariable name="road.crg.borderModeCode" valueReference="301" description="road.crg.borderMode as an Integer, for importers without Enumerations: 1 Keep, 2 Repeat, 3 Reflect, 4 Zero" causality="parameter" variability="fixed" initial="exact">
+      <Integer min="1" max="4" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="tire.stiffness" valueReference="50" description="Vertical stiffness of one tyre from the pressure law" causality="calculatedParameter" variability="fixed" initial="calculated">
       <Real unit="N/m"/>
@@ -398,11 +422,6 @@
   </ModelVariables>
   <ModelStructure>
     <Outputs>
-      <Unknown index="53" dependencies=""/>
-      <Unknown index="54" dependencies=""/>
-      <Unknown index="55" dependencies=""/>
-      <Unknown index="56" dependencies=""/>
-      <Unknown index="57" dependencies=""/>
       <Unknown index="58" dependencies=""/>
       <Unknown index="59" dependencies=""/>
       <Unknown index="60" dependencies=""/>
@@ -410,25 +429,25 @@
       <Unknown index="62" dependencies=""/>
       <Unknown index="63" dependencies=""/>
       <Unknown index="64" dependencies=""/>
-      <Unknown index="65" dependencies="52"/>
+      <Unknown index="65" dependencies=""/>
       <Unknown index="66" dependencies=""/>
       <Unknown index="67" dependencies=""/>
       <Unknown index="68" dependencies=""/>
       <Unknown index="69" dependencies=""/>
-      <Unknown index="70" dependencies="52"/>
+      <Unknown index="70" dependencies="57"/>
       <Unknown index="71" dependencies=""/>
       <Unknown index="72" dependencies=""/>
       <Unknown index="73" dependencies=""/>
       <Unknown index="74" dependencies=""/>
-      <Unknown index="75" dependencies=""/>
+      <Unknown index="75" dependencies="57"/>
       <Unknown index="76" dependencies=""/>
       <Unknown index="77" dependencies=""/>
-      <Unknown index="78" dependencies="52"/>
+      <Unknown index="78" dependencies=""/>
       <Unknown index="79" dependencies=""/>
       <Unknown index="80" dependencies=""/>
       <Unknown index="81" dependencies=""/>
       <Unknown index="82" dependencies=""/>
-      <Unknown index="83" dependencies=""/>
+      <Unknown index="83" dependencies="57"/>
       <Unknown index="84" dependencies=""/>
       <Unknown index="85" dependencies=""/>
       <Unknown index="86" dependencies=""/>
@@ -442,16 +461,16 @@
       <Unknown index="94" dependencies=""/>
       <Unknown index="95" dependencies=""/>
       <Unknown index="96" dependencies=""/>
+      <Unknown index="97" dependencies=""/>
+      <Unknown index="98" dependencies=""/>
+      <Unknown index="99" dependencies=""/>
+      <Unknown index="100" dependencies=""/>
+      <Unknown index="101" dependencies=""/>
     </Outputs>
     <InitialUnknowns>
-      <Unknown index="48" dependencies="18 19 20"/>
-      <Unknown index="49" dependencies="1 3 4 5 6 7 8"/>
-      <Unknown index="50" dependencies="22 43"/>
-      <Unknown index="53"/>
-      <Unknown index="54"/>
-      <Unknown index="55"/>
-      <Unknown index="56"/>
-      <Unknown index="57"/>
+      <Unknown index="53" dependencies="18 19 20"/>
+      <Unknown index="54" dependencies="1 3 4 5 6 7 8"/>
+      <Unknown index="55" dependencies="22 43"/>
       <Unknown index="58"/>
       <Unknown index="59"/>
       <Unknown index="60"/>
@@ -491,6 +510,11 @@
       <Unknown index="94"/>
       <Unknown index="95"/>
       <Unknown index="96"/>
+      <Unknown index="97"/>
+      <Unknown index="98"/>
+      <Unknown index="99"/>
+      <Unknown index="100"/>
+      <Unknown index="101"/>
     </InitialUnknowns>
   </ModelStructure>
 </fmiModelDescription>

@@ -104,10 +104,10 @@ fn classes_and_enums() {
     }
     assert_eq!(RoadClass::from_i32(0), None);
     assert_eq!(RoadClass::from_i32(10), None);
-    for i in 1..=4 {
+    for i in 1..=5 {
         assert_eq!(Generator::from_i32(i).unwrap() as i32, i);
     }
-    assert_eq!(Generator::from_i32(5), None);
+    assert_eq!(Generator::from_i32(6), None);
     let p = RoadParams { class: RoadClass::Custom, roughness: 1e-5, ..RoadParams::default() };
     assert_eq!(p.effective_roughness(), 1e-5);
     assert_eq!(RoadParams::default().effective_roughness(), 256e-6);

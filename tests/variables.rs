@@ -55,9 +55,11 @@ fn integer_twins_mirror_their_enumerations() {
         Some(Kind::Integer { get, set, .. }) | Some(Kind::Enumeration { get, set, .. }) => (*get, *set),
         _ => panic!("{name} is not an Integer or Enumeration variable"),
     };
-    for (enumeration, twin, values) in
-        [("road.class", "road.classCode", 1..=9), ("road.generator", "road.generatorCode", 1..=4)]
-    {
+    for (enumeration, twin, values) in [
+        ("road.class", "road.classCode", 1..=9),
+        ("road.generator", "road.generatorCode", 1..=5),
+        ("road.crg.borderMode", "road.crg.borderModeCode", 1..=4),
+    ] {
         let (get_e, set_e) = integer(enumeration);
         let (get_t, set_t) = integer(twin);
         let (set_e, set_t) = (set_e.unwrap(), set_t.unwrap());

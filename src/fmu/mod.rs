@@ -18,7 +18,7 @@ use run::Run;
 
 use std::sync::OnceLock;
 
-use crate::fmi2::{Experiment, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
+use crate::fmi2::{Experiment, InstantiationContext, Log, Model, ModelError, ModelInfo, ModelResult, Variable};
 use crate::ride::{check_height, check_internal_step, check_speed, Simulation};
 
 impl Model for RideModel {
@@ -36,11 +36,17 @@ impl Model for RideModel {
     }
 
     /// 1: the first run; 2: the run carries its contact and stop mode, airborne times and event counters; 3: the
-    /// damper curves and each damper's piece of its curve.
-    const STATE_VERSION: u32 = 3;
+    /// damper curves and each damper's piece of its curve; 4: the OpenCRG parameters and track.
+    const STATE_VERSION: u32 = 4;
+
+    fn instantiated(&mut self, context: &InstantiationContext) {
+        self.resource_dir = context.resource_dir.clone();
+    }
 
     fn exit_initialization(&mut self, experiment: &Experiment, _log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;
+        // The OpenCRG file is read here, once (before, the getters of road heights answer NaN).
+        self.load_crg()?;
         // Outputs read in initialisation mode built this start already (for the same inputs, or it is not taken).
         let sim = match StartProbe::take(self) {
             Some(sim) => sim,
@@ -137,6 +143,7 @@ impl Model for RideModel {
             start_time: self.start_time,
             sim: Run::started(view),
             probe: StartProbe::default(),
+            resource_dir: self.resource_dir.clone(),
         })
     }
 

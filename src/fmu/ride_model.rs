@@ -1,5 +1,7 @@
 //! The bridge: the vehicle model as an FMI [`Model`]. Maps the variable table onto the physics.
 
+use std::path::{Path, PathBuf};
+
 use serde::{Deserialize, Serialize};
 
 use super::run::Run;
@@ -7,8 +9,8 @@ use super::start_probe::StartProbe;
 use crate::fmi2::{ModelError, ModelResult};
 use crate::ride::comfort::ComfortReaction;
 use crate::ride::{
-    check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator, InvalidParameter,
-    RoadClass, RoadParams, Signal, Simulation, VehicleParams,
+    border_from_i32, check_height, check_internal_step, check_speed, ComfortFigures, Event, EventKind, Generator,
+    InvalidParameter, RoadClass, RoadParams, Signal, Simulation, VehicleParams, DEFAULT_CRG_FILE,
 };
 
 /// Default internal step, s.
@@ -35,6 +37,36 @@ pub struct RideModel {
     /// Before the run: the simulation it would start as, for the getters (built by `prepare_reads`).
     #[serde(skip)]
     pub(super) probe: StartProbe,
+    /// The FMU's resources/ folder from fmi2Instantiate, or why there is none (for `road.crg.file`).
+    #[serde(skip, default = "no_resource_dir")]
+    pub(super) resource_dir: Result<PathBuf, String>,
+}
+
+fn no_resource_dir() -> Result<PathBuf, String> {
+    Err("no instance was created".to_owned())
+}
+
+/// The path `road.crg.file = name` stands for: an absolute path, a `file:` URI, or a name in resources/ ("" is
+/// [`DEFAULT_CRG_FILE`]). Without a resources folder (fmusim passes NULL) a name is refused with a sentence.
+pub fn resolve_crg_file(resource_dir: &Result<PathBuf, String>, name: &str) -> ModelResult<PathBuf> {
+    if let Some(rest) = name.strip_prefix("file:") {
+        let dir = crate::fmi2::resources::resource_dir(Some(name)).map_err(|why| {
+            ModelError::new(format!("road.crg.file = \"{}\" is not a usable file: URI: {why}.", rest.escape_debug()))
+        })?;
+        return Ok(dir);
+    }
+    let name = if name.is_empty() { DEFAULT_CRG_FILE } else { name };
+    if Path::new(name).is_absolute() {
+        return Ok(PathBuf::from(name));
+    }
+    match resource_dir {
+        Ok(dir) => Ok(dir.join(name)),
+        Err(why) => Err(ModelError::new(format!(
+            "road.crg.file = \"{}\" names a file in the FMU's resources folder, but there is none: {why}; give an \
+             absolute path instead.",
+            name.escape_debug()
+        ))),
+    }
 }
 
 impl Default for RideModel {
@@ -51,6 +83,7 @@ impl Default for RideModel {
             start_time: 0.0,
             sim: Run::default(),
             probe: StartProbe::default(),
+            resource_dir: no_resource_dir(),
         }
     }
 }
@@ -243,9 +276,25 @@ impl RideModel {
     /// The generator set through the variable `name` (the enumeration or its Integer twin).
     pub fn set_generator_as(&mut self, name: &'static str, v: i32) -> ModelResult {
         let g = Generator::from_i32(v).ok_or_else(|| {
-            ModelError::invalid(name, v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener) or 4 (External)")
+            ModelError::invalid(name, v, "must be 1 (Spectral), 2 (Harmonic), 3 (Wiener), 4 (External) or 5 (OpenCRG)")
         })?;
         self.set_road(|r| r.generator = g)
+    }
+
+    /// The OpenCRG border mode set through the variable `name` (the enumeration or its Integer twin).
+    pub fn set_crg_border_as(&mut self, name: &'static str, v: i32) -> ModelResult {
+        let b = border_from_i32(v)
+            .ok_or_else(|| ModelError::invalid(name, v, "must be 1 (Keep), 2 (Repeat), 3 (Reflect) or 4 (Zero)"))?;
+        self.set_road(|r| r.crg.border = b)
+    }
+
+    /// Reads the OpenCRG track `road.crg.file` names (once, at the run's start; other generators: nothing).
+    pub fn load_crg(&mut self) -> ModelResult {
+        if self.road.generator != Generator::OpenCrg {
+            return Ok(());
+        }
+        let path = resolve_crg_file(&self.resource_dir, &self.road.crg.file)?;
+        self.road.crg.load(&path).map_err(ModelError::new)
     }
 
     pub fn set_seed(&mut self, v: i32) -> ModelResult {

@@ -8,7 +8,7 @@ use crate::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Initial, Kind, ModelInfo, Unit,
     Variability, Variable,
 };
-use crate::ride::Signal;
+use crate::ride::{border_to_i32, Signal};
 
 /// A parameter (initial exact) of type Real.
 macro_rules! real_parameter {
@@ -266,13 +266,13 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     Variable {
         name: "road.generatorCode",
         value_reference: 12,
-        description: "road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External",
+        description: "road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External, 5 OpenCRG",
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
         kind: Kind::Integer {
             min: Some(1),
-            max: Some(4),
+            max: Some(5),
             get: |m: &RideModel| m.road.generator as i32,
             set: Some(|m: &mut RideModel, v: i32| m.set_generator_as("road.generatorCode", v)),
         },
@@ -291,6 +291,56 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             max: None,
             get: |m: &RideModel| m.road.seed as i32,
             set: Some(|m: &mut RideModel, v: i32| m.set_seed(v)),
+        },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    // OpenCRG road (road.generator = OpenCRG): one wheel track of a CRG surface, read at
+    // fmi2ExitInitializationMode.
+    Variable {
+        name: "road.crg.file",
+        value_reference: 300,
+        description: "OpenCRG file: an absolute path, a file: URI or a name in the FMU's resources folder; \"\" = the shipped Belgian block (opencrg/belgian_block.crg)",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::String { get: |m: &RideModel| m.road.crg.file.as_str(), set: Some(|m: &mut RideModel, v: &str| m.set_road(|r| r.crg.file = v.to_owned())) },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    real_parameter!("road.crg.v", 300, Fixed, M, None, None, None, "Lateral position of the wheel track on the OpenCRG surface, left +",
+        get: |m: &RideModel| m.road.crg.v,
+        set: |m: &mut RideModel, v: f64| m.set_road_real("road.crg.v", v, |r| r.crg.v = v)),
+    real_parameter!("road.crg.uStart", 301, Fixed, M, None, None, None, "u of the front wheel at distance 0 on the OpenCRG surface; unset: the data set's first u (730 m for the shipped Belgian block)",
+        get: |m: &RideModel| m.road.crg.start_u(),
+        set: |m: &mut RideModel, v: f64| m.set_road_real("road.crg.uStart", v, |r| r.crg.u_start = v)),
+    Variable {
+        name: "road.crg.borderMode",
+        value_reference: 300,
+        description: "Beyond the OpenCRG data in u: Keep (the last value), Repeat (end to end), Reflect, Zero",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Enumeration {
+            type_name: "CrgBorderMode",
+            get: |m: &RideModel| border_to_i32(m.road.crg.border),
+            set: Some(|m: &mut RideModel, v: i32| m.set_crg_border_as("road.crg.borderMode", v)),
+        },
+        initial_dependencies: None,
+        dependencies: &[],
+    },
+    Variable {
+        name: "road.crg.borderModeCode",
+        value_reference: 301,
+        description: "road.crg.borderMode as an Integer, for importers without Enumerations: 1 Keep, 2 Repeat, 3 Reflect, 4 Zero",
+        causality: Causality::Parameter,
+        variability: Variability::Fixed,
+        initial: Some(Initial::Exact),
+        kind: Kind::Integer {
+            min: Some(1),
+            max: Some(4),
+            get: |m: &RideModel| border_to_i32(m.road.crg.border),
+            set: Some(|m: &mut RideModel, v: i32| m.set_crg_border_as("road.crg.borderModeCode", v)),
         },
         initial_dependencies: None,
         dependencies: &[],
@@ -534,6 +584,21 @@ static ENUM_TYPES: &[EnumType] = &[
                 value: 4,
                 description: "Front height from road.heightInput; rear replays it one wheelbase later",
             },
+            EnumItem {
+                name: "OpenCRG",
+                value: 5,
+                description: "A wheel track of an ASAM OpenCRG surface (road.crg.*); rear a wheelbase behind",
+            },
+        ],
+    },
+    EnumType {
+        name: "CrgBorderMode",
+        description: "OpenCRG surface beyond its data in u",
+        items: &[
+            EnumItem { name: "Keep", value: 1, description: "The height at the nearest end" },
+            EnumItem { name: "Repeat", value: 2, description: "The data repeated end to end" },
+            EnumItem { name: "Reflect", value: 3, description: "The data mirrored at its ends" },
+            EnumItem { name: "Zero", value: 4, description: "Height 0" },
         ],
     },
 ];

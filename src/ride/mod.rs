@@ -21,6 +21,7 @@ pub use params::{
 mod ramp;
 mod simulation;
 
+pub use road::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use simulation::{
     check_height, check_internal_step, check_speed, engine_steady_state, ComfortFigures, Signal, Simulation, StepReport,

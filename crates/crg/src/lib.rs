@@ -33,6 +33,7 @@ pub enum Keep {
 /// Most grid values [`Keep::All`] holds (400 MB of f64).
 pub const MAX_KEPT_VALUES: usize = 50_000_000;
 
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 /// Beyond the data in u. The standard's `border_mode_u` codes: 1 = Zero, 2 = Keep, 3 = Repeat, 4 = Reflect.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum BorderMode {
@@ -349,6 +350,7 @@ impl Surface {
 /// The heights along one wheel track: linear in u between cross sections (equal to [`Surface::height`] bit for
 /// bit).
 #[derive(Clone, Debug, PartialEq)]
+#[cfg_attr(feature = "serde", derive(serde::Serialize, serde::Deserialize))]
 pub struct Track {
     u0: f64,
     du: f64,

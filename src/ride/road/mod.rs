@@ -25,6 +25,7 @@
 //! `√(−2 ln(1−u1)) (cos, sin)(2π u2)`. [`seed_uniforms`] exposes the uniforms; a test pins them.
 mod external;
 mod harmonic;
+mod opencrg;
 mod params;
 mod rng;
 mod spectral;
@@ -36,6 +37,7 @@ use crate::ride::InvalidParameter;
 
 pub use external::MERGE_DISTANCE;
 pub use harmonic::HarmonicComponent;
+pub use opencrg::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use params::{Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0};
 pub use rng::seed_uniforms;
 pub use spectral::{SegmentLayout, CACHE_HALVES, MAX_SEGMENT, MIN_WAVES, PENDING_HALVES, SAMPLE_FRACTION};
@@ -47,6 +49,7 @@ enum Source {
     Harmonic(harmonic::Harmonic),
     Wiener(Box<wiener::Wiener>),
     External(external::External),
+    OpenCrg(opencrg::OpenCrg),
 }
 
 /// The road under both wheels. Both wheels run on one profile q(x) in distance; the rear wheel is `wheelbase`
@@ -74,6 +77,7 @@ impl Road {
             Generator::Harmonic => Source::Harmonic(harmonic::Harmonic::new(params)),
             Generator::Wiener => Source::Wiener(Box::new(wiener::Wiener::new(params))),
             Generator::External => Source::External(external::External::default()),
+            Generator::OpenCrg => Source::OpenCrg(opencrg::OpenCrg::new(&params.crg)?),
         };
         Ok(Road { params: params.clone(), wheelbase, source })
     }
@@ -122,6 +126,7 @@ impl Road {
                 e.release_before(x_rear);
                 [external_front, r]
             }
+            Source::OpenCrg(c) => [c.height(x_front), c.height(x_rear)],
         }
     }
 
@@ -139,6 +144,7 @@ impl Road {
                 q
             }
             Source::External(e) => e.height(x),
+            Source::OpenCrg(c) => c.height(x),
         }
     }
 
@@ -152,6 +158,7 @@ impl Road {
             Source::Harmonic(_) => 0,
             Source::Wiener(w) => w.cached_samples(),
             Source::External(e) => e.cached_samples(),
+            Source::OpenCrg(c) => c.cached_samples(),
         }
     }
 

@@ -1,6 +1,7 @@
 //! Road parameters (ISO 8608 classes, generator choice), defaults and validation.
 use serde::{Deserialize, Serialize};
 
+use super::opencrg::CrgParams;
 use crate::ride::InvalidParameter;
 
 /// Reference spatial frequency of ISO 8608, `n0 = 0.1` cycle/m.
@@ -60,7 +61,8 @@ impl RoadClass {
     }
 }
 
-/// Which road generator runs. FMI enumeration values Spectral = 1, Harmonic = 2, Wiener = 3, External = 4.
+/// Which road generator runs. FMI enumeration values Spectral = 1, Harmonic = 2, Wiener = 3, External = 4,
+/// OpenCRG = 5.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Generator {
     /// Random-phase cosine sum on an equally spaced frequency grid (inverse FFT), hard band
@@ -72,16 +74,19 @@ pub enum Generator {
     Wiener = 3,
     /// The front height comes from outside (`road.heightInput`); the rear wheel replays it one wheelbase later.
     External = 4,
+    /// A wheel track of an ASAM OpenCRG surface (`road.crg.*`).
+    OpenCrg = 5,
 }
 
 impl Generator {
-    /// From the FMI enumeration value (1 … 4); `None` for anything else.
+    /// From the FMI enumeration value (1 … 5); `None` for anything else.
     pub fn from_i32(v: i32) -> Option<Generator> {
         Some(match v {
             1 => Generator::Spectral,
             2 => Generator::Harmonic,
             3 => Generator::Wiener,
             4 => Generator::External,
+            5 => Generator::OpenCrg,
             _ => return None,
         })
     }
@@ -107,6 +112,8 @@ pub struct RoadParams {
     pub cutoff_frequency: f64,
     /// Seed (`road.seed`). Default 1. Same seed, same road, at any speed.
     pub seed: u32,
+    /// The OpenCRG surface and track (`road.crg.*`). OpenCRG only.
+    pub crg: CrgParams,
 }
 
 impl Default for RoadParams {
@@ -120,6 +127,7 @@ impl Default for RoadParams {
             generator: Generator::Spectral,
             cutoff_frequency: 0.011,
             seed: 1,
+            crg: CrgParams::default(),
         }
     }
 }
@@ -205,6 +213,12 @@ impl RoadParams {
                 c,
                 format!("must be finite, at least 0 and at most {MAX_FREQUENCY_LIMIT}"),
             ));
+        }
+        if !self.crg.v.is_finite() {
+            return Err(InvalidParameter::new("road.crg.v", self.crg.v, "must be finite"));
+        }
+        if self.crg.u_start.is_infinite() {
+            return Err(InvalidParameter::new("road.crg.uStart", self.crg.u_start, "must be finite"));
         }
         Ok(())
     }

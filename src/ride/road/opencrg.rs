@@ -1,0 +1,135 @@
+//! OpenCRG road (`road.generator = OpenCRG`): both wheels on one track of a measured surface, at lateral position
+//! `road.crg.v`, the front wheel at u = `road.crg.uStart` + distance and the rear a wheelbase behind; beyond the
+//! data in u, `road.crg.borderMode`. The file is read by the `crg` crate (also RoadProfile's reader); only the
+//! heights along the track are held (8 bytes per cross section), shared between clones and FMU states by an `Arc`.
+use std::path::Path;
+use std::sync::Arc;
+
+use crg::{BorderMode, Keep, Track};
+use serde::{Deserialize, Serialize};
+
+use crate::ride::InvalidParameter;
+
+/// The file `road.crg.file = ""` stands for: in the FMU's resources/.
+pub const DEFAULT_CRG_FILE: &str = "opencrg/belgian_block.crg";
+
+/// First u of the shipped Belgian block, m: what `road.crg.uStart` reads before a file is read (its start value).
+pub const DEFAULT_FIRST_U: f64 = 730.0;
+
+/// `road.crg.borderMode` from its FMI value: Keep = 1, Repeat = 2, Reflect = 3, Zero = 4.
+pub fn border_from_i32(v: i32) -> Option<BorderMode> {
+    Some(match v {
+        1 => BorderMode::Keep,
+        2 => BorderMode::Repeat,
+        3 => BorderMode::Reflect,
+        4 => BorderMode::Zero,
+        _ => return None,
+    })
+}
+
+/// The FMI value of a border mode (inverse of [`border_from_i32`]).
+pub fn border_to_i32(b: BorderMode) -> i32 {
+    match b {
+        BorderMode::Keep => 1,
+        BorderMode::Repeat => 2,
+        BorderMode::Reflect => 3,
+        BorderMode::Zero => 4,
+    }
+}
+
+/// The OpenCRG parameters (`road.crg.*`) and, once read, the track they select.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub struct CrgParams {
+    /// `road.crg.file`: absolute path, `file:` URI or a name in resources/; "" = [`DEFAULT_CRG_FILE`].
+    pub file: String,
+    /// `road.crg.v`, m, left +.
+    pub v: f64,
+    /// `road.crg.uStart`, m; NaN (the default, never settable) = the data set's first u.
+    pub u_start: f64,
+    /// `road.crg.borderMode`.
+    pub border: BorderMode,
+    /// The heights along the track, read at the run's start ([`CrgParams::load`]); not serialized (the run's road
+    /// carries its own copy).
+    #[serde(skip)]
+    pub track: Option<Arc<Track>>,
+}
+
+impl Default for CrgParams {
+    fn default() -> Self {
+        CrgParams { file: String::new(), v: 0.0, u_start: f64::NAN, border: BorderMode::Keep, track: None }
+    }
+}
+
+impl PartialEq for CrgParams {
+    fn eq(&self, other: &Self) -> bool {
+        let same_track = match (&self.track, &other.track) {
+            (None, None) => true,
+            (Some(a), Some(b)) => Arc::ptr_eq(a, b),
+            _ => false,
+        };
+        self.file == other.file
+            && self.v.to_bits() == other.v.to_bits()
+            && self.u_start.to_bits() == other.u_start.to_bits()
+            && self.border == other.border
+            && same_track
+    }
+}
+
+impl CrgParams {
+    /// Reads the track at `v` from the CRG file at `path` and checks `u_start` against the data; the error is one
+    /// sentence naming the file (or the variable).
+    pub fn load(&mut self, path: &Path) -> Result<(), String> {
+        let surface = crg::read_path(path, Keep::Track(self.v)).map_err(|e| format!("road.crg.file: {e}."))?;
+        let track = surface.track(self.v).ok_or_else(|| format!("road.crg.v = {} lies outside the data.", self.v))?;
+        let (u0, u1) = track.u_range();
+        if !self.u_start.is_nan() && !(self.u_start >= u0 && self.u_start <= u1) {
+            return Err(format!(
+                "road.crg.uStart = {} m lies outside the data of {} (u {u0} … {u1} m).",
+                self.u_start,
+                path.display()
+            ));
+        }
+        self.track = Some(Arc::new(track));
+        Ok(())
+    }
+
+    /// u of the front wheel at distance 0, m: `road.crg.uStart` if set, else the data's first u (before a file is
+    /// read, the shipped Belgian block's, [`DEFAULT_FIRST_U`]).
+    pub fn start_u(&self) -> f64 {
+        match (&self.track, self.u_start.is_nan()) {
+            (_, false) => self.u_start,
+            (Some(t), true) => t.u_range().0,
+            (None, true) => DEFAULT_FIRST_U,
+        }
+    }
+}
+
+/// The road source: the track, where distance 0 is on it, and the border mode.
+#[derive(Clone, Debug, Serialize, Deserialize)]
+pub(super) struct OpenCrg {
+    track: Arc<Track>,
+    u_start: f64,
+    border: BorderMode,
+}
+
+impl OpenCrg {
+    pub fn new(p: &CrgParams) -> Result<OpenCrg, InvalidParameter> {
+        let track = p.track.clone().ok_or_else(|| {
+            InvalidParameter::new(
+                "road.crg.file",
+                format!("\"{}\"", p.file),
+                "has not been read: an OpenCRG road is read at fmi2ExitInitializationMode",
+            )
+        })?;
+        Ok(OpenCrg { u_start: p.start_u(), track, border: p.border })
+    }
+
+    #[inline]
+    pub fn height(&self, x: f64) -> f64 {
+        self.track.height(self.u_start + x, self.border)
+    }
+
+    pub fn cached_samples(&self) -> usize {
+        self.track.heights().len()
+    }
+}
