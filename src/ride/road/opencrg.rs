@@ -82,7 +82,7 @@ impl CrgParams {
         let surface = crg::read_path(path, Keep::Track(self.v)).map_err(|e| format!("road.crg.file: {e}."))?;
         let track = surface.track(self.v).ok_or_else(|| format!("road.crg.v = {} lies outside the data.", self.v))?;
         let (u0, u1) = track.u_range();
-        if !self.u_start.is_nan() && !(self.u_start >= u0 && self.u_start <= u1) {
+        if !self.u_start.is_nan() && !(u0..=u1).contains(&self.u_start) {
             return Err(format!(
                 "road.crg.uStart = {} m lies outside the data of {} (u {u0} … {u1} m).",
                 self.u_start,
