@@ -35,7 +35,7 @@ use criterion::{Criterion, Throughput};
 
 use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
 use vehicle_ride::ride::{
-    Discrete, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX,
+    Discrete, Generator, Input, Matrices, Road, RoadParams, Simulation, State, StateSpace, VehicleParams, NU, NX,
 };
 
 #[path = "support/capi.rs"]
@@ -112,7 +112,41 @@ fn bench_step(c: &mut Criterion) {
             })
         });
     }
+    {
+        // The same run on the shipped Belgian block, repeated end to end (OpenCRG road, issue 24).
+        let mut sim = Simulation::new(&VehicleParams::default(), &belgian_block(), H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut k = 0u64;
+        for _ in 0..200 {
+            k += 1;
+            sim.advance_to(k as f64 * COMM);
+        }
+        g.bench_function("simulation_10ms_opencrg", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    k += 1;
+                    black_box(sim.advance_to(k as f64 * COMM));
+                }
+                record("step/simulation_10ms_opencrg", iters, STEPS_PER_COMM, start.elapsed())
+            })
+        });
+    }
     g.throughput(Throughput::Elements(1));
+    {
+        let mut road = Road::new(&belgian_block(), VehicleParams::default().wheelbase()).unwrap();
+        let dx = DEFAULT_SPEED * H;
+        let mut x = 0.0;
+        g.bench_function("road_heights_opencrg", |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    x += dx;
+                    black_box(road.heights(black_box(x), 0.0));
+                }
+                record("step/road_heights_opencrg", iters, 1, start.elapsed())
+            })
+        });
+    }
     {
         let p = VehicleParams::default();
         let mut road = Road::new(&RoadParams::default(), p.wheelbase()).unwrap();
@@ -149,6 +183,16 @@ fn bench_step(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// The OpenCRG road on the shipped Belgian block, track v = 0, repeated end to end.
+fn belgian_block() -> RoadParams {
+    let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
+    p.crg.border = crg::BorderMode::Repeat;
+    p.crg
+        .load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg")))
+        .unwrap();
+    p
 }
 
 /// Φ, Γu, Γw of the default vehicle at 1 ms.
@@ -468,7 +512,14 @@ fn summary(test_mode: bool) {
     let get = m("io/get_all_outputs");
     let n_out = real_output_vrs().len();
     let hour = step * 3.6e6 / 1e9;
+    let sim_crg = m("step/simulation_10ms_opencrg");
+    let road_crg = m("step/road_heights_opencrg");
     println!();
+    println!(
+        "OpenCRG road (Belgian block, Repeat) per internal step: {sim_crg:.1} ns vs {sim:.1} ns Spectral ({:+.1} %); \
+         road heights alone {road_crg:.1} ns vs {road:.1} ns",
+        100.0 * (sim_crg / sim - 1.0)
+    );
     println!("== targets (issue #6), medians of the samples above; printed, never asserted ==");
     if test_mode {
         println!(
