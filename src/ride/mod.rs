@@ -27,6 +27,7 @@ mod shared_lru;
 mod simulation;
 pub use shared_lru::StoreStats;
 
+pub use road::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use run_statistics::{Figure, RunStatistics, N_STATISTICS, STATISTICS_SIGNALS};
 pub use simulation::{
