@@ -1,4 +1,6 @@
-"""python -m study psd|parametric|speed-sweep|sweep|all|optimize|make-example --out DIR [options]
+"""python -m study psd|parametric|speed-sweep|sweep|pave|all|optimize|make-example --out DIR [options]
+
+pave: the measured Belgian block (OpenCRG, repeated end to end) at 20, 30, 40, 60 km/h on two wheel tracks.
 
 optimize: NSGA-II over design variables (default: front/rear spring rate and damping, tyre pressure) against seat
 a_w and RMS dynamic tyre load / static, under travel, stop-contact and airborne constraints, at class C 40/60/80 km/h;
@@ -19,6 +21,7 @@ from pathlib import Path
 
 from . import measured as meas
 from .index import write_index
+from .pave import pave_study
 from .runner import DEFAULT_FMU, Executor
 from .studies import Settings, parametric_study, parse_param, psd_study, speed_sweep_study, sweep_study
 
@@ -32,11 +35,12 @@ DOCS_FIGURES = {"psd/psd_places.png": "psd_places.png", "parametric/parametric_a
 def _parser():
     p = argparse.ArgumentParser(prog="python -m study", description=__doc__,
                                 formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("study", choices=["psd", "parametric", "speed-sweep", "sweep", "all", "optimize", "make-example"])
+    p.add_argument("study", choices=["psd", "parametric", "speed-sweep", "sweep", "pave", "all", "optimize",
+                                     "make-example"])
     p.add_argument("--out", required=True, type=Path, help="output folder (created)")
     p.add_argument("--fmu", type=Path, default=DEFAULT_FMU, help="FMU (default build/VehicleRide.fmu)")
     p.add_argument("--duration", type=float, help="simulated seconds per run (default per study: psd 120, "
-                   "optimize 40, others 60)")
+                   "optimize 40, pave 30, others 60)")
     p.add_argument("--interval", type=float, help="output interval, s (default 0.005; optimize 0.02)")
     p.add_argument("--settle", type=float, default=3.0, help="seconds left out at the start of every run (3)")
     p.add_argument("--nperseg", type=int, default=4096, help="Welch segment length, samples (4096)")
@@ -206,6 +210,8 @@ def main(argv=None):
             mc = args.monte_carlo if (args.study == "sweep" or args.monte_carlo > 1) else 4
             done.append(sweep_study(ex, out / "sweep", st, params, monte_carlo=mc, seed_base=args.seed_base,
                                     fixed=fixed))
+        if args.study in ("pave", "all"):
+            done.append(pave_study(ex, out / "pave", st))
         where = ex.where
         timing = "; ".join(f"{d}: {n} runs in {w:.2f} s" for d, n, w in ex.timings)
         startup = ex.startup

@@ -30,9 +30,10 @@ class Surface:
         """Bilinear z at (u, v); beyond the data in u the block repeats end to end (repeat) or the call refuses."""
         u = np.asarray(u, float)
         du, dv = self.u[1] - self.u[0], self.v[1] - self.v[0]
-        if repeat:
-            u = self.u[0] + np.mod(u - self.u[0], self.length)
-        elif np.any((u < self.u[0]) | (u > self.u[-1])):
+        outside = (u < self.u[0]) | (u > self.u[-1])
+        if repeat:  # the data's own ends stay as they are; beyond them, the block again
+            u = np.where(outside, self.u[0] + np.mod(u - self.u[0], self.length), u)
+        elif np.any(outside):
             raise ValueError("u outside the data")
         x = (u - self.u[0]) / du
         i = np.clip(np.floor(x).astype(int), 0, len(self.u) - 2)

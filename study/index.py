@@ -7,6 +7,7 @@ import base64
 import html
 from pathlib import Path
 
+from .pave import index_items as _pave
 from .report import Report
 
 VERDICT_CLASS = {"reproduced": "ok", "agrees": "ok"}
@@ -99,7 +100,7 @@ def _optimize(d):
 
 HEADLINES = {"psd": ("PSD at the measured places", _psd), "parametric": ("Parametric study", _parametric),
              "speed-sweep": ("Speed sweep with record comparison", _speed), "sweep": ("Parameter sweep", _sweep),
-             "optimize": ("Optimisation", _optimize)}
+             "optimize": ("Optimisation", _optimize), "pave": ("Pavé: the Belgian block", _pave)}
 
 
 def write_index(out: Path, done: list, intro: str) -> Path:

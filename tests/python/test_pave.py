@@ -1,0 +1,129 @@
+"""The pavé study on the Belgian block: the FMU's wheel heights against an independent reader of the CRG file (numpy,
+study.crg_surface), the rear a wheelbase behind on the repeated block, the report's ISO 2631-1 figures against the
+run's own weighted series, and the report's tracks and figures. Quick profile: 3.5 s of driving per run."""
+
+from __future__ import annotations
+
+import base64
+import re
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parents[2]
+if str(ROOT) not in sys.path:
+    sys.path.insert(0, str(ROOT))
+
+from study import cli  # noqa: E402
+from study.crg_surface import read_krbi  # noqa: E402
+from study.pave import pave_study  # noqa: E402
+from study.runner import Executor  # noqa: E402
+from study.studies import Settings  # noqa: E402
+
+SPEEDS = (40, 60)  # 11.1 and 16.7 m/s: 3.5 s cover 3.9 and 5.8 blocks, so Repeat is driven through several joins
+SETTLE = 0.5
+
+
+@pytest.fixture(scope="module")
+def surface():
+    return read_krbi()
+
+
+@pytest.fixture(scope="module")
+def study(fmu_path, tmp_path_factory):
+    out = tmp_path_factory.mktemp("pave")
+    st = Settings(duration=3.5, interval=0.001, settle=SETTLE, nperseg=1024)  # output on the FMU's 1 ms grid
+    with Executor(fmu_path, serial=True, progress=False) as ex:
+        return pave_study(ex, out, st, speeds=SPEEDS)
+
+
+def test_reader_matches_the_header(surface):
+    """1001 cross sections of 341 long sections at 1 cm; the default reference point puts z(730 m, 0) at 0."""
+    assert surface.z.shape == (1001, 341) and not np.isnan(surface.z).any()
+    assert surface.u[0] == 730.0 and surface.length == pytest.approx(10.0, abs=1e-9)
+    assert surface.height(730.0, 0.0) == pytest.approx(0.0, abs=1e-12)
+    # between grid points the bilinear height is the mean of the four corners at the cell's centre
+    i, j = 400, 245
+    corners = surface.z[i:i + 2, j:j + 2].mean()
+    assert surface.height(surface.u[i] + 0.005, surface.v[j] + 0.005) == pytest.approx(corners, abs=1e-12)
+
+
+def test_wheel_heights_equal_the_independent_reader(study, surface, model_description):
+    """road.front.height = z(730 m + distance, v) and road.rear.height = z(that − wheelbase, v), Repeat beyond the
+    block, at every 1 ms sample, to float32-grid rounding; the rear sees what the front saw a wheelbase earlier."""
+    start = {v.name: float(v.start) for v in model_description.modelVariables
+             if v.name in ("geometry.frontAxle", "geometry.rearAxle")}
+    wheelbase = start["geometry.frontAxle"] + start["geometry.rearAxle"]
+    for spec, r in zip(study["specs"], study["results"]):
+        assert r["ok"], r["error"]
+        s = r["series"]
+        v = spec.tags["v"]
+        u = 730.0 + s["vehicle.distance"]
+        assert u[-1] - 730.0 > 3 * surface.length
+        for got, at in ((s["road.front.height"], u), (s["road.rear.height"], u - wheelbase)):
+            # at a join (the block's ends differ by up to 41 mm) rounding of u decides the side: either is right
+            x = np.mod(at - 730.0, surface.length)
+            join = np.minimum(x, surface.length - x) < 1e-9
+            assert join.sum() <= 8 and (~join).sum() > 3000, spec.key
+            assert np.max(np.abs(got[~join] - surface.height(at[~join], v))) < 1e-9, spec.key
+            sides = np.abs(got[join, None] - np.array([surface.height(730.0, v), surface.height(740.0, v)]))
+            assert np.all(sides.min(axis=1) < 1e-9), spec.key
+        front = surface.height(u, v)
+        # the two tracks differ: a wrong v would not pass both
+        assert np.max(np.abs(front - surface.height(u, -v))) > 0.01
+        # rear(t) = front(t') where distance(t') = distance(t) − wheelbase (interpolated between 1 ms samples)
+        later = u - 730.0 > wheelbase + 0.1
+        t_front = np.interp(s["vehicle.distance"][later] - wheelbase, s["vehicle.distance"], s["time"])
+        i = np.rint(t_front / (s["time"][1] - s["time"][0])).astype(int)  # the nearest sample
+        # a wheelbase takes 234 ms at 40 km/h and 156 ms at 60 km/h: whole 1 ms samples
+        x = np.mod(s["vehicle.distance"][i], surface.length)
+        exact = np.isclose(s["time"][i], t_front, atol=1e-9) & (np.minimum(x, surface.length - x) > 1e-9)
+        assert exact.mean() > 0.5, spec.key
+        assert np.max(np.abs(s["road.rear.height"][later][exact] - s["road.front.height"][i[exact]])) < 1e-9
+
+
+def test_report_figures_equal_the_runs_own_series(study):
+    """a_w, VDV, crest factor and MTVV in the table equal those of the weighted seat series after comfort.startTime
+    (1 ms samples = the FMU's grid), so the crest > 9 flag and the VDV ratio are the series' own."""
+    for spec, r, row in zip(study["specs"], study["results"], study["rows"]):
+        s = r["series"]
+        a = s["comfort.seat.weightedAcceleration"][s["time"] >= SETTLE - 1e-9]
+        h = 0.001
+        aw = float(np.sqrt(np.mean(a * a)))
+        vdv = float(np.sum(a ** 4) * h) ** 0.25
+        cf = float(np.max(np.abs(a))) / aw
+        run = np.sqrt(np.convolve(a * a, np.ones(1000), mode="valid") / 1000)
+        assert row["a_w m/s²"] == pytest.approx(aw, rel=1e-9), spec.key
+        assert row["VDV m/s^1.75"] == pytest.approx(vdv, rel=1e-9), spec.key
+        assert row["crest factor"] == pytest.approx(cf, rel=1e-9), spec.key
+        assert row["MTVV m/s²"] == pytest.approx(float(run.max()), rel=1e-6), spec.key
+        assert row["crest > 9"] == (cf > 9)
+        T = len(a) * h  # the report takes duration − settle: one sample (h / T = 3e-4) less
+        assert row["VDV/(a_w T^¼)"] == pytest.approx(vdv / (aw * T ** 0.25), rel=h / T)
+        air = (s["tire.front.inContact"] < 0.5).sum() * h
+        assert row["airborne F s"] == pytest.approx(air, abs=5 * h * (row["lift-offs F"] + 1))
+
+
+def test_report_has_the_tracks_and_the_figures(study):
+    text = Path(study["report"]).read_text(encoding="utf-8")
+    for v in ("+0.75", "-0.75"):
+        assert f"v = {v} m" in text
+    assert "Repeat" in text
+    imgs = re.findall(r'src="data:image/png;base64,([^"]+)"', text)
+    assert len(imgs) == 4
+    for b in imgs:
+        assert base64.b64decode(b)[:8] == b"\x89PNG\r\n\x1a\n"
+    for kmh in SPEEDS:
+        assert f"<td>{kmh}</td>" in text
+    assert all(f.is_file() for f in study["figures"])
+    assert "crest factor" in text.lower() and "VDV / (a_w T^¼)" in text
+
+
+def test_cli_pave(fmu_path, tmp_path):
+    out = tmp_path / "out"
+    assert cli.main(["pave", "--out", str(out), "--fmu", str(fmu_path), "--serial", "--duration", "2",
+                     "--settle", "0.5", "--nperseg", "256", "--no-progress"]) == 0
+    csv = (out / "pave" / "pave_runs.csv").read_text()
+    assert csv.count("\n") == 1 + 8  # header, 4 speeds × 2 tracks
