@@ -17,6 +17,7 @@ from . import model as model_mod
 from .app import create_app, default_max_drives
 from .library import FILE_NAME, RunLibrary
 from .origin import OriginPolicy, normalise_origin
+from .roads import ROADS_FOLDER, RoadCatalog
 from .runner import STALL_SECONDS
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -41,7 +42,7 @@ def main(argv=None):
     ap.add_argument("--stall-seconds", type=float, default=STALL_SECONDS, metavar="S",
                     help=f"end a drive whose page has taken no rows for this long; default {STALL_SECONDS:g}")
     ap.add_argument("--data", type=Path, default=default_data_dir(), metavar="DIR",
-                    help=f"folder of the run library ({FILE_NAME}); default {default_data_dir()}")
+                    help=f"folder of the run library ({FILE_NAME}) and of uploaded roads ({ROADS_FOLDER}/); default {default_data_dir()}")
     args = ap.parse_args(argv)
     for origin in args.allow_origin:
         try:
@@ -62,8 +63,9 @@ def main(argv=None):
         library = RunLibrary(args.data / FILE_NAME)
         if library.error:
             print(f"vpg: {library.error}", file=sys.stderr, flush=True)
+        roads = RoadCatalog(Path(tmp) / "resources", args.data / ROADS_FOLDER)
         app = create_app(model, OriginPolicy(args.host, port, args.allow_origin), args.max_drives,
-                         args.stall_seconds, library)
+                         args.stall_seconds, library, roads)
         print(f"VehicleRide virtual proving ground: http://{args.host}:{port}/", flush=True)
         # No permessage-deflate: float64 rows barely compress, and zlib on both ends costs the CPU the drive needs.
         config = uvicorn.Config(app, log_level=os.environ.get("VPG_LOG_LEVEL", "warning"), ws="websockets-sansio",

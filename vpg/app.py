@@ -29,6 +29,8 @@ from starlette.websockets import WebSocket, WebSocketDisconnect
 from .library import RunLibrary
 from .model import Model
 from .origin import OriginPolicy, SameOriginMiddleware
+from .road_api import road_routes
+from .roads import RoadCatalog
 from .runs_api import run_routes
 from .runner import STALL_SECONDS, BadRequest, Drive, check_experiment, coerce_start_values
 
@@ -45,7 +47,8 @@ class Busy(Exception):
 
 
 def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int | None = None,
-               stall_seconds: float = STALL_SECONDS, library: RunLibrary | None = None):
+               stall_seconds: float = STALL_SECONDS, library: RunLibrary | None = None,
+               roads: RoadCatalog | None = None):
     form = model.form()
     max_drives = max_drives or default_max_drives()
     active: set = set()  # drives whose worker thread has not ended (a closed tab's must end too)
@@ -75,7 +78,7 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
             post(("end", summary))
 
         d = Drive(model, sv, t, h, on_start=lambda cols, meta: post(("start", (cols, meta))),
-                  on_chunk=lambda rows: post(("rows", rows)), on_end=on_end, stall_seconds=stall_seconds)
+                  on_chunk=lambda rows: post(("rows", rows)), on_end=on_end, stall_seconds=stall_seconds, roads=roads)
         active.add(d)
         d.start()
         try:
@@ -124,7 +127,7 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
             current["run"] += 1
             run = current["run"]
             try:
-                sv = coerce_start_values(model, msg.get("startValues") or {})
+                sv = coerce_start_values(model, msg.get("startValues") or {}, roads)
                 t, h = check_experiment(msg.get("stopTime", form["defaultExperiment"]["stopTime"]),
                                         msg.get("outputInterval", 0.01))
             except BadRequest as e:
@@ -147,7 +150,7 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
                                                                         "stopTime": t, "outputInterval": h,
                                                                         "startValues": sv})),
                       on_chunk=lambda rows: post(("bytes", run, (d, rows))),
-                      on_end=on_end, stall_seconds=stall_seconds)
+                      on_end=on_end, stall_seconds=stall_seconds, roads=roads)
             active.add(d)
             current["drive"], current["ended"] = d.start(), ended
 
@@ -188,7 +191,8 @@ def create_app(model: Model, policy: OriginPolicy | None = None, max_drives: int
         Route("/api/model", model_json),
         Route("/api/health", health),
         WebSocketRoute("/api/drive", drive_socket),
-        *run_routes(model, form, library, server_drive, Busy),
+        *run_routes(model, form, library, server_drive, Busy, roads),
+        *road_routes(model, roads),
     ]
     if (DIST / "index.html").is_file():
         routes.append(Mount("/", app=StaticFiles(directory=str(DIST), html=True)))

@@ -13,6 +13,7 @@ FORM_GROUPS: list[tuple[str, list[str]]] = [
     ("Drive", ["vehicle.speed", "road.class", "road.generator", "road.seed", "road.roughness"]),
     ("Suspension", ["suspension.front.stiffness", "suspension.rear.stiffness",
                     "suspension.front.damping", "suspension.rear.damping"]),
+    ("Road file", ["road.crg.file", "road.crg.v", "road.crg.uStart", "road.crg.borderMode"]),
     ("Tyres", ["tire.pressure", "tire.unilateralContact"]),
     ("Engine", ["engine.speed", "engine.unbalance", "engine.mountStiffness", "engine.mountDamping"]),
     ("Stops", ["suspension.stops", "suspension.front.bumpTravel", "suspension.rear.bumpTravel",
@@ -28,7 +29,7 @@ PREFERRED_DISPLAY = {"m/s": "km/h", "Pa": "bar", "N/m": "kN/m", "m": "mm"}
 # Geometry and masses the scene needs (read back from the instance after initialisation).
 SCENE_PARAMETERS = ["geometry.frontAxle", "geometry.rearAxle", "geometry.engineMount", "geometry.seat",
                     "body.mass", "engine.mass", "axle.front.mass", "axle.rear.mass", "tire.stiffness",
-                    "vehicle.frontAxleLoadShare"]
+                    "vehicle.frontAxleLoadShare", "road.crg.uStart", "road.crg.v"]
 
 
 def _num(x):
@@ -62,7 +63,9 @@ class Model:
             "description": v.description, "unit": v.unit or (v.declaredType.unit if v.declaredType else None),
             "min": _num(v.min), "max": _num(v.max), "start": None, "display": None, "items": None,
         }
-        if v.start is not None:
+        if v.type == "String":
+            item["start"] = v.start or ""
+        elif v.start is not None:
             item["start"] = {"true": 1, "false": 0}.get(str(v.start).lower(), None) if v.type == "Boolean" \
                 else (int(v.start) if v.type in ("Integer", "Enumeration") else float(v.start))
         if v.type == "Enumeration" and v.declaredType is not None:

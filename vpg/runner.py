@@ -24,6 +24,7 @@ from fmpy.fmi2 import (FMU2Slave, fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFr
 from fmpy.simulation import simulate_fmu
 
 from .model import SCENE_PARAMETERS, Model
+from .roads import FILE_FIELD, RoadCatalog, RoadRefused
 
 STATUS = ["OK", "Warning", "Discard", "Error", "Fatal", "Pending"]
 FLUSH_SECONDS = 0.05  # a chunk at least this often, so the page sees the drive move at once
@@ -46,8 +47,9 @@ class BadRequest(Exception):
         self.message = message
 
 
-def coerce_start_values(model: Model, raw: dict) -> dict:
-    """JSON values → the Python types fmpy sets, by the variable's type; the FMU judges the values themselves."""
+def coerce_start_values(model: Model, raw: dict, roads: RoadCatalog | None = None) -> dict:
+    """JSON values → the Python types fmpy sets, by the variable's type; the FMU judges the values themselves.
+    The road file is taken only as a name from the server's road list, which the server resolves itself."""
     if not isinstance(raw, dict):
         raise BadRequest(None, f"startValues must be an object of names and values, got {type(raw).__name__}.")
     vs = model.variables
@@ -56,6 +58,13 @@ def coerce_start_values(model: Model, raw: dict) -> dict:
         v = vs.get(name)
         if v is None or v.causality not in ("parameter", "input") or v.variability == "constant":
             raise BadRequest(name, f"{name} is not a parameter or input of {model.md.modelName}.")
+        if name == FILE_FIELD and v.type == "String" and roads is not None:
+            try:
+                roads.resolve(value)
+                out[name] = value  # the name, kept as the client sent it; Drive resolves it again when it starts
+            except RoadRefused as e:
+                raise BadRequest(name, str(e)) from None
+            continue
         if v.type == "String":  # file names among them: never a client's to choose
             raise BadRequest(name, f"{name} is a text parameter the form does not offer: the server does not set "
                                    "it from a request.")
@@ -141,13 +150,44 @@ def instantiate(model: Model, name: str, log: Callable[[int, bytes, bytes], None
     return fmu, (c_logger, cb)
 
 
+OPENCRG_CODE = 5  # road.generatorCode of the OpenCRG road
+
+
+def check_road_file(model: Model, path: str) -> str | None:
+    """None if the FMU initialises with the CRG file at `path` as its road, else the FMU's own sentence."""
+    vs = model.variables
+    messages: list[str] = []
+    fmu = None
+    try:
+        fmu, keep = instantiate(model, "road-check", lambda status, category, msg: messages.append(
+            (msg or b"").decode(errors="replace")) if status >= 3 else None)
+        fmu.setupExperiment(startTime=0.0)
+        fmu.setInteger([vs["road.generatorCode"].valueReference], [OPENCRG_CODE])
+        fmu.setString([vs[FILE_FIELD].valueReference], [path])
+        fmu.enterInitializationMode()
+        fmu.exitInitializationMode()
+        return None
+    except FMICallException as e:
+        found = messages[-1] if messages else f"{e.function} returned {STATUS[e.status] if e.status < 6 else e.status}"
+        return f"The uploaded file is not a road the model can read: {found.replace(path, 'the upload')}"
+    finally:
+        if fmu is not None:
+            try:
+                fmu.freeInstance()
+            except Exception:
+                pass
+
+
 class Drive:
     """A drive in a worker thread. `on_start(columns, meta)`, `on_chunk(rows)` and `on_end(summary)` are called
     from the worker thread (the server forwards them to its event loop)."""
 
     def __init__(self, model: Model, start_values: dict, stop_time: float, output_interval: float,
-                 on_start: Callable, on_chunk: Callable, on_end: Callable, stall_seconds: float = STALL_SECONDS):
+                 on_start: Callable, on_chunk: Callable, on_end: Callable, stall_seconds: float = STALL_SECONDS,
+                 roads: RoadCatalog | None = None):
         self.model = model
+        self.roads = roads
+        self._paths: dict[str, str] = {}  # resolved road path → the name the client knows it by
         self.start_values = start_values
         self.stop_time = stop_time
         self.output_interval = output_interval
@@ -186,10 +226,24 @@ class Drive:
         finally:
             self.paused = False
 
+    def _fmu_start_values(self) -> dict:
+        """The start values as the FMU gets them: a road name from the list becomes the path the server found."""
+        sv = dict(self.start_values)
+        if FILE_FIELD in sv:
+            if self.roads is None:
+                raise RoadRefused(f"{FILE_FIELD}: this server has no road list.")
+            path = self.roads.resolve(sv[FILE_FIELD])
+            self._paths[path] = sv[FILE_FIELD]
+            sv[FILE_FIELD] = path
+        return sv
+
     def _log(self, status, category, message):
+        message = (message or b"").decode(errors="replace")
+        for path, name in self._paths.items():  # the page knows the road by its name, never by a server path
+            message = message.replace(path, name)
         self.messages.append({"status": STATUS[status] if 0 <= status < len(STATUS) else str(status),
                               "category": (category or b"").decode(errors="replace"),
-                              "message": (message or b"").decode(errors="replace")})
+                              "message": message})
 
     def _run(self):
         t0 = time.perf_counter()
@@ -226,9 +280,10 @@ class Drive:
             return not self._stop.is_set()
 
         try:
+            start_values = self._fmu_start_values()
             fmu, self._keep = instantiate(self.model, "drive", self._log)
             simulate_fmu(str(self.model.unzipdir), model_description=self.model.md, fmu_instance=fmu,
-                         fmi_type="CoSimulation", validate=False, start_values=dict(self.start_values),
+                         fmi_type="CoSimulation", validate=False, start_values=start_values,
                          stop_time=self.stop_time, output_interval=self.output_interval,
                          output=self.model.outputs(), step_finished=step_finished)
             if "r" in recorder_ref:

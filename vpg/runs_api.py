@@ -32,8 +32,8 @@ def refusal(status, message, field=None):
     return JSONResponse({"error": message, "field": field}, status_code=status)
 
 
-def drive_request(model, form, body: dict):
-    sv = coerce_start_values(model, body.get("startValues") or {})
+def drive_request(model, form, body: dict, roads=None):
+    sv = coerce_start_values(model, body.get("startValues") or {}, roads)
     t, h = check_experiment(body.get("stopTime", form["defaultExperiment"]["stopTime"]),
                             body.get("outputInterval", 0.01))
     return sv, t, h
@@ -62,7 +62,7 @@ async def json_body(request) -> dict:
     return body
 
 
-def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> list[Route]:
+def run_routes(model, form, library: RunLibrary | None, server_drive, Busy, roads=None) -> list[Route]:
     def guarded(handler):
         async def answer(request):
             try:
@@ -91,7 +91,7 @@ def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> l
         lib = need_library()
         body = await json_body(request)
         name, note = lib.check_text(body.get("name"), body.get("note", ""))
-        sv, t, h = drive_request(model, form, body)
+        sv, t, h = drive_request(model, form, body, roads)
         rows_expected = int(round(t / h)) + 1
         k = check_decimation(body.get("decimation", 1), rows_expected)
         columns, meta, kept, last, n, summary = None, {}, [], None, 0, None
@@ -136,7 +136,7 @@ def run_routes(model, form, library: RunLibrary | None, server_drive, Busy) -> l
         if not isinstance(start_values, dict):
             raise BadRequest("startValues", "startValues is not a JSON object.")
         sv, t, h = drive_request(model, form, {"startValues": start_values, "stopTime": q.get("stopTime", t_default),
-                                               "outputInterval": q.get("outputInterval", 0.01)})
+                                               "outputInterval": q.get("outputInterval", 0.01)}, roads)
         chunks = server_drive(sv, t, h)
         kind, first = await chunks.__anext__()  # refuses (Busy) before the response starts
         if kind != "start":

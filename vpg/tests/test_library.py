@@ -167,8 +167,8 @@ def test_csv_export_streams_the_whole_run(server, fmu_path, model_description):
 
 
 def test_a_text_parameter_is_never_taken_from_a_request():
-    """No String of this model is in the form (file names will be the server's own): a request naming one is
-    refused by name, whatever its value."""
+    """A String other than the road file (which is a name from the server's road list, test_roads.py) is not in
+    the form: a request naming one is refused by name, whatever its value."""
     from vpg.runner import BadRequest, coerce_start_values
 
     md = SimpleNamespace(modelName="M")
