@@ -58,6 +58,8 @@ export class Form {
         input.appendChild(o);
       }
       input.value = String(f.start);
+    } else if (f.type === "String") {
+      input = this._roadPicker(f);
     } else if (f.type === "Boolean") {
       input = document.createElement("input");
       input.type = "checkbox";
@@ -79,6 +81,7 @@ export class Form {
     unit.className = "unit";
     unit.textContent = disp.unit;
     label.appendChild(unit);
+    if (this._uploads && this._uploads.has(f.name)) label.appendChild(this._uploads.get(f.name));
     if (limits) label.title += ` (${limits} ${disp.unit})`;
     const err = document.createElement("div");
     err.className = "error";
@@ -91,6 +94,40 @@ export class Form {
     return wrap;
   }
 
+  // The road file: a name from the server's list (GET /api/roads), or a file the user uploads there.
+  _roadPicker(f) {
+    const input = document.createElement("select");
+    const none = document.createElement("option");
+    none.value = "";
+    none.textContent = "the FMU's default";
+    input.appendChild(none);
+    const add = (road) => {
+      const o = document.createElement("option");
+      o.value = road.name;
+      o.textContent = `${road.label} (${road.source})`;
+      input.appendChild(o);
+      return o;
+    };
+    fetch("/api/roads").then((r) => r.json()).then((list) => list.roads.forEach(add)).catch(() => {});
+    const upload = document.createElement("input");
+    upload.type = "file";
+    upload.accept = ".crg";
+    upload.dataset.uploadFor = f.name;
+    upload.addEventListener("change", async () => {
+      const file = upload.files[0];
+      if (!file) return;
+      const r = await fetch(`/api/roads?label=${encodeURIComponent(file.name)}`, { method: "POST", body: file });
+      const body = await r.json();
+      if (!r.ok) { this.showError(f.name, body.error); return; }
+      this.clearErrors();
+      input.value = add(body).value;
+      input.dispatchEvent(new Event("change"));
+    });
+    this._uploads = this._uploads || new Map();
+    this._uploads.set(f.name, upload);
+    return input;
+  }
+
   _raw(input, f) { return f.type === "Boolean" ? String(input.checked) : input.value; }
 
   // Start values of the fields changed from the FMU's start values, in SI units.
@@ -100,6 +137,7 @@ export class Form {
       const raw = this._raw(input, f);
       if (raw === initial) continue;
       if (f.type === "Boolean") out[name] = input.checked;
+      else if (f.type === "String") out[name] = raw;
       else if (f.type === "Enumeration" || f.type === "Integer") out[name] = raw === "" ? null : Number(raw);
       else out[name] = raw === "" ? null : toBase(disp, Number(raw));
     }
@@ -110,6 +148,7 @@ export class Form {
     const e = this.fields.get(name);
     if (!e) return `${name} ${value}`;
     if (e.f.type === "Enumeration") return `${shortName(name)} ${(e.f.items.find((i) => i.value === value) || {}).name ?? value}`;
+    if (e.f.type === "String") return `road file ${value}`;
     if (e.f.type === "Boolean") return `${shortName(name)} ${value ? "on" : "off"}`;
     return `${shortName(name)} ${fmt(e.disp.toDisplay(value))} ${e.disp.unit}`.trim();
   }
@@ -117,7 +156,7 @@ export class Form {
   reset() {
     for (const { f, input, label, disp } of this.fields.values()) {
       if (f.type === "Boolean") input.checked = !!f.start;
-      else if (f.type === "Enumeration") input.value = String(f.start);
+      else if (f.type === "Enumeration" || f.type === "String") input.value = String(f.start);
       else input.value = fmt(disp.toDisplay(f.start));
       label.classList.remove("changed");
     }

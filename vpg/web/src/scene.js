@@ -61,6 +61,9 @@ class Wheel {
   }
 }
 
+const OPENCRG = 5; // road.generator (and road.generatorCode) of the OpenCRG road
+const DEFAULT_CRG = "resources/opencrg/belgian_block.crg"; // the file road.crg.file = "" stands for
+
 export class Scene {
   constructor(el) {
     this.el = el;
@@ -120,6 +123,87 @@ export class Scene {
     this.scene.add(this.road);
   }
 
+  // An OpenCRG road's height grid (GET /api/roads/surface), drawn as the 2-D mesh it is: u along the road from the
+  // front wheel's start u, v across it with the wheel track (v = vTrack) on the car's centre line; null removes it.
+  setSurface(surface, uStart = 0, vTrack = 0) {
+    if (this.surface) {
+      this.scene.remove(this.surface.mesh, this.surface.track);
+      this.surface.mesh.geometry.dispose();
+      this.surface.track.geometry.dispose();
+    }
+    this.surface = null;
+    this.road.visible = !surface;
+    if (!surface) return;
+    const { u, v, z } = surface, nu = u.length, nv = v.length;
+    const pos = new Float32Array(nu * nv * 3), col = new Float32Array(nu * nv * 3), idx = [];
+    let lo = Infinity, hi = -Infinity;
+    for (const row of z) for (const h of row) if (h != null) { lo = Math.min(lo, h); hi = Math.max(hi, h); }
+    for (let i = 0; i < nu; i++) {
+      for (let j = 0; j < nv; j++) {
+        const k = 3 * (i * nv + j), h = z[i][j] ?? 0, c = 0.3 + 0.4 * (hi > lo ? (h - lo) / (hi - lo) : 0.5);
+        pos.set([u[i] - uStart, h, -(v[j] - vTrack)], k);
+        col.set([c, c, c + 0.03], k);
+        if (i < nu - 1 && j < nv - 1) {
+          const a = i * nv + j, b = a + nv;
+          idx.push(a, b, a + 1, a + 1, b, b + 1);
+        }
+      }
+    }
+    const geo = new THREE.BufferGeometry();
+    geo.setAttribute("position", new THREE.BufferAttribute(pos, 3));
+    geo.setAttribute("color", new THREE.BufferAttribute(col, 3));
+    geo.setIndex(idx);
+    const mesh = new THREE.Mesh(geo, new THREE.MeshLambertMaterial({ vertexColors: true, side: THREE.DoubleSide }));
+    mesh.name = "crg-surface";
+    const trackGeo = new THREE.BufferGeometry();
+    trackGeo.setAttribute("position", new THREE.BufferAttribute(new Float32Array(this.roadN * 3), 3));
+    const track = new THREE.Line(trackGeo, new THREE.LineBasicMaterial({ color: 0xd9480f }));
+    track.name = "crg-track";
+    this.scene.add(mesh, track);
+    this.surface = { mesh, track, heights: pos.filter((_, k) => k % 3 === 1), scaled: 1 };
+  }
+
+  // The surface of a run on the OpenCRG road, fetched once per road name; other runs draw the strip alone.
+  _surfaceFor(run) {
+    const sv = run.startValues || {};
+    const crg = sv["road.generator"] === OPENCRG || sv["road.generatorCode"] === OPENCRG;
+    const name = crg ? sv["road.crg.file"] || DEFAULT_CRG : null;
+    const m = run.meta || {};
+    const key = name && `${name}|${m["road.crg.uStart"]}|${m["road.crg.v"]}`;
+    if (key === this.surfaceKey) return;
+    this.surfaceKey = key;
+    this.setSurface(null);
+    if (!name) return;
+    this.surfaces = this.surfaces || new Map();
+    if (!this.surfaces.has(name)) {
+      this.surfaces.set(name, fetch(`/api/roads/surface?name=${encodeURIComponent(name)}`).then((r) => (r.ok ? r.json() : null)).catch(() => null));
+    }
+    this.surfaces.get(name).then((surface) => {
+      if (surface && this.surfaceKey === key) this.setSurface(surface, m["road.crg.uStart"] ?? surface.u[0], m["road.crg.v"] ?? 0);
+    });
+  }
+
+  _updateSurface(d) {
+    const s = this.surface, E = this.exaggeration;
+    if (s.scaled !== E) { // heights × exaggeration, like the strip
+      const p = s.mesh.geometry.attributes.position.array;
+      for (let k = 0; k < s.heights.length; k++) p[3 * k + 1] = E * s.heights[k];
+      s.mesh.geometry.attributes.position.needsUpdate = true;
+      s.mesh.geometry.computeVertexNormals();
+      s.mesh.geometry.computeBoundingSphere();
+      s.scaled = E;
+    }
+    // the wheel track: the heights the FMU's wheels saw, on the surface
+    const p = s.track.geometry.attributes.position.array;
+    const x0 = Math.floor((d - ROAD_BACK) / ROAD_STEP) * ROAD_STEP;
+    for (let i = 0; i < this.roadN; i++) {
+      const x = x0 + i * ROAD_STEP;
+      p.set([x, E * this.roadHeight(x) + 0.005, 0], 3 * i);
+    }
+    s.track.geometry.attributes.position.needsUpdate = true;
+    s.track.geometry.computeBoundingSphere();
+  }
+
   resize() {
     const w = this.el.clientWidth || 400, h = this.el.clientHeight || 300;
     this.renderer.setSize(w, h, false);
@@ -132,6 +216,7 @@ export class Scene {
   setRun(run) {
     this.run = run;
     const m = run.meta || {};
+    this._surfaceFor(run);
     this.a = m["geometry.frontAxle"] ?? 1.19;
     this.b = m["geometry.rearAxle"] ?? 1.41;
     this.e = m["geometry.engineMount"] ?? 1.29;
@@ -183,6 +268,7 @@ export class Scene {
     this.road.geometry.attributes.color.needsUpdate = true;
     this.road.geometry.computeVertexNormals();
     this.road.geometry.computeBoundingSphere();
+    if (this.surface) this._updateSurface(d);
 
     const pitch = E * th;
     this.ground.position.x = xcg;
