@@ -160,6 +160,13 @@ def start_of(v):
     return v.start
 
 
+def reads_back(x, s):
+    """A value read equals the start value: Strings as text, numbers to the last bit but one."""
+    if isinstance(s, str):
+        return (x or b"").decode() == s
+    return x == pytest.approx(s, rel=1e-15, abs=0)
+
+
 def test_every_variable_readable_with_its_type(new, model_description):
     """In InitializationMode and after steps, every variable can be read through the get function of its base
     type, one by one and all at once, with an in-range value; in InitializationMode variables with a start value
@@ -172,7 +179,7 @@ def test_every_variable_readable_with_its_type(new, model_description):
         check_value(v, x)
         s = start_of(v)
         if s is not None:
-            assert x == pytest.approx(s, rel=1e-15, abs=0), (v.name, x, s)
+            assert reads_back(x, s), (v.name, x, s)
     assert i.call("fmi2ExitInitializationMode") == OK
     for _ in range(50):
         assert i.step(0.002) in (OK, capi.WARNING)
@@ -236,7 +243,7 @@ def test_every_settable_variable_can_be_set_to_its_start_value(new, model_descri
             assert st == OK, (v.name, state, [m.text for m in i.last])
             if state != "Instantiated":
                 st, (x,) = get(i, v)
-                assert st == OK and x == pytest.approx(s, rel=1e-15), (v.name, x, s)
+                assert st == OK and reads_back(x, s), (v.name, x, s)
             n_ok += 1
         else:
             j = fresh()
