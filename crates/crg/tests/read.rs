@@ -215,3 +215,19 @@ fn belgian_block_agrees_with_an_independent_reader() {
         }
     }
 }
+
+#[test]
+fn border_modes_on_a_block_that_starts_at_730_m() {
+    // u0 ≠ 0, so a mode that forgot where the data starts lands elsewhere; every u here is exact in binary
+    let t = read_path(&common::belgian_block(), Keep::Track(0.0)).unwrap().track(0.0).unwrap();
+    let inside = |u| t.height(u, BorderMode::Keep);
+    assert_ne!(inside(733.25), inside(736.75), "premise: the two places differ");
+    // Repeat: period 10 m from 730 m; Reflect: mirrored at 740 m and at 730 m
+    assert_eq!(t.height(743.25, BorderMode::Repeat), inside(733.25));
+    assert_eq!(t.height(726.75, BorderMode::Repeat), inside(736.75));
+    assert_eq!(t.height(743.25, BorderMode::Reflect), inside(736.75));
+    assert_eq!(t.height(726.75, BorderMode::Reflect), inside(733.25));
+    assert_eq!(t.height(743.25, BorderMode::Keep), inside(740.0));
+    assert_eq!(t.height(726.75, BorderMode::Keep), inside(730.0));
+    assert_eq!(t.height(743.25, BorderMode::Zero), 0.0);
+}
