@@ -98,7 +98,9 @@ fn check_case(
         assert_eq!(one[i][2].to_bits(), expected[i][2].to_bits(), "{what}: max");
     }
     // Odd communication steps (17.3 ms, between grid points): a grid point reached through a partial step is the
-    // same exact solution, rounded along another path, so within rounding of the signal's range.
+    // same exact solution, rounded along another path, so within rounding of the signal's range: a few ε per step
+    // (measured: at most 4.1e-12 of the range over 9501 steps, 2·n·ε).
+    let tol = 16.0 * n as f64 * f64::EPSILON;
     let odd = (1..).map(|k| k as f64 * 0.0173);
     let (split, count, _) = run_figures(p, road, speed, comfort_start, seconds, odd);
     assert_eq!(count as usize, n, "{name}: odd steps take every grid point once");
@@ -106,7 +108,7 @@ fn check_case(
         let scale = expected[i][1].abs().max(expected[i][2].abs()).max(f64::MIN_POSITIVE);
         for (k, f) in FIGURES.iter().enumerate() {
             let (a, b) = (split[i][k], expected[i][k]);
-            assert!((a - b).abs() <= 1e-9 * scale, "{name}, {signal:?}, odd steps, {f:?}: {a} against {b}");
+            assert!((a - b).abs() <= tol * scale, "{name}, {signal:?}, odd steps, {f:?}: {a} against {b}");
         }
     }
     sim
