@@ -90,8 +90,15 @@ def test_sweep_report(model, tmp_path):
     _check_statement(kind, html_text)
     for p in d["points"]:
         assert set(FLIGHT_COLUMNS) <= set(p), p
-        assert (p["lift-offs per run"] == 0) if kind == "linear" else p["lift-offs per run"] >= 0
+        air = p["airborne F, s"] + p["airborne R, s"]
+        if kind == "contact":
+            assert (air > 0) == (p["lift-offs per run"] > 0), p
+        else:
+            assert air == 0 and p["lift-offs per run"] == 0, p
     lifted = any(r["liftoff"] for r in d["runs"])
+    assert lifted, "test premise: the class-E road lifts a tyre off at 30 m/s"
+    if kind == "contact":
+        assert any(p["lift-offs per run"] > 0 for p in d["points"]), "test premise: a wheel flies at 30 m/s"
     assert (LINEAR_WARNING in html_text) == (kind == "linear" and lifted)
     assert (REAL_FLIGHTS in html_text) == (kind == "contact" and any(p["lift-offs per run"] for p in d["points"]))
 
