@@ -100,8 +100,9 @@ def test_report_figures_equal_the_runs_own_series(study):
         assert row["crest factor"] == pytest.approx(cf, rel=1e-9), spec.key
         assert row["MTVV m/s²"] == pytest.approx(float(run.max()), rel=1e-6), spec.key
         assert row["crest > 9"] == (cf > 9)
-        T = len(a) * h  # the report takes duration − settle: one sample (h / T = 3e-4) less
-        assert row["VDV/(a_w T^¼)"] == pytest.approx(vdv / (aw * T ** 0.25), rel=h / T)
+        # the report's T is duration − settle (its 3001 samples span 3.0 s plus one sample)
+        assert row["T s"] == pytest.approx(3.5 - SETTLE, rel=1e-12)
+        assert row["VDV/(a_w T^¼)"] == pytest.approx(vdv / (aw * (3.5 - SETTLE) ** 0.25), rel=1e-9)
         air = (s["tire.front.inContact"] < 0.5).sum() * h
         assert row["airborne F s"] == pytest.approx(air, abs=5 * h * (row["lift-offs F"] + 1))
 
