@@ -6,6 +6,8 @@
 //!   `step/calm_contact`, `step/calm_linear`: both on a class-A road, where no tyre lifts and no stop is reached, so
 //!   the two must cost the same (issue 9: a run with no events must not get slower).
 //! * `step/simulation_10ms`: the same through `Simulation::advance_to` directly (no FMI layer).
+//! * `step/simulation_10ms_linear`, `step/simulation_10ms_opencrg_linear`: Spectral and OpenCRG (Belgian block,
+//!   Repeat) with contact and stops off, same speed: the CRG road's cost per step against the spectral one's.
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
 //! * `floor/nalgebra`: the bare update `x = Φx + Γu u + Γw w` (SMatrix 26×26, 26×2, 26×2), the real Φ.
 //! * `floor/hand_loop`: the same as one hand-written 26×30 column-axpy loop on arrays (auto-vectorised).
@@ -136,6 +138,31 @@ fn bench_step(c: &mut Criterion) {
                     black_box(sim.advance_to(k as f64 * COMM));
                 }
                 record("step/simulation_10ms_opencrg", iters, STEPS_PER_COMM, start.elapsed())
+            })
+        });
+    }
+    // Spectral against OpenCRG with contact and stops off, same speed, same process: the roads' own cost, no events.
+    let mut linear = VehicleParams::default();
+    linear.limits.unilateral_contact = false;
+    linear.limits.stops = false;
+    for (id, road) in [
+        ("step/simulation_10ms_linear", RoadParams::default()),
+        ("step/simulation_10ms_opencrg_linear", belgian_block()),
+    ] {
+        let mut sim = Simulation::new(&linear, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut k = 0u64;
+        for _ in 0..200 {
+            k += 1;
+            sim.advance_to(k as f64 * COMM);
+        }
+        g.bench_function(&id[5..], |b| {
+            b.iter_custom(|iters| {
+                let start = Instant::now();
+                for _ in 0..iters {
+                    k += 1;
+                    black_box(sim.advance_to(k as f64 * COMM));
+                }
+                record(id, iters, STEPS_PER_COMM, start.elapsed())
             })
         });
     }
@@ -593,6 +620,13 @@ fn summary(test_mode: bool) {
         "OpenCRG road (Belgian block, Repeat) per internal step: {sim_crg:.1} ns vs {sim:.1} ns Spectral ({:+.1} %); \
          road heights alone {road_crg:.1} ns vs {road:.1} ns",
         100.0 * (sim_crg / sim - 1.0)
+    );
+    let (lin, lin_crg) = (m("step/simulation_10ms_linear"), m("step/simulation_10ms_opencrg_linear"));
+    println!(
+        "   contact and stops off (no events on either road): OpenCRG {lin_crg:.1} ns vs Spectral {lin:.1} ns, \
+         ratio {:.3} (issue 24: within 10 %: {})",
+        lin_crg / lin,
+        verdict(lin_crg <= 1.1 * lin)
     );
     println!("== targets (issue #6), medians of the samples above; printed, never asserted ==");
     if test_mode {
