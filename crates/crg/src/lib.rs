@@ -394,12 +394,46 @@ fn map_u(u: f64, u0: f64, u1: f64, border: BorderMode) -> Option<f64> {
         BorderMode::Keep => Some(u.clamp(u0, u1)),
         BorderMode::Zero => None,
         _ if length <= 0.0 || !u.is_finite() => Some(u.clamp(u0, u1)),
-        BorderMode::Repeat => Some(u0 + (u - u0).rem_euclid(length)),
+        BorderMode::Repeat => Some(u0 + remainder(u - u0, length)),
         BorderMode::Reflect => {
             let x = (u - u0).rem_euclid(2.0 * length);
             Some(u0 + if x > length { 2.0 * length - x } else { x })
         }
     }
+}
+
+/// `x.rem_euclid(length)` (`length` > 0) bit for bit, for x ≥ 0 without the slow exact-remainder loop: the
+/// remainder x − n·length is representable, so computing it from n·length split exactly (Dekker) is exact.
+#[inline]
+pub fn remainder(x: f64, length: f64) -> f64 {
+    let q = x / length;
+    if !(x >= 0.0 && q < (1u64 << 52) as f64) {
+        return x.rem_euclid(length);
+    }
+    let n = q.floor();
+    let (hi, lo) = two_product(n, length);
+    // x − hi is exact (Sterbenz), and so is the true remainder; n may be one off from the rounded quotient
+    let r = (x - hi) - lo;
+    if r < 0.0 {
+        r + length
+    } else if r >= length {
+        r - length
+    } else {
+        r
+    }
+}
+
+/// a·b = hi + lo exactly (Dekker's product with Veltkamp's split; no overflow for the magnitudes of a road).
+#[inline]
+fn two_product(a: f64, b: f64) -> (f64, f64) {
+    let split = |x: f64| {
+        let c = 134_217_729.0 * x; // 2^27 + 1
+        let high = c - (c - x);
+        (high, x - high)
+    };
+    let hi = a * b;
+    let ((ah, al), (bh, bl)) = (split(a), split(b));
+    (hi, ((ah * bh - hi) + ah * bl + al * bh) + al * bl)
 }
 
 /// Linear interpolation in u between the rows around `u` (inside the data).

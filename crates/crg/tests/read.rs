@@ -215,3 +215,31 @@ fn belgian_block_agrees_with_an_independent_reader() {
         }
     }
 }
+
+/// The Repeat border's remainder equals `f64::rem_euclid` bit for bit: the same heights as before it was made
+/// cheaper. Random magnitudes from 1e-3 to 1e9 and lengths from a 1 cm grid's blocks, plus exact multiples.
+#[test]
+fn repeat_remainder_is_rem_euclid_bit_for_bit() {
+    let mut state = 0x2545_f491_4f6c_dd1d_u64;
+    let mut next = move || {
+        state ^= state << 13;
+        state ^= state >> 7;
+        state ^= state << 17;
+        state
+    };
+    let unit = |r: u64| (r >> 11) as f64 / (1u64 << 53) as f64;
+    for _ in 0..2_000_000 {
+        let length = match next() % 3 {
+            0 => 10.0,
+            1 => (1 + next() % 100_000) as f64 * 0.01,
+            _ => 10f64.powf(unit(next()) * 6.0 - 2.0),
+        };
+        let x = match next() % 4 {
+            0 => (next() % 1_000_000) as f64 * length,
+            1 => -10f64.powf(unit(next()) * 9.0),
+            _ => 10f64.powf(unit(next()) * 12.0 - 3.0),
+        };
+        let (fast, exact) = (crg::remainder(x, length), x.rem_euclid(length));
+        assert_eq!(fast.to_bits(), exact.to_bits(), "remainder({x:e}, {length:e}) = {fast:e}, rem_euclid {exact:e}");
+    }
+}
