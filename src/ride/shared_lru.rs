@@ -197,8 +197,10 @@ mod tests {
         });
         let s = store.stats();
         assert_eq!(s.entries, 50);
-        // A key missed by two threads at once is made twice, kept once.
-        assert!(made.load(std::sync::atomic::Ordering::Relaxed) >= 50);
+        // A key missed by two threads at once is made twice, kept once; never evicted here, so each thread misses
+        // each key at most once: more than 4 · 50 values made means the threads did not share them.
+        let made = made.load(std::sync::atomic::Ordering::Relaxed);
+        assert!((50..=4 * 50).contains(&made), "{made} values made for 50 keys in 4 threads");
         assert_eq!(s.hits + s.misses, 8000);
     }
 }

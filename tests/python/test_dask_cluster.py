@@ -115,7 +115,9 @@ def _designs(out: Path):
 def serial_history(fmu_path, tmp_path_factory):
     out = tmp_path_factory.mktemp("serial") / "opt"
     _finish(_optimize(out, fmu_path, ["--serial"], GENERATIONS), "serial optimisation")
-    return _history(out)
+    history = _history(out)
+    assert len(history) >= 6, "premise: the serial run recorded at least its first generation"  # else equal empties pass
+    return history
 
 
 def test_dask_command_line_cluster_gives_the_serial_history(fmu_path, tmp_path, serial_history):
