@@ -2,7 +2,9 @@
 //! importers that drop String parameter bindings (OMSimulator, fmpy's SSP master): `k` in 1 … n picks the k-th
 //! shipped file, 0 stands for any other file (an absolute path), which only the string parameter can name.
 
-use fmi2_cs::fmi2::{ModelError, ModelResult};
+use std::path::Path;
+
+use fmi2_cs::fmi2::{Model, ModelError, ModelResult};
 
 /// The selector's value for `file`: its 1-based position in `shipped`, 0 for a file not among them.
 pub fn index_of(shipped: &[&str], file: &str) -> i32 {
@@ -22,6 +24,42 @@ pub fn file_at(shipped: &[&'static str], variable: &str, index: i32) -> ModelRes
 fn rule(shipped: &[&str]) -> String {
     let items: Vec<String> = shipped.iter().enumerate().map(|(k, s)| format!("{} = {s}", k + 1)).collect();
     format!("it must be 0 (the file the string parameter names) or 1 to {} ({})", shipped.len(), items.join(", "))
+}
+
+/// Checks what each FMU's `tests/shipped.rs` promises of its selector: `shipped` lists exactly the files under `dir`
+/// (relative, `/`-separated) whose names end in `extension`, and the description of the variable `selector` of
+/// `M` names each as "k = file". The error says what differs.
+pub fn check_selector<M: Model>(dir: &Path, extension: &str, shipped: &[&str], selector: &str) -> Result<(), String> {
+    let mut on_disk = Vec::new();
+    list_files(dir, dir, extension, &mut on_disk).map_err(|e| format!("{}: {e}", dir.display()))?;
+    on_disk.sort();
+    let mut listed: Vec<String> = shipped.iter().map(|s| s.to_string()).collect();
+    listed.sort();
+    if listed != on_disk {
+        return Err(format!("{selector} lists {listed:?}, {} holds {on_disk:?}", dir.display()));
+    }
+    let variable = M::variables().iter().find(|v| v.name == selector).ok_or(format!("no variable {selector}"))?;
+    for (k, file) in shipped.iter().enumerate() {
+        let item = format!("{} = {file}", k + 1);
+        if !variable.description.contains(&item) {
+            return Err(format!("the description of {selector} lacks {item:?}: {:?}", variable.description));
+        }
+    }
+    Ok(())
+}
+
+/// The files under `dir` ending in `extension`, as paths relative to `root`.
+fn list_files(root: &Path, dir: &Path, extension: &str, out: &mut Vec<String>) -> std::io::Result<()> {
+    for entry in std::fs::read_dir(dir)? {
+        let path = entry?.path();
+        if path.is_dir() {
+            list_files(root, &path, extension, out)?;
+        } else if path.to_string_lossy().ends_with(extension) {
+            let relative = path.strip_prefix(root).expect("under root").components();
+            out.push(relative.map(|c| c.as_os_str().to_string_lossy()).collect::<Vec<_>>().join("/"));
+        }
+    }
+    Ok(())
 }
 
 #[cfg(test)]
