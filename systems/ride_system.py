@@ -73,13 +73,19 @@ def vehicles(ssp: Path) -> list[str]:
         return sorted(Path(n).stem for n in z.namelist() if n.startswith("parameters/") and n.endswith(".ssv"))
 
 
+def unpack(ssp: Path, into: Path) -> Path:
+    """The SSP unpacked into `into` (libcosimpy loads a system from a folder)."""
+    with zipfile.ZipFile(ssp) as z:
+        z.extractall(into)
+    return into
+
+
 def extract(ssp: Path, vehicle: str, into: Path) -> Path:
     """The SSP unpacked into `into`, its VehicleRide binding pointing at parameters/<vehicle>.ssv."""
     known = vehicles(ssp)
     if vehicle not in known:
         raise SystemExit(f"system-run: --vehicle {vehicle!r} is no parameter set of {ssp.name} (known: {', '.join(known)})")
-    with zipfile.ZipFile(ssp) as z:
-        z.extractall(into)
+    unpack(ssp, into)
     ssd = into / "SystemStructure.ssd"
     text = ssd.read_text(encoding="utf-8")
     new, n = re.subn(r'source="parameters/[^"]+\.ssv"', f'source="parameters/{vehicle}.ssv"', text)

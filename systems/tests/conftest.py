@@ -16,7 +16,13 @@ if str(SYSTEMS) not in sys.path:
     sys.path.insert(0, str(SYSTEMS))
 
 BUILD = ROOT / "build"
-ARTIFACTS = ["VehicleRide.fmu", "RoadProfile.fmu", "DriveCycle.fmu", "ride-on-measured-road.ssp"]
+ARTIFACTS = [
+    "VehicleRide.fmu",
+    "RoadProfile.fmu",
+    "DriveCycle.fmu",
+    "ride-on-measured-road.ssp",
+    "ride-on-belgian-block.ssp",
+]
 
 
 @pytest.fixture(scope="session")
@@ -124,6 +130,30 @@ class Slave:
                 self.fmu.terminate()
         finally:
             self.fmu.freeInstance()
+
+
+@pytest.fixture(scope="session")
+def ssp_schema_errors():
+    """errors(ssp) -> the SSP 1.0 schema's complaints about the package's .ssd and each .ssv (empty: valid); the
+    schemas are the standard's XSD files (systems/schema/ssp-1.0.1), applied with lxml."""
+    import zipfile
+
+    from lxml import etree
+
+    schema_dir = SYSTEMS / "schema" / "ssp-1.0.1"
+    ssd_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureDescription.xsd"))
+    ssv_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureParameterValues.xsd"))
+
+    def errors(ssp: Path) -> list[str]:
+        found = []
+        with zipfile.ZipFile(ssp) as z:
+            for name in z.namelist():
+                schema = ssd_schema if name.endswith(".ssd") else ssv_schema if name.endswith(".ssv") else None
+                if schema is not None and not schema.validate(etree.fromstring(z.read(name))):
+                    found.append(f"{name}: {schema.error_log}")
+        return found
+
+    return errors
 
 
 @pytest.fixture

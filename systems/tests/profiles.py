@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import sys
 from pathlib import Path
 
 import numpy as np
@@ -31,3 +32,25 @@ def cycle_integral(ts: np.ndarray, vs: np.ndarray, t: float) -> float:
     v_t = float(np.interp(t, ts, vs))
     keep = ts < t
     return float(np.trapezoid(np.append(vs[keep], v_t), np.append(ts[keep], t)))
+
+
+def belgian_block():
+    """The shipped Belgian block read by numpy (study/crg_surface.py, independent of crates/crg)."""
+    if str(ROOT) not in sys.path:
+        sys.path.insert(0, str(ROOT))
+    from study.crg_surface import read_krbi
+
+    return read_krbi()
+
+
+def on_the_block(surface, got, u, v) -> int:
+    """Asserts that the heights `got` are z(u, v) of the repeated block (to 1e-9 m, the independent reader's other
+    rounding) and returns how many samples were checked; within 1e-9 m of a join, where the rounding of u decides
+    the side, either end's height passes."""
+    x = np.mod(u - surface.u[0], surface.length)
+    join = np.minimum(x, surface.length - x) < 1e-9
+    diff = np.abs(got[~join] - surface.height(u[~join], v))
+    assert diff.size == 0 or np.max(diff) < 1e-9, (np.max(diff), u[~join][np.argmax(diff)])
+    ends = np.array([surface.height(surface.u[0], v), surface.height(surface.u[-1], v)])
+    assert np.all(np.min(np.abs(got[join, None] - ends), axis=1) < 1e-9)
+    return int((~join).sum())

@@ -79,10 +79,11 @@ def rebind(parameter: str, value: int):
     return edit
 
 
-def test_the_ssd_is_written_for_masters_that_read_only_the_standard_and_their_own_annotation(build):
+@pytest.mark.parametrize("package", ["ride-on-measured-road.ssp", "ride-on-belgian-block.ssp"])
+def test_the_ssd_is_written_for_masters_that_read_only_the_standard_and_their_own_annotation(build, package):
     from lxml import etree
 
-    with zipfile.ZipFile(build / "ride-on-measured-road.ssp") as z:
+    with zipfile.ZipFile(build / package) as z:
         ssd = etree.fromstring(z.read("SystemStructure.ssd"))
         ssvs = {n: etree.fromstring(z.read(n)) for n in z.namelist() if n.endswith(".ssv")}
     system = ssd.find("ssd:System", NS)

@@ -113,26 +113,19 @@ def first_speed(cycle: str) -> float:
     return float(table(CYCLES / cycle)[1][0])
 
 
-def test_the_ssd_and_parameter_sets_validate_against_the_ssp_1_0_schema(build):
-    """The schemas are the standard's SSP 1.0 XSD files (systems/schema/ssp-1.0.1), applied with lxml."""
-    from lxml import etree
-
-    schema_dir = ride_system.ROOT / "systems" / "schema" / "ssp-1.0.1"
-    ssd_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureDescription.xsd"))
-    ssv_schema = etree.XMLSchema(file=str(schema_dir / "SystemStructureParameterValues.xsd"))
-    with zipfile.ZipFile(build / "ride-on-measured-road.ssp") as z:
-        ssd = etree.fromstring(z.read("SystemStructure.ssd"))
-        assert ssd_schema.validate(ssd), ssd_schema.error_log
-        ssvs = [n for n in z.namelist() if n.endswith(".ssv")]
-        assert len(ssvs) == 2
-        for name in ssvs:
-            doc = etree.fromstring(z.read(name))
-            assert ssv_schema.validate(doc), (name, ssv_schema.error_log)
+def test_the_ssd_and_parameter_sets_validate_against_the_ssp_1_0_schema(build, ssp_schema_errors, tmp_path):
+    ssp = build / "ride-on-measured-road.ssp"
+    with zipfile.ZipFile(ssp) as z:
+        assert len([n for n in z.namelist() if n.endswith(".ssv")]) == 2
+        ssd = z.read("SystemStructure.ssd").decode()
+    assert ssp_schema_errors(ssp) == []
     # The schema does reject a broken description: a connector of no kind the standard knows, a connection
     # without its start connector.
     for old, new in [('kind="output"', 'kind="sideways"'), ('startConnector="speed"', "")]:
-        text = etree.tostring(ssd).decode().replace(old, new, 1)
-        assert not ssd_schema.validate(etree.fromstring(text)), old
+        broken = tmp_path / "broken.ssp"
+        with zipfile.ZipFile(broken, "w") as z:
+            z.writestr("SystemStructure.ssd", ssd.replace(old, new, 1))
+        assert ssp_schema_errors(broken) != [], old
 
 
 def test_an_unknown_variable_in_a_connection_is_libcosims_error_not_a_crash(build, tmp_path):

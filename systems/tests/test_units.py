@@ -9,6 +9,8 @@ import pytest
 
 from profiles import CYCLES, PROFILES, cycle_integral, external_height, table
 
+H_UNIT = 1e-3  # the communication step of the runs below, s
+
 
 @pytest.mark.parametrize("name", ["RoadProfile.fmu", "DriveCycle.fmu", "VehicleRide.fmu"])
 def test_fmpy_validates_the_fmu(build, name):
@@ -158,3 +160,55 @@ def test_the_profile_selector_plays_the_bump(build, slave):
     assert np.array_equal(got, external_height(xs, hs, x))
     assert s.get("profile.endDistance") == 200.0
     s.close()
+
+
+def test_road_profile_plays_the_belgian_block_as_vehicle_ride_sees_it(build, slave):
+    """profile.source = OpenCRG: RoadProfile.height at VehicleRide's distance is VehicleRide's road.front.height
+    with the same file, v (between long sections), uStart and border mode, to the bit, over three 10 m blocks."""
+    crg = {"v": 0.755, "uStart": 731.25, "borderMode": 2}
+    vehicle = slave(build / "VehicleRide.fmu")
+    vehicle.start(**{"road.generator": 5, "vehicle.speed": 11.0, **{f"road.crg.{k}": x for k, x in crg.items()}})
+    road = slave(build / "RoadProfile.fmu")
+    road.start(**{"profile.source": 2, **{f"crg.{k}": x for k, x in crg.items()}})
+    assert road.get("crg.file") == "opencrg/belgian_block.crg" and road.get("crg.fileIndex") == 1
+    refs = [vehicle.vr("vehicle.distance"), vehicle.vr("road.front.height")]
+    n = 3000
+    ride = np.empty((n, 2))
+    got = np.empty(n)
+    for i in range(n):
+        vehicle.fmu.doStep(i * H_UNIT, H_UNIT)
+        ride[i] = vehicle.fmu.getReal(refs)
+        road.set(distance=ride[i, 0])
+        got[i] = road.get("height")
+    assert ride[-1, 0] > 30.0  # past two joins of the repeated block
+    assert np.array_equal(got, ride[:, 1]), np.max(np.abs(got - ride[:, 1]))
+    assert np.ptp(got) > 0.01
+    # the span of the data as distances from uStart
+    assert (road.get("profile.startDistance"), road.get("profile.endDistance")) == (-1.25, 8.75)
+
+
+
+def test_road_profile_ships_the_belgian_block_with_its_licence(build):
+    import zipfile
+
+    from profiles import ROOT
+
+    with zipfile.ZipFile(build / "RoadProfile.fmu") as z:
+        for name in ("belgian_block.crg", "LICENSE", "NOTICE-OpenCRG.txt"):
+            assert z.read(f"resources/opencrg/{name}") == (ROOT / "resources" / "opencrg" / name).read_bytes(), name
+        assert {"resources/iso8608-class-c.csv", "resources/bump.csv"} <= set(z.namelist())
+
+
+def test_null_resource_location_refuses_the_shipped_crg_name_with_one_sentence(build, slave):
+    from fmpy.fmi1 import FMICallException
+
+    s = slave(build / "RoadProfile.fmu", resource_location=False)
+    s.fmu.setupExperiment(startTime=0.0)
+    s.set(**{"profile.sourceCode": 2})
+    s.fmu.enterInitializationMode()
+    with pytest.raises(FMICallException):
+        s.fmu.exitInitializationMode()
+    said = [m for m in s.messages if "crg.file" in m]
+    assert len(said) == 1, s.messages
+    assert ('crg.file = "opencrg/belgian_block.crg" names a file in the FMU\'s resources folder, but there is none: '
+            "the importer passed no resource location (fmuResourceLocation = NULL); give an absolute path instead.") in said[0]
