@@ -68,6 +68,8 @@ def test_under_libcosim_the_front_wheel_rides_the_belgian_block(build, tmp_path,
     assert distance[-1] == pytest.approx(SPEED * stop, rel=1e-12)
     checked = on_the_block(surface, front[2:], FIRST_U + distance[:-2], V)
     assert checked > 3900
+    # libcosim reads the outputs after initialisation: the first two steps see the block at distance 0
+    on_the_block(surface, front[:2], np.full(2, FIRST_U), V)
     # Neither the default table (what an ignored profile.sourceCode binding plays) nor the other track (an ignored
     # crg.v) passes: both differ by centimetres.
     xs, hs = table(PROFILES / "iso8608-class-c.csv")
@@ -103,6 +105,7 @@ def test_fmpy_ssp_rides_the_same_block(build, tmp_path, surface):
     stop = 4.0
     run = fmpy_ssp.simulate(build / SSP, stop, H)
     front, distance = run["VehicleRide.road.front.height"], run["VehicleRide.vehicle.distance"]
+    assert front[0] == 0.0  # fmpy.ssp starts the connectors at 0.0, not at RoadProfile's height after initialisation
     checked = on_the_block(surface, front[2:], FIRST_U + distance[:-2], V)
     assert checked > 3900
     libcosim = libcosim_run(build, tmp_path, stop)
