@@ -57,15 +57,19 @@ def test_the_package_validates_against_the_ssp_1_0_schema(build, ssp_schema_erro
     assert ssp_schema_errors(build / SSP) == []
 
 
-def test_under_libcosim_the_front_wheel_rides_the_belgian_block(build, tmp_path, surface):
-    stop = 4.0  # 33 m: the 10 m block repeated three times
-    run = libcosim_run(build, tmp_path, stop)
+@pytest.mark.parametrize("kmh", [30, 60])
+def test_under_libcosim_the_front_wheel_rides_the_belgian_block(build, tmp_path, surface, kmh):
+    """At the .ssd's 30 km/h and rebound to 60 km/h, the pavé study's cobblestone and proving-ground speeds."""
+    stop = 4.0  # 33 m or 67 m: the 10 m block repeated three or six times
+    speed = kmh / 3.6
+    edit = None if kmh == 30 else (lambda t: rebind(t, "vehicle.speed", "Real", repr(SPEED), repr(speed)))
+    run = libcosim_run(build, tmp_path, stop, edit)
     front, height, distance = run["VehicleRide.road.front.height"], run["RoadProfile.height"], run["VehicleRide.vehicle.distance"]
     # the loop: RoadProfile gets the distance one step behind, VehicleRide its height one step later
     assert np.array_equal(run["RoadProfile.distance"][1:], distance[:-1])
     assert np.array_equal(front[1:], height[:-1])
     assert np.array_equal(front, run["VehicleRide.road.heightInput"])
-    assert distance[-1] == pytest.approx(SPEED * stop, rel=1e-12)
+    assert distance[-1] == pytest.approx(speed * stop, rel=1e-12)
     checked = on_the_block(surface, front[2:], FIRST_U + distance[:-2], V)
     assert checked > 3900
     # libcosim reads the outputs after initialisation: the first two steps see the block at distance 0
