@@ -1,4 +1,4 @@
-"""The second SSP, ride-on-belgian-block (issue 27): VehicleRide on the External road, fed RoadProfile.height, and
+"""The second SSP, ride-on-belgian-block: VehicleRide on the External road, fed RoadProfile.height, and
 RoadProfile on the OpenCRG Belgian block (profile.sourceCode = 2, crg.fileIndex = 1, crg.v = 0.75 m, Repeat), at
 the pavé study's 30 km/h, under libcosim and fmpy.ssp.
 
