@@ -8,6 +8,11 @@
  *   lifecycle SO GUID rss N       RSS (from /proc/self/statm) around N instantiate/free cycles and N get/free
  *                                 FMU-state cycles, after a warm-up of N/10 cycles each; prints one JSON line.
  *                                 (Linux only.)
+ *   lifecycle SO GUID reload N    N times: load the library, instantiate, initialize, 200 steps (every output read
+ *                                 after every step), free, unload it and check that it is really gone (no pinning);
+ *                                 every load's outputs must equal the first load's bit for bit. Run under valgrind,
+ *                                 memory the library keeps in process-wide stores would show as lost (its statics
+ *                                 unmapped with it). (Linux/POSIX only.)
  *   lifecycle SO GUID trace N K OUT STATE VR...
  *                                 N steps of 1 ms from t = 0 with an input change every second; after every step
  *                                 the Reals VR... are appended to OUT (native little-endian doubles, N rows); the
@@ -126,7 +131,7 @@ static void *sym(void *lib, const char *name) {
     return p;
 }
 
-static void load(const char *so) {
+static void *load(const char *so) {
     void *lib = open_library(so);
     if (!lib) {
         fprintf(stderr, "loading %s: %s\n", so, load_error());
@@ -152,7 +157,8 @@ static void load(const char *so) {
     *(void **)&SerializeFMUstate = sym(lib, "fmi2SerializeFMUstate");
     *(void **)&DeSerializeFMUstate = sym(lib, "fmi2DeSerializeFMUstate");
     *(void **)&SetDebugLogging = sym(lib, "fmi2SetDebugLogging");
-    /* the library stays loaded until exit, so that leak reports keep its symbols */
+    /* the library stays loaded until exit (but in the reload mode), so that leak reports keep its symbols */
+    return lib;
 }
 
 /* value references of the model description (checked by the Python tests against modelDescription.xml) */
@@ -317,6 +323,59 @@ static int rss(const char *guid, int n) {
     return failures ? 1 : 0;
 }
 
+/* One drive on a fresh load of the library: every output after every step into rows (steps x outputs). */
+static void reload_drive(const char *so, const char *guid, double *rows, int steps, size_t n) {
+    void *lib = load(so);
+    fmi2ValueReference out[VR_OUT_LAST - VR_OUT_FIRST + 1];
+    for (size_t k = 0; k < n; k++) out[k] = VR_OUT_FIRST + (fmi2ValueReference)k;
+    fmi2Component c = Instantiate("reload", fmi2CoSimulation, guid, NULL, &callbacks, fmi2False, fmi2False);
+    if (!c) {
+        fprintf(stderr, "fmi2Instantiate returned NULL\n");
+        failures++;
+    } else {
+        EXPECT(SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2True, steps * 0.001), fmi2OK);
+        EXPECT(EnterInitializationMode(c), fmi2OK);
+        EXPECT(ExitInitializationMode(c), fmi2OK);
+        for (int k = 0; k < steps; k++) {
+            EXPECT(DoStep(c, k * 0.001, 0.001, fmi2True), fmi2OK);
+            EXPECT(GetReal(c, out, n, rows + (size_t)k * n), fmi2OK);
+        }
+        EXPECT(Terminate(c), fmi2OK);
+        FreeInstance(c);
+    }
+    if (dlclose(lib) != 0) {
+        fprintf(stderr, "dlclose: %s\n", dlerror());
+        failures++;
+    }
+    /* RTLD_NOLOAD finds the library only if it is still mapped: an unload that did not happen proves nothing */
+    void *still = dlopen(so, RTLD_NOW | RTLD_NOLOAD);
+    if (still) {
+        fprintf(stderr, "the library stayed loaded after dlclose\n");
+        failures++;
+        dlclose(still);
+    }
+}
+
+static int reload(const char *so, const char *guid, int loads) {
+    enum { STEPS = 200 };
+    size_t n = VR_OUT_LAST - VR_OUT_FIRST + 1;
+    double *first = malloc(STEPS * n * sizeof *first), *again = malloc(STEPS * n * sizeof *again);
+    int differing = 0;
+    quiet = 1;
+    for (int k = 0; k < loads; k++) {
+        reload_drive(so, guid, k == 0 ? first : again, STEPS, n);
+        if (k > 0 && memcmp(first, again, STEPS * n * sizeof *first) != 0) {
+            fprintf(stderr, "load %d: the outputs differ from the first load's\n", k + 1);
+            differing++;
+        }
+    }
+    free(first);
+    free(again);
+    printf("reload: %d loads, %d failures, %d loads with outputs other than the first's\n", loads, failures,
+           differing);
+    return failures || differing ? 1 : 0;
+}
+
 #endif
 
 /* Steps first..last-1 of the trace experiment: t = k h exactly as every platform computes it, an input change at
@@ -415,10 +474,13 @@ static int trace(int argc, char **argv, int resume) {
 
 int main(int argc, char **argv) {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s SO GUID lifecycle | rss N | trace N K OUT STATE VR... | resume N K OUT STATE VR...\n",
+        fprintf(stderr, "usage: %s SO GUID lifecycle | reload N | rss N | trace N K OUT STATE VR... | resume N K OUT STATE VR...\n",
                 argv[0]);
         return 2;
     }
+#ifndef _WIN32
+    if (strcmp(argv[3], "reload") == 0) return reload(argv[1], argv[2], argc > 4 ? atoi(argv[4]) : 3);
+#endif
     load(argv[1]);
     if (strcmp(argv[3], "lifecycle") == 0) return lifecycle(argv[2]);
     if (strcmp(argv[3], "trace") == 0) return trace(argc, argv, 0);

@@ -4,6 +4,10 @@ not by Python, whose interpreter would drown a leak checker in noise.
 * test_memcheck_lifecycle: scripts/memcheck runs a full lifecycle (instantiate, set up, initialize, 1000 steps,
   get/set, get/set/serialize/deserialize/free FMU states, a refused call, reset, second run, free) under valgrind
   memcheck with --errors-for-leak-kinds=definite,indirect: zero invalid accesses, zero leaks.
+* test_memcheck_reload: scripts/memcheck --reload loads the library, drives it and unloads it, three times, under
+  valgrind: what the library kept past its unload (its process-wide stores, any heap a static owns) would then be
+  unreachable, a definite or indirect leak; there must be none. test_host_reload_without_valgrind: the unload
+  really happens (no pinning), and each load's outputs equal the first load's bit for bit.
 * test_rss_is_flat: 10 000 instantiate/free cycles and 10 000 get/free FMU-state cycles, RSS from
   /proc/self/statm before and after (after a warm-up of 1 000 cycles). Bound: growth < 1 MiB for each. Why that
   bound: one instance (model with its defaults, logger, variable index) or one FMU state (a clone of the model;
@@ -67,6 +71,27 @@ def test_host_lifecycle_without_valgrind(host):
     r = subprocess.run([str(exe), str(so), guid, "lifecycle"], capture_output=True, text=True, timeout=60)
     assert r.returncode == 0, r.stdout + r.stderr[-3000:]
     assert "lifecycle: 0 failures" in r.stdout
+
+
+def test_host_reload_without_valgrind(host):
+    exe, so, guid = host
+    r = subprocess.run([str(exe), str(so), guid, "reload", "5"], capture_output=True, text=True, timeout=60)
+    assert r.returncode == 0, r.stdout + r.stderr[-3000:]
+    assert "reload: 5 loads, 0 failures, 0 loads with outputs other than the first's" in r.stdout
+
+
+def test_memcheck_reload(request, fmu_path):
+    r = subprocess.run([str(ROOT / "scripts" / "memcheck"), "--reload", str(fmu_path)], capture_output=True,
+                       text=True, timeout=600)
+    if r.returncode == 77:
+        pytest.skip(f"valgrind is not installed and could not be installed: {r.stderr.strip()}")
+    assert r.returncode == 0, r.stdout + r.stderr[-6000:]
+    assert "reload: 3 loads, 0 failures, 0 loads with outputs other than the first's" in r.stdout
+    assert "ERROR SUMMARY: 0 errors" in r.stdout
+    assert "definitely lost: 0 bytes" in r.stdout and "indirectly lost: 0 bytes" in r.stdout
+    for line in r.stdout.splitlines():
+        if "reload:" in line or "definitely lost" in line or "indirectly lost" in line:
+            report(request, f"test_memory: {line}")
 
 
 def test_memcheck_lifecycle(request, fmu_path):
