@@ -27,8 +27,9 @@ impl Model for RideModel {
     }
 
     fn guid() -> &'static str {
-        static GUID: OnceLock<String> = OnceLock::new();
-        GUID.get_or_init(crate::description::guid::<RideModel>)
+        // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
+        static GUID: OnceLock<crate::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(crate::description::braced_guid::<RideModel>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {

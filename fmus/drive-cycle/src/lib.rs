@@ -259,8 +259,9 @@ impl Model for DriveCycle {
     }
 
     fn guid() -> &'static str {
-        static GUID: OnceLock<String> = OnceLock::new();
-        GUID.get_or_init(fmi2_cs::description::guid::<DriveCycle>)
+        // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
+        static GUID: OnceLock<fmi2_cs::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(fmi2_cs::description::braced_guid::<DriveCycle>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {

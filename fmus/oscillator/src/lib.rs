@@ -234,8 +234,9 @@ impl Model for Oscillator {
     }
 
     fn guid() -> &'static str {
-        static GUID: OnceLock<String> = OnceLock::new();
-        GUID.get_or_init(fmi2_cs::description::guid::<Oscillator>)
+        // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
+        static GUID: OnceLock<fmi2_cs::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(fmi2_cs::description::braced_guid::<Oscillator>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {

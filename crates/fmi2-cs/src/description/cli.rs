@@ -25,7 +25,7 @@ pub fn generate<M: Model>() -> Result<String, String> {
     if M::guid() != guid {
         return Err(format!(
             "{}::guid() returns {} but the description's content GUID is {guid}; implement Model::guid with \
-             vehicle_ride::description::guid::<Self>() (cached in a OnceLock).",
+             vehicle_ride::description::braced_guid::<Self>() (cached in a OnceLock).",
             std::any::type_name::<M>(),
             M::guid()
         ));

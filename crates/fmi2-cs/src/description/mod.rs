@@ -47,11 +47,29 @@ pub fn model_description_xml<M: Model>(guid: &str) -> String {
 /// Name-based (v5) UUID of the description written with an empty GUID, as `{xxxxxxxx-xxxx-...}`:
 /// it changes exactly when the description's content changes.
 pub fn guid<M: Model>() -> String {
+    braced_guid::<M>().as_str().to_owned()
+}
+
+/// [`guid`] held inline, for the `static` cache behind `Model::guid`: a cached `String` would stay on the heap,
+/// unreachable, each time the library is unloaded.
+pub fn braced_guid<M: Model>() -> BracedGuid {
     // Namespace: the v5 UUID of a fixed URN in the URL namespace (fixed forever: it names the crate this
     // layer grew up in, and changing it would change every model's GUID).
     let namespace = uuid::Uuid::new_v5(&uuid::Uuid::NAMESPACE_URL, b"urn:vehicle-ride:modelDescription");
     let xml = model_description_xml::<M>("");
-    uuid::Uuid::new_v5(&namespace, xml.as_bytes()).braced().to_string()
+    let mut text = [0; uuid::fmt::Braced::LENGTH];
+    uuid::Uuid::new_v5(&namespace, xml.as_bytes()).braced().encode_lower(&mut text);
+    BracedGuid(text)
+}
+
+/// A GUID's text in braces, 38 ASCII bytes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct BracedGuid([u8; uuid::fmt::Braced::LENGTH]);
+
+impl BracedGuid {
+    pub fn as_str(&self) -> &str {
+        std::str::from_utf8(&self.0).expect("a UUID's text is ASCII")
+    }
 }
 
 /// The variable table as Markdown (name, causality and variability, type, unit, start, description).
