@@ -5,6 +5,7 @@
 mod ride_model;
 mod run;
 mod start_probe;
+mod unload;
 pub mod variables;
 
 pub use ride_model::*;

@@ -75,6 +75,11 @@ pub fn clear_shared_discretizations() {
     SHARED.clear();
 }
 
+/// Gives the store's memory back (see `SharedLru::release`); `false` if another thread held it.
+pub(crate) fn release_shared_discretizations() -> bool {
+    SHARED.release()
+}
+
 impl Discrete {
     /// The exact step of `h` for `ss`: from the process's store if an instance computed it already (the same bits:
     /// the value is a pure function of the key), else computed and kept there.

@@ -27,6 +27,15 @@ mod shared_lru;
 mod simulation;
 pub use shared_lru::StoreStats;
 
+/// Gives the memory of the process-wide stores (road segments, discretisations) back, entries and maps, for the
+/// library's unload, when nothing will read them again; an instance still holding a value keeps it. Never blocks
+/// and never panics; `false` if a store was held by another thread and left as it was.
+pub fn release_shared_stores() -> bool {
+    let segments = road::release_shared_segments();
+    let discretizations = discretize::release_shared_discretizations();
+    segments && discretizations
+}
+
 pub use road::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use run_statistics::{Figure, RunStatistics, N_STATISTICS, STATISTICS_SIGNALS};

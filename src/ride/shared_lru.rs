@@ -3,7 +3,7 @@
 //! at once compute in parallel (the same key computes the same bits, so whichever insert wins is the same value).
 use std::collections::{BTreeMap, HashMap};
 use std::hash::Hash;
-use std::sync::{Arc, Mutex, MutexGuard};
+use std::sync::{Arc, Mutex, MutexGuard, TryLockError};
 
 /// Bytes counted per entry on top of its value: the map's and the order's bookkeeping.
 const ENTRY_OVERHEAD: usize = 96;
@@ -75,6 +75,25 @@ impl<K: Hash + Eq + Clone, V> SharedLru<K, V> {
 
     pub fn stats(&self) -> StoreStats {
         self.lock().stats
+    }
+
+    /// Gives every entry's memory and the maps' own back (new, unallocated maps), for the library's unload.
+    /// Never blocks and never panics: if another thread holds the lock (a thread that Windows ended at process
+    /// exit still holds it), the store is left as it is and `false` returned.
+    pub fn release(&self) -> bool {
+        let mut inner = match self.inner.try_lock() {
+            Ok(inner) => inner,
+            Err(TryLockError::Poisoned(poisoned)) => poisoned.into_inner(),
+            Err(TryLockError::WouldBlock) => return false,
+        };
+        // The same hasher: a new RandomState would read the thread's keys, at exit or unload.
+        let hasher = inner.map.hasher().clone();
+        let map = std::mem::replace(&mut inner.map, HashMap::with_hasher(hasher));
+        let order = std::mem::take(&mut inner.order);
+        inner.stats = StoreStats { limit: inner.stats.limit, ..StoreStats::default() };
+        drop(inner);
+        drop((map, order));
+        true
     }
 }
 
@@ -170,6 +189,40 @@ mod tests {
         assert_eq!(store.stats().entries, 2);
         store.set_limit(0);
         assert_eq!((store.stats().entries, store.stats().bytes), (0, 0));
+    }
+
+    #[test]
+    fn release_gives_the_maps_back_and_keeps_the_limit() {
+        let store = SharedLru::<u32, Vec<u8>>::new(1 << 20);
+        for k in 0..100 {
+            store.get_or_insert_with(k, || value(10), Vec::len);
+        }
+        let held = store.get_or_insert_with(7, || value(99), Vec::len);
+        assert!(store.release());
+        let inner = store.lock();
+        assert_eq!((inner.map.capacity(), inner.order.len()), (0, 0), "new maps, not cleared ones");
+        assert_eq!(inner.stats, super::StoreStats { limit: 1 << 20, ..Default::default() });
+        drop(inner);
+        // A value an instance still holds lives on; the store makes the next one afresh.
+        assert_eq!(*held, value(10));
+        assert_eq!(*store.get_or_insert_with(7, || value(11), Vec::len), value(11));
+    }
+
+    #[test]
+    fn release_neither_blocks_nor_panics_on_a_held_or_poisoned_lock() {
+        let store = SharedLru::<u32, Vec<u8>>::new(1 << 20);
+        store.get_or_insert_with(1, || value(10), Vec::len);
+        let held = store.lock();
+        std::thread::scope(|s| assert!(!s.spawn(|| store.release()).join().unwrap()));
+        drop(held);
+        assert_eq!(store.stats().entries, 1, "left as it was");
+        let poison = std::panic::catch_unwind(std::panic::AssertUnwindSafe(|| {
+            let _guard = store.lock();
+            panic!("poisons the lock");
+        }));
+        assert!(poison.is_err() && store.inner.is_poisoned());
+        assert!(store.release());
+        assert_eq!(store.stats().entries, 0);
     }
 
     #[test]

@@ -41,6 +41,7 @@ pub use harmonic::HarmonicComponent;
 pub use opencrg::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use params::{Generator, RoadClass, RoadParams, MAX_FREQUENCY_LIMIT, MAX_WAVINESS, MIN_FREQUENCY_LIMIT, N0};
 pub use rng::seed_uniforms;
+pub(crate) use segment_store::release_shared_segments;
 pub use segment_store::{
     clear_shared_segments, set_shared_segment_limit, shared_segments, DEFAULT_LIMIT_MIB, LIMIT_VARIABLE,
 };

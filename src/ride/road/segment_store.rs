@@ -51,3 +51,8 @@ pub fn set_shared_segment_limit(bytes: usize) {
 pub fn clear_shared_segments() {
     SEGMENTS.clear();
 }
+
+/// Gives the store's memory back (see `SharedLru::release`); `false` if another thread held it.
+pub(crate) fn release_shared_segments() -> bool {
+    SEGMENTS.release()
+}
