@@ -22,11 +22,6 @@ from .runner import STALL_SECONDS
 
 ROOT = Path(__file__).resolve().parents[1]
 
-# The FMU shares road segments between the instances of a process (up to 32 MiB). A server drives from many threads,
-# and the segments freed there stay in glibc's per-thread arenas: 200 drives left the server 340 MB larger with the
-# store, 40 MB without (vpg/tests/test_load.py). So the server turns it off unless its user sets it.
-os.environ.setdefault("VEHICLE_RIDE_ROAD_CACHE_MIB", "0")
-
 
 def default_data_dir() -> Path:
     """The user's data folder as the platform has it (~/.local/share on Linux, or $XDG_DATA_HOME)."""
