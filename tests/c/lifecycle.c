@@ -13,6 +13,9 @@
  *                                 every load's outputs must equal the first load's bit for bit. Run under valgrind,
  *                                 memory the library keeps in process-wide stores would show as lost (its statics
  *                                 unmapped with it). (Linux/POSIX only.)
+ *   lifecycle SO GUID unload N URI
+ *                                 the same for any FMU of the workspace (no value references): N times load,
+ *                                 instantiate with resources at URI, initialize, 10 steps, free, unload.
  *   lifecycle SO GUID trace N K OUT STATE VR...
  *                                 N steps of 1 ms from t = 0 with an input change every second; after every step
  *                                 the Reals VR... are appended to OUT (native little-endian doubles, N rows); the
@@ -323,6 +326,20 @@ static int rss(const char *guid, int n) {
     return failures ? 1 : 0;
 }
 
+/* Unloads the library and checks that it is gone (RTLD_NOLOAD finds it only if it is still mapped). */
+static void unload(void *lib, const char *so) {
+    if (dlclose(lib) != 0) {
+        fprintf(stderr, "dlclose: %s\n", dlerror());
+        failures++;
+    }
+    void *still = dlopen(so, RTLD_NOW | RTLD_NOLOAD);
+    if (still) {
+        fprintf(stderr, "the library stayed loaded after dlclose\n");
+        failures++;
+        dlclose(still);
+    }
+}
+
 /* One drive on a fresh load of the library: every output after every step into rows (steps x outputs). */
 static void reload_drive(const char *so, const char *guid, double *rows, int steps, size_t n) {
     void *lib = load(so);
@@ -343,17 +360,29 @@ static void reload_drive(const char *so, const char *guid, double *rows, int ste
         EXPECT(Terminate(c), fmi2OK);
         FreeInstance(c);
     }
-    if (dlclose(lib) != 0) {
-        fprintf(stderr, "dlclose: %s\n", dlerror());
-        failures++;
+    unload(lib, so); /* an unload that did not happen would prove nothing */
+}
+
+static int unload_cycles(const char *so, const char *guid, int loads, const char *resources) {
+    quiet = 1;
+    for (int k = 0; k < loads; k++) {
+        void *lib = load(so);
+        fmi2Component c = Instantiate("unload", fmi2CoSimulation, guid, resources, &callbacks, fmi2False, fmi2False);
+        if (!c) {
+            fprintf(stderr, "fmi2Instantiate returned NULL\n");
+            failures++;
+        } else {
+            EXPECT(SetupExperiment(c, fmi2False, 0.0, 0.0, fmi2False, 0.0), fmi2OK);
+            EXPECT(EnterInitializationMode(c), fmi2OK);
+            EXPECT(ExitInitializationMode(c), fmi2OK);
+            for (int j = 0; j < 10; j++) EXPECT(DoStep(c, j * 0.001, 0.001, fmi2True), fmi2OK);
+            EXPECT(Terminate(c), fmi2OK);
+            FreeInstance(c);
+        }
+        unload(lib, so);
     }
-    /* RTLD_NOLOAD finds the library only if it is still mapped: an unload that did not happen proves nothing */
-    void *still = dlopen(so, RTLD_NOW | RTLD_NOLOAD);
-    if (still) {
-        fprintf(stderr, "the library stayed loaded after dlclose\n");
-        failures++;
-        dlclose(still);
-    }
+    printf("unload: %d loads, %d failures\n", loads, failures);
+    return failures ? 1 : 0;
 }
 
 static int reload(const char *so, const char *guid, int loads) {
@@ -474,12 +503,13 @@ static int trace(int argc, char **argv, int resume) {
 
 int main(int argc, char **argv) {
     if (argc < 4) {
-        fprintf(stderr, "usage: %s SO GUID lifecycle | reload N | rss N | trace N K OUT STATE VR... | resume N K OUT STATE VR...\n",
+        fprintf(stderr, "usage: %s SO GUID lifecycle | reload N | unload N URI | rss N | trace N K OUT STATE VR... | resume N K OUT STATE VR...\n",
                 argv[0]);
         return 2;
     }
 #ifndef _WIN32
     if (strcmp(argv[3], "reload") == 0) return reload(argv[1], argv[2], argc > 4 ? atoi(argv[4]) : 3);
+    if (strcmp(argv[3], "unload") == 0 && argc > 5) return unload_cycles(argv[1], argv[2], atoi(argv[4]), argv[5]);
 #endif
     load(argv[1]);
     if (strcmp(argv[3], "lifecycle") == 0) return lifecycle(argv[2]);

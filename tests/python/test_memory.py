@@ -8,6 +8,8 @@ not by Python, whose interpreter would drown a leak checker in noise.
   valgrind: what the library kept past its unload (its process-wide stores, any heap a static owns) would then be
   unreachable, a definite or indirect leak; there must be none. test_host_reload_without_valgrind: the unload
   really happens (no pinning), and each load's outputs equal the first load's bit for bit.
+  test_memcheck_unload_system_fmus: the same load/instantiate/free/unload cycles for the workspace's other FMUs
+  (Oscillator, RoadProfile, DriveCycle, built beside the vehicle by ./fmu-build).
 * test_rss_is_flat: 10 000 instantiate/free cycles and 10 000 get/free FMU-state cycles, RSS from
   /proc/self/statm before and after (after a warm-up of 1 000 cycles). Bound: growth < 1 MiB for each. Why that
   bound: one instance (model with its defaults, logger, variable index) or one FMU state (a clone of the model;
@@ -92,6 +94,26 @@ def test_memcheck_reload(request, fmu_path):
     for line in r.stdout.splitlines():
         if "reload:" in line or "definitely lost" in line or "indirectly lost" in line:
             report(request, f"test_memory: {line}")
+
+
+@pytest.mark.parametrize("name", ["Oscillator", "RoadProfile", "DriveCycle"])
+def test_memcheck_unload_system_fmus(request, fmu_path, name):
+    fmu = ROOT / "build" / f"{name}.fmu"
+    if not fmu.is_file():
+        pytest.fail(f"{fmu} does not exist: ./fmu-build builds it beside {fmu_path.name}")
+    r = subprocess.run([str(ROOT / "scripts" / "memcheck"), "--unload", str(fmu)], capture_output=True, text=True,
+                       timeout=600)
+    if r.returncode == 77:
+        pytest.skip(f"valgrind is not installed and could not be installed: {r.stderr.strip()}")
+    assert r.returncode == 0, r.stdout + r.stderr[-6000:]
+    assert "unload: 3 loads, 0 failures" in r.stdout
+    assert "ERROR SUMMARY: 0 errors" in r.stdout
+    # valgrind prints no loss lines when every block was freed
+    assert ("definitely lost: 0 bytes" in r.stdout and "indirectly lost: 0 bytes" in r.stdout
+            or "All heap blocks were freed" in r.stdout), r.stdout
+    report(request, f"test_memory: {name}: " + " / ".join(
+        line.removeprefix("memcheck: ") for line in r.stdout.splitlines() if "unload:" in line or "lost:" in line
+        or "All heap" in line))
 
 
 def test_memcheck_lifecycle(request, fmu_path):
