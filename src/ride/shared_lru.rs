@@ -174,33 +174,54 @@ mod tests {
 
     #[test]
     fn threads_share_one_value_per_key() {
+        use std::sync::atomic::{AtomicUsize, Ordering::Relaxed};
+        use std::sync::{Arc, Barrier};
         let store = SharedLru::<u32, Vec<u8>>::new(1 << 20);
-        let made = std::sync::atomic::AtomicUsize::new(0);
-        std::thread::scope(|s| {
-            for t in 0..4 {
-                let (store, made) = (&store, &made);
-                s.spawn(move || {
-                    for i in 0..2000u32 {
-                        let k = (i * 7 + t) % 50;
-                        let v = store.get_or_insert_with(
-                            k,
+        let made = AtomicUsize::new(0);
+        // Key 0 first: each thread's `make` waits for all four, so all four miss it at once and race to insert.
+        let all_missed = Barrier::new(4);
+        let held: Vec<Vec<Arc<Vec<u8>>>> = std::thread::scope(|s| {
+            let threads: Vec<_> = (0..4u32)
+                .map(|t| {
+                    let (store, made, all_missed) = (&store, &made, &all_missed);
+                    s.spawn(move || {
+                        let make = |k: u32| {
+                            made.fetch_add(1, Relaxed);
+                            value(k as usize)
+                        };
+                        let zero = store.get_or_insert_with(
+                            0,
                             || {
-                                made.fetch_add(1, std::sync::atomic::Ordering::Relaxed);
-                                value(k as usize)
+                                all_missed.wait();
+                                make(0)
                             },
                             Vec::len,
                         );
-                        assert_eq!(*v, value(k as usize));
-                    }
-                });
-            }
+                        let mut first: Vec<Option<Arc<Vec<u8>>>> = vec![None; 50];
+                        first[0] = Some(zero);
+                        for i in 0..2000u32 {
+                            let k = (i * 7 + t) % 50;
+                            let v = store.get_or_insert_with(k, || make(k), Vec::len);
+                            assert_eq!(*v, value(k as usize));
+                            let kept = first[k as usize].get_or_insert_with(|| v.clone());
+                            assert!(Arc::ptr_eq(kept, &v), "thread {t} got two values of key {k}");
+                        }
+                        first.into_iter().map(|v| v.expect("every key is visited")).collect()
+                    })
+                })
+                .collect();
+            threads.into_iter().map(|h| h.join().unwrap()).collect()
         });
+        // the race happened (four values made for key 0, one for each other key at least), yet every thread holds
+        // the one kept value of each key
+        assert!(made.load(Relaxed) >= 4 + 49, "{} values made", made.load(Relaxed));
+        for k in 0..50 {
+            for (t, values) in held.iter().enumerate().skip(1) {
+                assert!(Arc::ptr_eq(&values[k], &held[0][k]), "threads 0 and {t} hold different values of key {k}");
+            }
+        }
         let s = store.stats();
         assert_eq!(s.entries, 50);
-        // A key missed by two threads at once is made twice, kept once; never evicted here, so each thread misses
-        // each key at most once: more than 4 · 50 values made means the threads did not share them.
-        let made = made.load(std::sync::atomic::Ordering::Relaxed);
-        assert!((50..=4 * 50).contains(&made), "{made} values made for 50 keys in 4 threads");
-        assert_eq!(s.hits + s.misses, 8000);
+        assert_eq!(s.hits + s.misses, 4 + 8000);
     }
 }
