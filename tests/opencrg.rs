@@ -8,8 +8,8 @@ use std::path::PathBuf;
 
 use vehicle_ride::fmi2::instance::InstantiateArgs;
 use vehicle_ride::fmi2::types::fmi2Type;
-use vehicle_ride::fmi2::{Instance, Model, Status};
-use vehicle_ride::fmu::{resolve_crg_file, RideModel};
+use vehicle_ride::fmi2::{Instance, Model, NoLog, Status};
+use vehicle_ride::fmu::RideModel;
 use vehicle_ride::ride::{Generator, RoadParams, Simulation, VehicleParams};
 
 fn resources() -> PathBuf {
@@ -75,14 +75,23 @@ fn the_wheels_drive_the_shipped_belgian_block() {
     }
 }
 
+/// Initialises `i` as [`start`] does, and returns the sentence the refused fmi2ExitInitializationMode logs: the
+/// model's error (the layer logs it as `fmi2ExitInitializationMode: <sentence>`), read from a copy of the model.
+fn refusal(i: &mut Instance<RideModel>) -> String {
+    assert_eq!(i.set_integer(Ok(&[vr("road.generator")]), Ok(&[5])), Status::Ok);
+    assert_eq!(i.setup_experiment(None, 0.0, None), Status::Ok);
+    assert_eq!(i.enter_initialization_mode(), Status::Ok);
+    let experiment = *i.experiment().expect("set up");
+    let sentence = i.model().clone().exit_initialization(&experiment, &mut NoLog).expect_err("refused").message;
+    assert_eq!(i.exit_initialization_mode(), Status::Error);
+    sentence
+}
+
 #[test]
 fn a_resources_name_without_a_resource_location_is_refused_and_an_absolute_path_works() {
     let mut i = instance(None);
-    assert_eq!(start(&mut i), Status::Error);
-    let e = resolve_crg_file(&Err("the importer passed no resource location (fmuResourceLocation = NULL)".into()), "")
-        .unwrap_err();
     assert_eq!(
-        e.message,
+        refusal(&mut i),
         "road.crg.file = \"opencrg/belgian_block.crg\" names a file in the FMU's resources folder, but there is none: \
          the importer passed no resource location (fmuResourceLocation = NULL); give an absolute path instead."
     );
@@ -90,16 +99,30 @@ fn a_resources_name_without_a_resource_location_is_refused_and_an_absolute_path_
     let path = belgian_block().display().to_string();
     assert_eq!(i.set_string(Ok(&[vr("road.crg.file")]), Ok(vec![path.as_str()])), Status::Ok);
     assert_eq!(start(&mut i), Status::Ok);
-    // a missing file, a track outside the data in v and a uStart outside it are refused at initialisation
-    for (name, value) in [("road.crg.v", 1.8), ("road.crg.uStart", 740.5)] {
+    // a track outside the data in v, a uStart outside it and a missing file are refused at initialisation, each
+    // in a sentence naming the file or the variable, the value and the data's range (from the reader's header)
+    let header = crg::read_path(&belgian_block(), crg::Keep::Track(0.0)).unwrap().header;
+    let (v0, v1) = (header.section_v[0], header.section_v[header.section_v.len() - 1]);
+    assert!(v1 < 1.8, "the premise: v = 1.8 m lies beyond the data ({v0} … {v1} m)");
+    let refused = [
+        (
+            "road.crg.v",
+            1.8,
+            format!(
+                "road.crg.file: OpenCRG file '{path}': the track at v = 1.8 m lies outside the data in v ({v0} … {v1} m)."
+            ),
+        ),
+        ("road.crg.uStart", 740.5, format!("road.crg.uStart = 740.5 m lies outside the data of {path} (u 730 … 740 m).")),
+    ];
+    for (name, value, sentence) in refused {
         let mut i = instance(None);
         assert_eq!(i.set_string(Ok(&[vr("road.crg.file")]), Ok(vec![path.as_str()])), Status::Ok);
         assert_eq!(i.set_real(Ok(&[vr(name)]), Ok(&[value])), Status::Ok);
-        assert_eq!(start(&mut i), Status::Error, "{name} = {value}");
+        assert_eq!(refusal(&mut i), sentence, "{name} = {value}");
     }
     let mut i = instance(None);
     assert_eq!(i.set_string(Ok(&[vr("road.crg.file")]), Ok(vec!["/nonexistent/road.crg"])), Status::Ok);
-    assert_eq!(start(&mut i), Status::Error);
+    assert_eq!(refusal(&mut i), "road.crg.file: OpenCRG file '/nonexistent/road.crg': does not exist.");
 }
 
 fn crg_params(border: crg::BorderMode) -> RoadParams {
@@ -114,6 +137,14 @@ fn a_copied_or_serialized_run_continues_bit_for_bit() {
     let vehicle = VehicleParams::default();
     let mut sim =
         Simulation::new(&vehicle, &crg_params(crg::BorderMode::Reflect), 0.001, 0.0, 50.0 / 3.6, 0.0).unwrap();
+    // Reflect by hand: the block (730 … 740 m) mirrored at its ends, period 20 m; inside it the reader's heights
+    let block = track(0.0);
+    let mirrored = |u: f64| {
+        let x = (u - 730.0).rem_euclid(20.0);
+        730.0 + if x > 10.0 { 20.0 - x } else { x }
+    };
+    let wheelbase = vehicle.wheelbase();
+    let (mut mirrored_steps, mut off_repeat, mut off_keep) = (0, 0.0f64, 0.0f64);
     sim.advance_to(0.5);
     let mut copy = sim.clone();
     let bytes = postcard::to_allocvec(&sim).unwrap();
@@ -126,9 +157,21 @@ fn a_copied_or_serialized_run_continues_bit_for_bit() {
         let a = sim.outputs().map(f64::to_bits);
         assert_eq!(a, copy.outputs().map(f64::to_bits), "t = {t}");
         assert_eq!(a, restored.outputs().map(f64::to_bits), "t = {t}");
+        // the road it drove is Reflect's: front at 730 m + distance, rear a wheelbase behind
+        let front = 730.0 + sim.distance();
+        let heights = sim.road_heights();
+        for (wheel, u) in [(0, front), (1, front - wheelbase)] {
+            let expected = block.height(mirrored(u), crg::BorderMode::Keep);
+            assert!((heights[wheel] - expected).abs() < 1e-12, "wheel {wheel} at u = {u} m, t = {t}");
+        }
+        if (front - 730.0).rem_euclid(20.0) > 10.0 {
+            mirrored_steps += 1;
+        }
+        off_repeat = off_repeat.max((heights[0] - block.height(front, crg::BorderMode::Repeat)).abs());
+        off_keep = off_keep.max((heights[0] - block.height(front, crg::BorderMode::Keep)).abs());
     }
-    // the road it drove: past 740 m it comes back (Reflect), so a wheel at 2 s is on the data again
-    assert!(sim.road_heights()[0].abs() > 0.0);
+    // the premise: the run reached the mirrored half (740 … 750 m driven backwards), where Repeat and Keep differ
+    assert!(mirrored_steps > 100 && off_repeat > 1e-3 && off_keep > 1e-3, "{mirrored_steps} {off_repeat} {off_keep}");
 }
 
 #[test]
