@@ -21,17 +21,15 @@ use std::time::Instant;
 use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
 use vehicle_ride::ride::{Generator, RoadParams, Simulation, VehicleParams};
 
+#[path = "support/peak_rss.rs"]
+mod peak_rss;
+use peak_rss::peak_rss_mib;
+
 /// Long sections from v = −1.7 m to 1.7 m at 1 cm.
 const SECTIONS: usize = 341;
 /// Grid step in u and v, cm.
 const STEP_CM: f64 = 1.0;
 const SEED: u64 = 24;
-
-fn peak_rss_mib() -> f64 {
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
-    u.ru_maxrss as f64 / 1024.0 // KiB on Linux
-}
 
 /// splitmix64: a well-mixed 64-bit hash, so neighbouring stones get unrelated heights.
 fn mix(mut z: u64) -> u64 {

@@ -24,12 +24,9 @@ use std::time::Instant;
 #[path = "../benches/support/capi.rs"]
 mod capi;
 use capi::{real_output_vrs, vr, Fmu, Setting};
-
-fn peak_rss_kib() -> i64 {
-    let mut u: libc::rusage = unsafe { std::mem::zeroed() };
-    unsafe { libc::getrusage(libc::RUSAGE_SELF, &mut u) };
-    u.ru_maxrss // KiB on Linux
-}
+#[path = "support/peak_rss.rs"]
+mod peak_rss;
+use peak_rss::peak_rss_kib;
 
 fn main() {
     let mut hours: f64 = 1.0;
