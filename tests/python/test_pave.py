@@ -5,6 +5,7 @@ run's own weighted series, and the report's tracks and figures. Quick profile: 3
 from __future__ import annotations
 
 import base64
+import math
 import re
 import sys
 from pathlib import Path
@@ -24,6 +25,7 @@ from study.studies import Settings  # noqa: E402
 
 SPEEDS = (40, 60)  # 11.1 and 16.7 m/s: 3.5 s cover 3.9 and 5.8 blocks, so Repeat is driven through several joins
 SETTLE = 0.5
+EPS = np.finfo(float).eps
 
 
 @pytest.fixture(scope="module")
@@ -87,6 +89,7 @@ def test_wheel_heights_equal_the_independent_reader(study, surface, model_descri
 def test_report_figures_equal_the_runs_own_series(study):
     """a_w, VDV, crest factor and MTVV in the table equal those of the weighted seat series after comfort.startTime
     (1 ms samples = the FMU's grid), so the crest > 9 flag and the VDV ratio are the series' own."""
+    lifted = 0
     for spec, r, row in zip(study["specs"], study["results"], study["rows"]):
         s = r["series"]
         a = s["comfort.seat.weightedAcceleration"][s["time"] >= SETTLE - 1e-9]
@@ -94,17 +97,30 @@ def test_report_figures_equal_the_runs_own_series(study):
         aw = float(np.sqrt(np.mean(a * a)))
         vdv = float(np.sum(a ** 4) * h) ** 0.25
         cf = float(np.max(np.abs(a))) / aw
-        run = np.sqrt(np.convolve(a * a, np.ones(1000), mode="valid") / 1000)
+        # the FMU's window sums are compensated (Neumaier, within 2ε of the exact sum), these correctly rounded:
+        # MTVV, the root of the largest over 1000, agrees to a few ε (the filling windows are never larger)
+        a2 = (a * a).tolist()
+        run = math.sqrt(max(math.fsum(a2[k:k + 1000]) for k in range(len(a2) - 999)) / 1000)
         assert row["a_w m/s²"] == pytest.approx(aw, rel=1e-9), spec.key
         assert row["VDV m/s^1.75"] == pytest.approx(vdv, rel=1e-9), spec.key
         assert row["crest factor"] == pytest.approx(cf, rel=1e-9), spec.key
-        assert row["MTVV m/s²"] == pytest.approx(float(run.max()), rel=1e-6), spec.key
+        assert abs(row["MTVV m/s²"] - run) <= 8 * EPS * run, spec.key  # approx would add its abs=1e-12
         assert row["crest > 9"] == (cf > 9)
         # the report's T is duration − settle (its 3001 samples span 3.0 s plus one sample)
         assert row["T s"] == pytest.approx(3.5 - SETTLE, rel=1e-12)
         assert row["VDV/(a_w T^¼)"] == pytest.approx(vdv / (aw * (3.5 - SETTLE) ** 0.25), rel=1e-9)
-        air = (s["tire.front.inContact"] < 0.5).sum() * h
-        assert row["airborne F s"] == pytest.approx(air, abs=5 * h * (row["lift-offs F"] + 1))
+        # the FMU times each flight from its located lift-off to its located landing; the samples count the 1 ms
+        # grid points inside it: less than one step apart per flight. Flights one axle makes: the FMU's count for
+        # both axles less the other axle's flights seen in its samples (each transition is a flight of its own).
+        both = r["summary"]["tire.liftOffCount"]
+        for axle, other in (("F", "R"), ("R", "F")):
+            name = "front" if axle == "F" else "rear"
+            air = (s[f"tire.{name}.inContact"] < 0.5).sum() * h
+            flights = both - row[f"lift-offs {other}"]
+            assert flights >= row[f"lift-offs {axle}"], spec.key
+            assert abs(row[f"airborne {axle} s"] - air) < h * flights + 1e-12, (spec.key, axle)
+        lifted += row["lift-offs F"]
+    assert lifted > 0, "the premise: a front tyre leaves the block in some run"
 
 
 def test_report_has_the_tracks_and_the_figures(study):
