@@ -1,6 +1,7 @@
 """A real distributed cluster started with Dask's own command line (`dask scheduler`, two `dask worker` processes on
 127.0.0.1): a small optimisation through `python -m study optimize --scheduler tcp://…` records the serial history
-bit for bit, and one with a worker killed mid-run loses no evaluation and records none twice.
+bit for bit, and one with a worker killed while it holds tasks loses no evaluation and records none twice: those tasks
+are computed again on the other worker.
 
 Bounded: every wait has a deadline, and every process started here is ended (its process group) when the test ends."""
 
@@ -128,16 +129,44 @@ def test_dask_command_line_cluster_gives_the_serial_history(fmu_path, tmp_path, 
     assert _history(out) == serial_history
 
 
+def _kill_holding_a_task(client, worker, name: str, deadline: float):
+    """SIGKILLs `worker` (the `dask worker` process group named `name`) at a moment the scheduler has tasks
+    processing on it; returns their keys. The group is stopped (SIGSTOP) before the scheduler is asked, so no task
+    can finish between the question and the kill; when it holds none, it is continued and asked again."""
+    addresses = [a for a, w in client.scheduler_info()["workers"].items() if str(w.get("name")) == name]
+    assert len(addresses) == 1, f"worker {name} not among {client.scheduler_info()['workers']}"
+    address = addresses[0]
+    end = time.monotonic() + deadline
+    while time.monotonic() < end:
+        os.killpg(worker.pid, signal.SIGSTOP)
+        time.sleep(0.3)  # messages sent before the stop reach the scheduler
+        held = list(client.processing([address]).get(address, ()))
+        if held:
+            os.killpg(worker.pid, signal.SIGKILL)
+            worker.wait(10)
+            return address, held
+        os.killpg(worker.pid, signal.SIGCONT)
+        time.sleep(0.1)
+    pytest.fail(f"worker {name} held no task within {deadline:g} s")
+
+
 def test_a_worker_killed_mid_run_loses_no_evaluation(fmu_path, tmp_path, serial_history):
+    from distributed import Client
+
     with cluster(tmp_path) as (address, workers):
         out = tmp_path / "killed"
         proc = _optimize(out, fmu_path, ["--scheduler", address], GENERATIONS)
         ev = out / "history" / "evaluations.jsonl"
         _until("the first recorded design", lambda: ev.is_file() and ev.read_text().count("\n") >= 1, DEADLINE)
-        assert proc.poll() is None and ev.read_text().count("\n") < 6 * GENERATIONS, "premise: killed mid-run"
-        os.killpg(workers[0].pid, signal.SIGKILL)
-        workers[0].wait(10)
-        _finish(proc, "optimisation after a worker was killed")
+        with Client(address, timeout=30) as c:
+            survivor = [a for a, w in c.scheduler_info()["workers"].items() if str(w.get("name")) == "w1"]
+            killed, held = _kill_holding_a_task(c, workers[0], "w0", 60.0)
+            assert proc.poll() is None and ev.read_text().count("\n") < 6 * GENERATIONS, "premise: killed mid-run"
+            _finish(proc, "optimisation after a worker was killed")
+            # the tasks the killed worker held were computed again on the other one (its own story of each key)
+            story = c.story(*held, on_error="ignore")
+        redone = {e[1] for e in story if e[0] in survivor and "memory" in e[2:4]}
+        assert held and survivor and set(held) <= redone, f"held by {killed}: {held}; computed on {survivor}: {redone}"
     designs = _designs(out)
     assert len(designs) == len(set(designs)), "a design recorded twice"
     assert _history(out) == serial_history
