@@ -7,6 +7,8 @@ the surface is drawn along u, without the reference line's heading.
 
 from __future__ import annotations
 
+import functools
+import os
 import re
 
 import numpy as np
@@ -98,6 +100,22 @@ def read_grid(path: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     if first.any():
         grid = grid - np.interp(0.0, v[first], grid[0, first])
     return u, v, grid
+
+
+def u_range(path: str) -> tuple[float, float] | None:
+    """First and last u of a CRG file's data, m (None: a layout this reader does not know); read once per version
+    of the file."""
+    st = os.stat(path)
+    return _u_range(path, st.st_size, st.st_mtime_ns)
+
+
+@functools.lru_cache(maxsize=64)
+def _u_range(path: str, _size: int, _mtime_ns: int) -> tuple[float, float] | None:
+    try:
+        u = read_grid(path)[0]
+    except (SurfaceError, ValueError, OSError):
+        return None
+    return (float(u[0]), float(u[-1])) if len(u) else None
 
 
 def decimated(path: str) -> dict:

@@ -16,6 +16,8 @@ import secrets
 import tempfile
 from pathlib import Path
 
+from .crg_surface import u_range
+
 FILE_FIELD = "road.crg.file"
 ROADS_FOLDER = "roads"  # the uploads, in the server's data folder
 MAX_NAME = 200  # characters of a road name in a request
@@ -43,6 +45,12 @@ def clean_label(label: str) -> str:
     return shown[:MAX_LABEL] or "uploaded road"
 
 
+def _data_range(crg: Path) -> dict:
+    """{"uStart", "uEnd"}: where the file's data lie along the road, m (empty when the server cannot read it)."""
+    r = u_range(str(crg))
+    return {"uStart": r[0], "uEnd": r[1]} if r else {}
+
+
 class RoadCatalog:
     def __init__(self, resources: Path, uploads: Path):
         self.resources = resources
@@ -55,11 +63,12 @@ class RoadCatalog:
                 if _inside(p, self.resources):
                     rel = p.relative_to(self.resources).as_posix()
                     roads.append({"name": f"resources/{rel}", "label": p.stem.replace("_", " "),
-                                  "source": "resources"})
+                                  "source": "resources", **_data_range(p)})
         if self.uploads.is_dir():
             for p in sorted(self.uploads.glob("*.crg")):
                 if _inside(p, self.uploads) and UPLOAD_NAME.fullmatch(f"uploads/{p.name}"):
-                    roads.append({"name": f"uploads/{p.name}", "label": self._label(p), "source": "upload"})
+                    roads.append({"name": f"uploads/{p.name}", "label": self._label(p), "source": "upload",
+                                  **_data_range(p)})
         return roads
 
     def _label(self, crg: Path) -> str:
@@ -111,4 +120,5 @@ class RoadCatalog:
             if os.path.exists(tmp):
                 os.unlink(tmp)
         name = f"uploads/{stem}.crg"
-        return {"name": name, "label": clean_label(label), "source": "upload"}
+        return {"name": name, "label": clean_label(label), "source": "upload",
+                **_data_range(self.uploads / f"{stem}.crg")}

@@ -76,6 +76,26 @@ def test_the_list_offers_the_shipped_crg_files_and_no_planted_symlink(roads_serv
     assert BELGIAN in names
 
 
+def test_the_list_says_where_each_roads_data_lie(roads_server):
+    """uStart/uEnd of the Belgian block (what the page's note and its border-mode default rest on) are the study's
+    own reader's first and last u, and the FMU's: it drives from uEnd and refuses a uStart one cross section past."""
+    import sys
+
+    sys.path.insert(0, str(ROOT))
+    from study.crg_surface import read_krbi
+
+    road = next(r for r in get_json(roads_server.url + "/api/roads")["roads"] if r["name"] == BELGIAN)
+    surface = read_krbi(ROOT / BELGIAN)
+    assert (road["uStart"], road["uEnd"]) == (float(surface.u[0]), float(surface.u[-1])) == (730.0, 740.0)
+    at_end = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.uStart": road["uEnd"]},
+                   stop_time=0.1).end
+    assert at_end["status"] == "completed", at_end
+    past = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.uStart": road["uEnd"] + 0.01},
+                 stop_time=0.1).end
+    # refused by the FMU at initialisation: the run ends in error with the FMU's sentence
+    assert past["status"] == "error" and "road.crg.uStart = 740.01 m lies outside" in json.dumps(past), past
+
+
 @pytest.mark.parametrize("value, words", [
     ("/etc/passwd", "not a path"),
     ("file:///etc/passwd", "not a path"),

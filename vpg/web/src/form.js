@@ -1,6 +1,15 @@
 // The parameter form, built from the FMU's model description (/api/model): units, limits, start values,
 // descriptions and enumerations as the FMU declares them. Values are shown in display units, sent in SI.
 
+const CRG_FILE = "road.crg.file";
+const DEFAULT_CRG = "resources/opencrg/belgian_block.crg"; // the file road.crg.file = "" stands for
+const BORDER_MEANING = {
+  Keep: "the height at the data's end, flat from there",
+  Repeat: "the data again, end to end",
+  Reflect: "the data mirrored at its ends",
+  Zero: "height 0",
+};
+
 export function displayOf(field) {
   const d = field.display;
   return d ? { unit: d.name, toDisplay: (x) => x * d.factor + d.offset, toBase: (y) => (y - d.offset) / d.factor }
@@ -39,6 +48,52 @@ export class Form {
       for (const f of group.fields) fs.appendChild(this._field(f));
       el.appendChild(fs);
     }
+    this._crgBorderDefault();
+  }
+
+  // A CRG road (a file from the list, or the FMU's own Belgian block with road.generator = OpenCRG) starts with
+  // border mode Repeat, the data again end to end (the FMU's Keep would leave the 10 m block after 0.6 s at
+  // 60 km/h and drive flat from there), until the user picks a border mode; the note says how long the data are.
+  _crgBorderDefault() {
+    const file = this.fields.get(CRG_FILE);
+    const border = this.fields.get("road.crg.borderMode");
+    if (!file) return;
+    const generator = this.fields.get("road.generator");
+    const opencrg = generator?.f.items?.find((i) => i.name === "OpenCRG");
+    const repeat = border?.f.items?.find((i) => i.name === "Repeat");
+    const note = document.createElement("div");
+    note.className = "road-note";
+    note.dataset.roadNote = CRG_FILE;
+    file.err.before(note);
+    let byHand = false;
+    const isCrg = () => file.input.value !== "" || (opencrg && generator.input.value === String(opencrg.value));
+    const update = () => {
+      if (border && repeat && !byHand && isCrg() && border.input.value !== String(repeat.value)) {
+        border.input.value = String(repeat.value);
+        border.label.classList.toggle("changed", border.input.value !== border.initial);
+      }
+      note.textContent = isCrg() ? this._roadNote(file.input.value || DEFAULT_CRG, border) : "";
+    };
+    border?.input.addEventListener("change", () => { byHand = true; update(); });
+    file.input.addEventListener("change", update);
+    generator?.input.addEventListener("change", update);
+    this.fields.get("vehicle.speed")?.input.addEventListener("change", update);
+    this._roadsListed = update;
+    this._resetCrg = () => { byHand = false; update(); };
+  }
+
+  // "belgian block: 10 m of data (u 730 … 740 m), 0.6 s at 60 km/h; beyond it, Repeat: the data again, end to end."
+  _roadNote(name, border) {
+    const road = this._roads?.get(name);
+    if (!road || road.uStart == null || road.uEnd == null) return "";
+    const length = road.uEnd - road.uStart;
+    let text = `${road.label}: ${fmt(Number(length.toPrecision(6)))} m of data (u ${fmt(road.uStart)} … ${fmt(road.uEnd)} m)`;
+    const speed = this.fields.get("vehicle.speed");
+    const v = speed && Number(speed.input.value);
+    if (v > 0) text += `, ${fmt(Number((length / speed.disp.toBase(v)).toPrecision(2)))} s at ${fmt(v)} ${speed.disp.unit}`;
+    const item = border?.f.items?.find((i) => String(i.value) === border.input.value);
+    if (item) text += `; beyond it, ${item.name}: ${BORDER_MEANING[item.name] || item.description || ""}`;
+    return `${text.trim()}.`.replace(/:\.$/, ".");
   }
 
   _field(f) {
@@ -101,14 +156,17 @@ export class Form {
     none.value = "";
     none.textContent = "the FMU's default";
     input.appendChild(none);
+    this._roads = new Map();
     const add = (road) => {
+      this._roads.set(road.name, road);
       const o = document.createElement("option");
       o.value = road.name;
       o.textContent = `${road.label} (${road.source})`;
       input.appendChild(o);
       return o;
     };
-    fetch("/api/roads").then((r) => r.json()).then((list) => list.roads.forEach(add)).catch(() => {});
+    fetch("/api/roads").then((r) => r.json()).then((list) => { list.roads.forEach(add); this._roadsListed?.(); })
+      .catch(() => {});
     const upload = document.createElement("input");
     upload.type = "file";
     upload.accept = ".crg";
@@ -160,6 +218,7 @@ export class Form {
       else input.value = fmt(disp.toDisplay(f.start));
       label.classList.remove("changed");
     }
+    this._resetCrg?.();
     this.clearErrors();
   }
 
