@@ -15,7 +15,7 @@ from pathlib import Path
 import numpy as np
 
 from . import analysis as an
-from .crg_surface import read_krbi
+from .crg_surface import read_crg
 from .report import Report, plt, save_figure, write_csv
 from .runner import RunSpec
 
@@ -84,7 +84,7 @@ def _surface_figure(surf, tracks, path):
 def _profile_figure(surf, tracks, path):
     fig, ax = plt.subplots(figsize=(10, 3.2))
     for name, v in tracks:
-        ax.plot(surf.u, 1e3 * surf.height(surf.u, v, repeat=False), lw=0.7, label=f"{name}, v = {v:+.2f} m")
+        ax.plot(surf.u, 1e3 * surf.height(surf.u, v, None), lw=0.7, label=f"{name}, v = {v:+.2f} m")
     ax.set(xlabel="u, m", ylabel="z, mm", title="The two wheel tracks (bilinear in v between long sections)")
     ax.legend(fontsize=8)
     ax.grid(alpha=0.3)
@@ -158,7 +158,7 @@ def pave_study(ex, out: Path, st, speeds=SPEEDS, tracks=TRACKS, crg_file=None) -
     """st: the shared study Settings (duration default 30 s on the block, repeated)."""
     out = Path(out)
     out.mkdir(parents=True, exist_ok=True)
-    surf = read_krbi() if crg_file is None else read_krbi(crg_file)
+    surf = read_crg() if crg_file is None else read_crg(crg_file)
     duration = st.duration or 30.0
     specs = pave_specs(speeds, tracks, duration=duration, interval=st.interval, settle=st.settle)
     res = ex.map(specs, desc="pave runs")
@@ -191,9 +191,9 @@ def pave_study(ex, out: Path, st, speeds=SPEEDS, tracks=TRACKS, crg_file=None) -
           "the FMU's internal step 1 ms.")
     rep.h("Findings")
     rep.ul(verdicts)
-    rep.figure(figs[0], "The surface read from the CRG file in Python (KRBI records, NaN filled as the standard's "
-                        "grid_nan_mode 2, the default reference-point offset z(first u, v = 0) = 0) with the two "
-                        "tracks")
+    rep.figure(figs[0], "The surface read from the CRG file in Python (study.crg_surface: NaN filled as the "
+                        "standard's grid_nan_mode 2, the default reference-point offset z(first u, v = 0) = 0) with "
+                        "the two tracks")
     rep.figure(figs[3], "Heights along the two tracks, one block length")
     rep.h("ISO 2631-1 at the seat")
     rep.p("a_w, MTVV, VDV and crest factor are the FMU's own (comfort.seat.*, over the internal 1 ms grid from "

@@ -1,6 +1,7 @@
 """The HTTP API of the road list and of uploads.
 
-  GET  /api/roads                  → {"field": "road.crg.file", "maxUploadBytes": n, "roads": [{name, label, source, uStart, uEnd}]}
+  GET  /api/roads                  → {"field": "road.crg.file", "maxUploadBytes": n,
+                                       "roads": [{name, label, source, uStart, uEnd}]} (uStart, uEnd: the data's u, m)
   POST /api/roads?label=TEXT       body: the CRG file's bytes → 201 and the new road, once the FMU has read it
   GET  /api/roads/surface?name=N   → {"u": [...], "v": [...], "z": [[...]]}: the road's height grid, decimated
 Refusals are {"error": sentence, "field": "road.crg.file"} with 400, or 413 for an upload over the size limit.

@@ -18,7 +18,7 @@ if str(ROOT) not in sys.path:
     sys.path.insert(0, str(ROOT))
 
 from study import cli  # noqa: E402
-from study.crg_surface import read_krbi  # noqa: E402
+from study.crg_surface import read_crg  # noqa: E402
 from study.pave import pave_study  # noqa: E402
 from study.runner import Executor  # noqa: E402
 from study.studies import Settings  # noqa: E402
@@ -30,7 +30,7 @@ EPS = np.finfo(float).eps
 
 @pytest.fixture(scope="module")
 def surface():
-    return read_krbi()
+    return read_crg()
 
 
 @pytest.fixture(scope="module")

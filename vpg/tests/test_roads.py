@@ -5,6 +5,7 @@ from __future__ import annotations
 
 import json
 import os
+import re
 import secrets
 import urllib.error
 import urllib.parse
@@ -82,16 +83,16 @@ def test_the_list_says_where_each_roads_data_lie(roads_server):
     import sys
 
     sys.path.insert(0, str(ROOT))
-    from study.crg_surface import read_krbi
+    from study.crg_surface import read_crg
 
     road = next(r for r in get_json(roads_server.url + "/api/roads")["roads"] if r["name"] == BELGIAN)
-    surface = read_krbi(ROOT / BELGIAN)
+    surface = read_crg(ROOT / BELGIAN)
     assert (road["uStart"], road["uEnd"]) == (float(surface.u[0]), float(surface.u[-1])) == (730.0, 740.0)
     at_end = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.uStart": road["uEnd"]},
                    stop_time=0.1).end
     assert at_end["status"] == "completed", at_end
-    past = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.uStart": road["uEnd"] + 0.01},
-                 stop_time=0.1).end
+    past = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN,
+                                    "road.crg.uStart": road["uEnd"] + 0.01}, stop_time=0.1).end
     # refused by the FMU at initialisation: the run ends in error with the FMU's sentence
     assert past["status"] == "error" and "road.crg.uStart = 740.01 m lies outside" in json.dumps(past), past
 
@@ -158,7 +159,7 @@ def test_an_upload_gets_a_server_chosen_name_keeps_its_label_apart_and_drives(ro
     code, road = post(roads_server.url, (ROOT / "resources" / "opencrg" / "belgian_block.crg").read_bytes(), label)
     assert code == 201, road
     stem = road["name"].removeprefix("uploads/").removesuffix(".crg")
-    assert road["name"].startswith("uploads/") and len(stem) == 32 and int(stem, 16) >= 0, road
+    assert road["name"].startswith("uploads/") and re.fullmatch(r"[0-9a-f]{32}", stem), road
     assert road["label"] == "../../my road <b>"  # kept as text for the list, never used as a path
     assert road in get_json(roads_server.url + "/api/roads")["roads"]
     sv = {"road.generatorCode": 5}
@@ -169,14 +170,16 @@ def test_an_upload_gets_a_server_chosen_name_keeps_its_label_apart_and_drives(ro
 
 
 def test_the_surface_sent_is_the_grid_the_wheels_drove(roads_server, fmu_path):
-    """The server's own reader against the FMU: along the track at v = 0 the front wheel's road.front.height equals
-    the grid's heights at u = uStart + distance, linearly between cross sections (float32 data)."""
+    """The server's reader (study.crg_surface) against the FMU: along the track at v = 0 the front wheel's
+    road.front.height equals the grid's heights at u = uStart + distance, linearly between cross sections (float32
+    data)."""
     import sys
 
     sys.path.insert(0, str(ROOT))
-    from vpg.crg_surface import read_grid
+    from study.crg_surface import read_crg
 
-    u, v, z = read_grid(str(ROOT / "resources" / "opencrg" / "belgian_block.crg"))
+    surface = read_crg(ROOT / "resources" / "opencrg" / "belgian_block.crg")
+    u, v, z = surface.u, surface.v, surface.z
     j = int(np.argmin(abs(v)))
     assert abs(v[j]) < 1e-9
     result = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.v": 0.0}, stop_time=0.3)
