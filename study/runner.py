@@ -11,6 +11,12 @@ A run that keeps no series is one communication step from start to stop: the RMS
 own `stats.X.rms`, taken at every 1 ms grid point from `comfort.startTime` (= `settle`) on, so it is the RMS of 1 ms
 samples without fmpy's loop per sample (`statistics=False` keeps the sampled path).
 
+The instance: each process (and each thread in it) keeps, per FMU, one loaded library and one `FMU2Slave`, reset
+with `fmi2Reset` between runs and reused, so that the FMU's process-wide stores (road segments, discretisations)
+serve every run after the first; a run that raised or logged an Error or Fatal frees its instance, and the next run
+instantiates a new one. `fmi2Reset` gives the model its defaults back, so a reused instance gives the numbers of a
+fresh one, bit for bit (`run_one(..., fresh_instance=True)` runs one fresh instance, as before).
+
 The FMU: workers receive its path and read the same file (extracted once per worker process, cached by path, size
 and modification time). For a cluster whose workers do not share this file system, pass `send_fmu=True`
 (`--send-fmu`): the FMU's bytes are scattered to every worker once and extracted there, cached by SHA-256. Workers of
@@ -19,10 +25,12 @@ an existing cluster must be able to import this package (`pip install -e .` in t
 
 from __future__ import annotations
 
+import ctypes
 import hashlib
 import os
 import sys
 import tempfile
+import threading
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -89,7 +97,7 @@ _CACHE: dict = {}  # per process: FMU identity → (unzipdir, model_description)
 
 
 def _prepared(fmu):
-    """Extract the FMU once per process; return (unzipdir, model_description)."""
+    """Extract the FMU once per process; return (identity, unzipdir, model_description)."""
     import fmpy
 
     if isinstance(fmu, FmuBytes):
@@ -101,7 +109,7 @@ def _prepared(fmu):
             unzip = d / "x"
             fmpy.extract(str(src), str(unzip))
             _CACHE[ident] = (str(unzip), fmpy.read_model_description(str(src), validate=False))
-        return _CACHE[ident]
+        return (ident, *_CACHE[ident])
     p = Path(fmu).resolve()
     st = p.stat()
     ident = ("path", str(p), st.st_size, st.st_mtime_ns)
@@ -109,7 +117,125 @@ def _prepared(fmu):
         unzip = tempfile.mkdtemp(prefix="vehicleride-fmu-")
         fmpy.extract(str(p), unzip)
         _CACHE[ident] = (unzip, fmpy.read_model_description(str(p), validate=False))
-    return _CACHE[ident]
+    return (ident, *_CACHE[ident])
+
+
+def _log_entry(status, category, message) -> tuple:
+    dec = lambda b: b.decode(errors="replace") if isinstance(b, bytes) else str(b or "")
+    return (STATUS[int(status)] if 0 <= int(status) < len(STATUS) else str(status), dec(category), dec(message))
+
+
+# fmpy formats the FMU's variadic messages in a native proxy that holds ONE Python logger per process, replaced by
+# every instantiation that brings a logger: so every instance here logs through the one dispatcher below, made
+# once and never freed, which writes to the list of the run under way on the calling thread.
+_RUN_LOG = threading.local()
+_DISPATCHER = None
+
+
+def _dispatch(component_environment, instance_name, status, category, message):
+    log = getattr(_RUN_LOG, "log", None)
+    if log is not None:
+        log.append(_log_entry(status, category, message))
+
+
+def _callbacks():
+    """FMI callbacks whose logger is fmpy's formatting proxy in front of `_dispatch`; making them also points the
+    proxy back at `_dispatch` (other fmpy users in this process may have pointed it elsewhere since)."""
+    global _DISPATCHER
+    from ctypes import byref
+
+    from fmpy import calloc, free
+    from fmpy.fmi2 import (fmi2CallbackAllocateMemoryTYPE, fmi2CallbackFreeMemoryTYPE, fmi2CallbackFunctions,
+                           fmi2CallbackLoggerTYPE)
+    from fmpy.logging import addLoggerProxy
+
+    if _DISPATCHER is None:
+        _DISPATCHER = fmi2CallbackLoggerTYPE(_dispatch)
+    cb = fmi2CallbackFunctions()
+    cb.logger = _DISPATCHER
+    cb.allocateMemory = fmi2CallbackAllocateMemoryTYPE(calloc)
+    cb.freeMemory = fmi2CallbackFreeMemoryTYPE(free)
+    addLoggerProxy(byref(cb))
+    return cb
+
+
+def _instantiate(unzip, md):
+    """A Co-Simulation instance with logging on (this FMU sends warnings only then), logging through `_dispatch`.
+    What fmi2Instantiate logs stays out of the run's log (so that a run's log does not depend on whether its
+    instance was new), unless it fails: then it is the error."""
+    from fmpy.fmi2 import FMU2Slave
+
+    run_log, _RUN_LOG.log = getattr(_RUN_LOG, "log", None), []
+    try:
+        slave = FMU2Slave(guid=md.guid, unzipDirectory=unzip, modelIdentifier=md.coSimulation.modelIdentifier)
+        slave.instantiate(callbacks=_callbacks(), loggingOn=True)  # the slave keeps the callbacks alive
+    except Exception as e:
+        said = " / ".join(m for _, _, m in _RUN_LOG.log)
+        raise RuntimeError(f"fmi2Instantiate failed: {e}" + (f" | FMU: {said}" if said else "")) from e
+    finally:
+        _RUN_LOG.log = run_log
+    return slave
+
+
+def _free(slave):
+    try:
+        slave.freeInstance()
+    except Exception:  # noqa: BLE001 - an instance past Fatal may refuse even this; it is dropped anyway
+        pass
+
+
+class _Instance:
+    """One FMU2Slave kept for run after run, reset between runs, and made anew after a failed run."""
+
+    def __init__(self, unzip, md):
+        self.unzip, self.md = unzip, md
+        self.slave = None
+        self.ready = False  # reset since its last run (a run cut short by an interrupt leaves it not ready)
+        self.pin = None  # a second handle on the library: freeing a failed instance must not unload the stores
+
+    def acquire(self):
+        """The instance, in the Instantiated state."""
+        if self.slave is not None and not self.ready:
+            self.release(failed=True)
+        if self.slave is None:
+            self.slave = _instantiate(self.unzip, self.md)
+            if self.pin is None:
+                self.pin = ctypes.CDLL(self.slave.dll._name)
+        else:
+            _callbacks()
+        self.ready = False
+        return self.slave
+
+    def release(self, failed: bool):
+        """After a run: reset for the next one, or free the instance after a failure (the next run makes a new one)."""
+        if self.slave is None:
+            return
+        if not failed:
+            try:
+                self.slave.reset()
+                self.ready = True
+                return
+            except Exception:  # noqa: BLE001 - a reset that fails: start afresh
+                pass
+        _free(self.slave)
+        self.slave = None
+
+
+_INSTANCES: dict = {}  # (thread id, FMU identity) → _Instance, for this process
+
+
+def _clear_instances_in_child():  # a forked child must not drive its parent's instances
+    _INSTANCES.clear()
+
+
+os.register_at_fork(after_in_child=_clear_instances_in_child)
+
+
+def _instance(ident, unzip, md) -> _Instance:
+    key = (threading.get_ident(), ident)
+    if key not in _INSTANCES:
+        _INSTANCES[key] = _Instance(unzip, md)
+    return _INSTANCES[key]
 
 
 def uses_statistics(spec: RunSpec, names) -> bool:
@@ -119,22 +245,19 @@ def uses_statistics(spec: RunSpec, names) -> bool:
             and all(f"stats.{n}.rms" in names for n in spec.outputs))
 
 
-def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
-    """Simulate one spec. Never raises: failures come back with ok=False, the error and the FMU's messages."""
+def run_one(spec: RunSpec, fmu=DEFAULT_FMU, fresh_instance=False) -> dict:
+    """Simulate one spec. Never raises: failures come back with ok=False, the error and the FMU's messages.
+    fresh_instance: instantiate and free an instance for this run alone instead of reusing this thread's."""
     import fmpy
 
-    t0 = time.perf_counter()
+    t0, c0 = time.perf_counter(), time.thread_time()
     log: list = []
-
-    def logger(component, instance, status, category, message):
-        dec = lambda b: b.decode(errors="replace") if isinstance(b, bytes) else str(b or "")
-        log.append((STATUS[int(status)] if 0 <= int(status) < len(STATUS) else str(status), dec(category), dec(message)))
-
-    # debug_logging=True: this FMU sends warnings (tyre lift-off, ISO 2631 advisories) only with logging on
     out = {"key": spec.key, "ok": False, "error": None, "log": log, "series": None, "summary": {},
-           "worker": f"{os.uname().nodename}:{os.getpid()}", "wall": 0.0}
+           "worker": f"{os.uname().nodename}:{os.getpid()}", "wall": 0.0, "cpu": 0.0}
+    kept = instance = None
+    _RUN_LOG.log = log
     try:
-        unzip, md = _prepared(fmu)
+        ident, unzip, md = _prepared(fmu)
         names = {v.name for v in md.modelVariables}
         one_step = uses_statistics(spec, names)
         series = tuple(f"stats.{n}.rms" for n in spec.outputs) if one_step else tuple(spec.outputs)
@@ -143,14 +266,23 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
         sv.update(spec.values)
         interval = spec.duration if one_step else spec.interval
         out["path"] = "statistics" if one_step else "samples"
+        kept = None if fresh_instance else _instance(ident, unzip, md)
+        instance = kept.acquire() if kept is not None else _instantiate(unzip, md)
         res = fmpy.simulate_fmu(unzip, model_description=md, fmi_type="CoSimulation", start_time=0.0,
                                 stop_time=spec.duration, output_interval=interval, start_values=sv,
-                                output=want, logger=logger, debug_logging=True, validate=False)
+                                output=want, validate=False, fmu_instance=instance)
     except Exception as e:  # noqa: BLE001 - reported, not raised
         errors = [m for s, _, m in log if s in ("Error", "Fatal", "Discard")]
         out["error"] = f"{type(e).__name__}: {e}" + (f" | FMU: {' / '.join(errors)}" if errors else "")
-        out["wall"] = time.perf_counter() - t0
         return out
+    finally:
+        _RUN_LOG.log = None
+        failed = out["error"] is not None or any(s in ("Error", "Fatal") for s, _, _ in log)
+        if kept is not None:
+            kept.release(failed)
+        elif instance is not None:
+            _free(instance)
+        out["wall"], out["cpu"] = time.perf_counter() - t0, time.thread_time() - c0
 
     t = np.array(res["time"], dtype=float, order="C")
     after = t >= spec.settle - 1e-9
@@ -173,7 +305,7 @@ def run_one(spec: RunSpec, fmu=DEFAULT_FMU) -> dict:
         out["series"] = {"time": t, **{n: np.array(res[n], dtype=float, order="C") for n in spec.outputs
                                        if n in res.dtype.names}}
     out["ok"] = True
-    out["wall"] = time.perf_counter() - t0
+    out["wall"], out["cpu"] = time.perf_counter() - t0, time.thread_time() - c0
     return out
 
 
