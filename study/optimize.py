@@ -440,10 +440,16 @@ def evaluate_designs(problem: Problem, ex, designs: list, seeds, tag_prefix: str
         if done[di] == n_runs[di]:
             finish(di)
 
-    # one Dask task per design (its points × seeds): a 40 s drive is ~0.06 s of CPU, a task's own cost ~0.02 s
     ex.map(specs, desc=f"FMU runs ({tag_prefix.rstrip('d')})", on_result=got, progress=progress,
-           chunk=max(1, len(problem.points) * len(seeds)))
+           chunk=max(1, len(problem.points) * len(seeds)) * designs_per_task(len(designs), ex.threads))
     return out
+
+
+def designs_per_task(designs: int, threads: int, tasks_per_thread: int = 2) -> int:
+    """Designs in one Dask task: a task costs Dask about 8 ms of CPU (scheduler, client, worker), a design of 6
+    drives of 40 s about 72 ms, so whole designs go in few tasks, `tasks_per_thread` per worker thread, of equal
+    size so that the threads finish a generation together."""
+    return max(1, -(-designs // (tasks_per_thread * max(1, threads))))
 
 
 def _violation(problem, con: dict) -> np.ndarray:

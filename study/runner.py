@@ -330,6 +330,7 @@ class Executor:
         self._fmu_arg = None
         self.timings: list[tuple[str, int, float]] = []  # (desc, runs, wall s of the runs) per map call
         self.startup = 0.0  # s to start (or connect to) the cluster
+        self.threads = 1  # runs at once: the cluster's worker threads when it started
 
     @property
     def where(self) -> str:
@@ -345,6 +346,7 @@ class Executor:
         if self.serial:
             self._fmu_arg = self.fmu_path
             return self
+        import dask
         from distributed import Client, LocalCluster
 
         t0 = time.perf_counter()
@@ -353,14 +355,18 @@ class Executor:
         else:
             # workers import this package: make it importable there even when it is not installed
             pp = os.pathsep.join([str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
-            self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                        host="127.0.0.1", dashboard_address=None, env={"PYTHONPATH": pp})
+            # no dashboard, so no use for Dask's statistical profiler, which samples every task thread 100 times a
+            # second: about 1 ms of a worker's CPU per 12 ms run (the nannies hand the setting to their workers)
+            with dask.config.set({"distributed.worker.profile.enabled": False}):
+                self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                            host="127.0.0.1", dashboard_address=None, env={"PYTHONPATH": pp})
             self.client = Client(self.cluster)
         if self.send_fmu:
             self._fmu_arg = self.client.scatter(FmuBytes.read(self.fmu_path), broadcast=True)
         else:
             self._fmu_arg = str(self.fmu_path.resolve())
         self.startup = time.perf_counter() - t0
+        self.threads = max(1, sum(self.client.nthreads().values()))
         return self
 
     def __exit__(self, *exc):
