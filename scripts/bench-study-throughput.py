@@ -156,7 +156,9 @@ def main(argv=None) -> int:
         run_one(s, a.fmu)
     kept = statistics.median(run_one(s, a.fmu)["wall"] for s in specs[:repeats])
     fresh = statistics.median(run_one(s, a.fmu, fresh_instance=True)["wall"] for s in specs[:repeats])
+    rss0 = psutil.Process().memory_info().rss
     serial = Throughput(a.fmu, specs, per_design, 1, serial=True)
+    rss_per_run = (psutil.Process().memory_info().rss - rss0) / (len(specs) + per_design)
     one = Throughput(a.fmu, specs, per_design * designs_per_task(designs, 1), 1)
     two = Throughput(a.fmu, specs, per_design * designs_per_task(designs, 2), 2)
     runs_default = 24 * 30 * 6  # pop × generations × (3 points × 2 seeds), before the final re-evaluation
@@ -168,7 +170,8 @@ def main(argv=None) -> int:
           f"{kept / own:.2f} x the instance's life (target <= {TARGET_WALL_RATIO:g}: "
           f"{'met' if kept / own <= TARGET_WALL_RATIO else 'missed'})")
     print(f"  the same, a fresh instance per run:                {fresh * 1e3:7.2f} ms (the library stays loaded here)")
-    print(f"  serial:    {serial.rate:7.1f} runs/s")
+    print(f"  serial:    {serial.rate:7.1f} runs/s; this process's resident memory grew {rss_per_run / 2**20:.2f} MiB "
+          f"a run over them")
     print(f"  1 worker:  {one.rate:7.1f} runs/s  ({one.rate / serial.rate:.2f} x serial; tasks of {one.chunk} runs)")
     speedup = two.rate / serial.rate
     print(f"  2 workers: {two.rate:7.1f} runs/s  ({speedup:.2f} x serial; tasks of {two.chunk} runs; target >= "
