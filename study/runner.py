@@ -330,7 +330,11 @@ class Executor:
         self._fmu_arg = None
         self.timings: list[tuple[str, int, float]] = []  # (desc, runs, wall s of the runs) per map call
         self.startup = 0.0  # s to start (or connect to) the cluster
-        self.threads = 1  # runs at once: the cluster's worker threads when it started
+
+    @property
+    def threads(self) -> int:
+        """Runs at once: the worker threads the cluster has now (workers of an existing one may come and go)."""
+        return 1 if self.client is None else max(1, sum(self.client.nthreads().values()))
 
     @property
     def where(self) -> str:
@@ -366,7 +370,6 @@ class Executor:
         else:
             self._fmu_arg = str(self.fmu_path.resolve())
         self.startup = time.perf_counter() - t0
-        self.threads = max(1, sum(self.client.nthreads().values()))
         return self
 
     def __exit__(self, *exc):
