@@ -10,8 +10,9 @@ use std::ffi::{c_void, CStr};
 use std::marker::PhantomData;
 use std::panic::{catch_unwind, AssertUnwindSafe};
 
-use super::fmu_state::FmuState;
+use super::fmu_state::{FmuState, FmuStateSlot};
 use super::instance::Instance;
+use super::logger::LogSink;
 use super::model::Model;
 use super::state_table::Func;
 use super::status::{Arg, Failure, Status};
@@ -77,8 +78,19 @@ impl Callbacks {
         Some(Self { logger: functions.logger?, environment: functions.componentEnvironment })
     }
 
+    /// [`Callbacks::from_raw`] as the logger's sink.
+    ///
+    /// # Safety
+    /// As [`Callbacks::from_raw`].
+    pub unsafe fn sink_from_raw(functions: *const fmi2CallbackFunctions) -> Option<Box<dyn LogSink>> {
+        // SAFETY: by the caller's contract.
+        unsafe { Self::from_raw(functions) }.map(|c| Box::new(c) as Box<dyn LogSink>)
+    }
+}
+
+impl LogSink for Callbacks {
     /// Calls `logger(env, instance, status, category, "%s", message)`: the message is never a format.
-    pub fn log(&self, instance: &CStr, status: fmi2Status, category: &CStr, message: &CStr) {
+    fn log(&self, instance: &CStr, status: fmi2Status, category: &CStr, message: &CStr) {
         // SAFETY: `from_raw`'s contract makes `logger` callable; every string is NUL-terminated and outlives
         // the call; the format "%s" consumes exactly the one `char*` argument passed after it.
         unsafe {
@@ -310,15 +322,14 @@ impl<'a, M: Model> StateSlot<'a, M> {
         // SAFETY: `from_raw`'s contract: NULL or a live state of model `M`.
         unsafe { self.slot.cast::<FmuState<M>>().as_ref() }
     }
+}
 
-    /// Whether the slot holds a state.
-    pub fn is_empty(&self) -> bool {
+impl<M: Model> FmuStateSlot<M> for StateSlot<'_, M> {
+    fn is_empty(&self) -> bool {
         self.slot.is_null()
     }
 
-    /// Stores `state`: overwrites the state already in the slot (the standard's reuse of a previously returned
-    /// `fmi2FMUstate`), or allocates a new one.
-    pub fn store(&mut self, state: FmuState<M>) {
+    fn store(&mut self, state: FmuState<M>) {
         // SAFETY: `from_raw`'s contract: NULL or a live state of model `M`, uniquely ours during the call.
         match unsafe { self.slot.cast::<FmuState<M>>().as_mut() } {
             Some(existing) => *existing = state,
@@ -326,8 +337,7 @@ impl<'a, M: Model> StateSlot<'a, M> {
         }
     }
 
-    /// Frees the state in the slot (if any) and sets the slot to NULL.
-    pub fn free(&mut self) {
+    fn free(&mut self) {
         if !self.slot.is_null() {
             // SAFETY: `from_raw`'s contract: a live state made by `Box::into_raw` in `store`.
             drop(unsafe { Box::from_raw(self.slot.cast::<FmuState<M>>()) });

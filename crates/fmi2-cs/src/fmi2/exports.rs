@@ -8,6 +8,7 @@
 use libc::size_t;
 
 use super::boundary::{self, ffi_guard, with_instance, StateSlot};
+use super::fmu_state::FmuStateSlot;
 use super::instance::{Instance, InstantiateArgs};
 use super::model::Model;
 use super::state_table::Func;
@@ -60,7 +61,7 @@ pub unsafe fn instantiate<M: Model>(
                 fmu_type,
                 guid: boundary::c_str(guid, "fmuGUID"),
                 resource_location: boundary::opt_c_string(resource_location),
-                callbacks: boundary::Callbacks::from_raw(functions),
+                callbacks: boundary::Callbacks::sink_from_raw(functions),
                 visible: visible != fmi2False,
                 logging_on: logging_on != fmi2False,
             }

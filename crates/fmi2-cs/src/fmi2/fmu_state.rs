@@ -30,6 +30,19 @@ pub const FORMAT_VERSION: u32 = 4;
 /// Marks a live [`FmuState`] (a best-effort check of pointers handed back by the importer).
 pub(crate) const LIVE_TAG: u64 = 0x4652_4553_5441_5445; // "FRESTATE"
 
+/// The importer's `fmi2FMUstate*` in/out parameter as the instance uses it: a slot that is empty or holds one
+/// live state. The C boundary implements it over the raw pointer, so the instance stores and frees states
+/// without touching one.
+pub trait FmuStateSlot<M> {
+    /// Whether the slot holds no state.
+    fn is_empty(&self) -> bool;
+    /// Stores `state`: overwrites the state already in the slot (the standard's reuse of a previously returned
+    /// `fmi2FMUstate`), or allocates a new one.
+    fn store(&mut self, state: FmuState<M>);
+    /// Frees the state in the slot (if any) and empties the slot.
+    fn free(&mut self);
+}
+
 /// Everything an FMU state restores.
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(bound = "M: Serialize + DeserializeOwned")]

@@ -12,11 +12,18 @@
 //! - A message reaches the logger as the argument of the format `"%s"`, never as the format itself, so a
 //!   `%` in a message is shown as is. Interior NUL bytes are removed.
 
-use std::ffi::CString;
+use std::ffi::{CStr, CString};
 
-use super::boundary::Callbacks;
 use super::model::Log;
 use super::status::Status;
+use super::types::fmi2Status;
+
+/// Where an instance's messages go: the importer's logger callback, which only the C boundary can call. The
+/// logger holds one through this trait, so it names neither the boundary nor the instance.
+pub trait LogSink: Send {
+    /// Passes one message, already filtered by [`Logger::is_shown`], to the importer.
+    fn log(&self, instance: &CStr, status: fmi2Status, category: &CStr, message: &CStr);
+}
 
 /// The FMI layer's standard log categories (name, description); the model's own follow them.
 pub const STANDARD_LOG_CATEGORIES: &[(&str, &str)] = &[
@@ -38,7 +45,7 @@ pub fn to_cstring(s: &str) -> CString {
 
 /// The importer's logger for one instance, with the debug-logging settings.
 pub struct Logger {
-    callbacks: Option<Callbacks>,
+    sink: Option<Box<dyn LogSink>>,
     instance_name: CString,
     logging_on: bool,
     categories: Vec<&'static str>,
@@ -48,7 +55,7 @@ pub struct Logger {
 impl Logger {
     /// `model_categories`: the model's [`crate::fmi2::ModelInfo::log_categories`] (duplicates of standard ones are merged).
     pub fn new(
-        callbacks: Option<Callbacks>,
+        sink: Option<Box<dyn LogSink>>,
         instance_name: &str,
         model_categories: &[(&'static str, &'static str)],
         logging_on: bool,
@@ -60,7 +67,7 @@ impl Logger {
             }
         }
         let enabled = vec![logging_on; categories.len()];
-        Self { callbacks, instance_name: to_cstring(instance_name), logging_on, categories, enabled }
+        Self { sink, instance_name: to_cstring(instance_name), logging_on, categories, enabled }
     }
 
     /// All category names this instance accepts.
@@ -105,7 +112,7 @@ impl Logger {
 
     /// Whether a message with this status and category reaches the importer (policy in the module docs).
     pub fn is_shown(&self, status: Status, category: &str) -> bool {
-        if self.callbacks.is_none() {
+        if self.sink.is_none() {
             return false;
         }
         if status >= Status::Error {
@@ -124,8 +131,8 @@ impl Logger {
         if !self.is_shown(status, category) {
             return;
         }
-        if let Some(cb) = &self.callbacks {
-            cb.log(&self.instance_name, status.to_fmi2(), &to_cstring(category), &to_cstring(message));
+        if let Some(sink) = &self.sink {
+            sink.log(&self.instance_name, status.to_fmi2(), &to_cstring(category), &to_cstring(message));
         }
     }
 

@@ -14,7 +14,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2GetFMUstate`: a new state, or the one in the slot overwritten.
-    pub fn get_fmu_state(&mut self, slot: Arg<StateSlot<'_, M>>) -> Status {
+    pub fn get_fmu_state(&mut self, slot: Arg<impl FmuStateSlot<M>>) -> Status {
         self.call(Func::GetFMUstate, |s| {
             let mut slot = slot?;
             slot.store(FmuState::new(s.snapshot()));
@@ -32,7 +32,7 @@ impl<M: Model> Instance<M> {
     }
 
     /// `fmi2FreeFMUstate`: frees the state and sets `*FMUstate = NULL`; an empty slot is fine.
-    pub fn free_fmu_state(&mut self, slot: Arg<StateSlot<'_, M>>) -> Status {
+    pub fn free_fmu_state(&mut self, slot: Arg<impl FmuStateSlot<M>>) -> Status {
         self.call(Func::FreeFMUstate, |_| {
             slot?.free();
             Ok(Status::Ok)
@@ -69,7 +69,7 @@ impl<M: Model> Instance<M> {
 
     /// `fmi2DeSerializeFMUstate`: checks the bytes, calls [`Model::after_deserialize`], and stores the state in
     /// the slot (a new state, or the one in the slot overwritten). The instance itself is unchanged.
-    pub fn deserialize_fmu_state(&mut self, bytes: Arg<&[u8]>, slot: Arg<StateSlot<'_, M>>) -> Status {
+    pub fn deserialize_fmu_state(&mut self, bytes: Arg<&[u8]>, slot: Arg<impl FmuStateSlot<M>>) -> Status {
         self.call(Func::DeSerializeFMUstate, |_| {
             let bytes = bytes?;
             let mut slot = slot?;
