@@ -24,12 +24,14 @@ pub use params::{
 mod ramp;
 mod run_statistics;
 mod shared_lru;
+mod signal;
 mod simulation;
 pub use shared_lru::StoreStats;
 
 pub use road::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};
 pub use road::{Generator, Road, RoadClass, RoadParams};
 pub use run_statistics::{Figure, RunStatistics, N_STATISTICS, STATISTICS_SIGNALS};
+pub use signal::Signal;
 pub use simulation::{
-    check_height, check_internal_step, check_speed, engine_steady_state, ComfortFigures, Signal, Simulation, StepReport,
+    check_height, check_internal_step, check_speed, engine_steady_state, ComfortFigures, Simulation, StepReport,
 };

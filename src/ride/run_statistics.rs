@@ -3,7 +3,7 @@
 //! every grid point would.
 use serde::{Deserialize, Serialize};
 
-use super::simulation::Signal;
+use super::signal::Signal;
 
 /// The signals with run statistics, in the order of [`RunStatistics`]'s lanes.
 pub const STATISTICS_SIGNALS: [Signal; 14] = [
