@@ -1,0 +1,94 @@
+//! From a road position in grid units to the profile between grid samples: the exact floor-and-fraction split
+//! and the Catmull-Rom cubic, kept as the coefficients a wheel's cursor reuses within one cell.
+
+/// `(fl as i64, f − fl)` with `fl = f.floor()` for a grid coordinate `f` (|f| < 2⁶³, as a road position in grid
+/// units always is; beyond, the saturated ends, as before), bit for bit, without the libm call that the baseline
+/// x86-64 target makes of `floor` (no SSE4.1 `roundsd`) and with one float-to-integer conversion. `t = ti as f64`
+/// is `f` rounded toward 0. At or below `f`, it is the floor, and `f − t` the fraction (`+ 0.0` makes it +0 for
+/// `f = −0`, as `−0 − floor(−0)` is); above, the floor is `ti − 1` and `t − 1.0` (exact).
+#[inline]
+pub(super) fn grid_split(f: f64) -> (i64, f64) {
+    let ti = f as i64;
+    let t = ti as f64;
+    if t > f {
+        (ti.saturating_sub(1), f - (t - 1.0))
+    } else {
+        (ti, (f - t) + 0.0)
+    }
+}
+
+/// Catmull-Rom (Keys a = −½) cubic through `p` at `t` ∈ [0, 1) between `p[1]` and `p[2]`:
+/// `0.5 (2 p1 + t ((p2 − p0) + t ((2 p0 − 5 p1 + 4 p2 − p3) + t (3 (p1 − p2) + p3 − p0))))`, evaluated as
+/// [`cubic`] of [`cubic_coefficients`] (the same operations in the same order).
+#[inline]
+pub(super) fn catmull_rom(p: [f64; 4], t: f64) -> f64 {
+    cubic(cubic_coefficients(p), t)
+}
+
+/// The bracketed coefficients of [`catmull_rom`]: `[2 p1, p2 − p0, 2 p0 − 5 p1 + 4 p2 − p3, 3 (p1 − p2) + p3 − p0]`.
+#[inline]
+pub(super) fn cubic_coefficients([p0, p1, p2, p3]: [f64; 4]) -> [f64; 4] {
+    [2.0 * p1, p2 - p0, 2.0 * p0 - 5.0 * p1 + 4.0 * p2 - p3, 3.0 * (p1 - p2) + p3 - p0]
+}
+
+/// `0.5 (a + t (b + t (c + t d)))`.
+#[inline]
+pub(super) fn cubic([a, b, c, d]: [f64; 4], t: f64) -> f64 {
+    0.5 * (a + t * (b + t * (c + t * d)))
+}
+
+#[cfg(test)]
+mod tests {
+    use super::grid_split;
+
+    /// The floor the lookup used before [`grid_split`]: `f.floor()` for |f| < 2⁶³ (tested below), the
+    /// saturated ends beyond.
+    fn grid_floor(f: f64) -> f64 {
+        let t = f as i64 as f64;
+        if t > f {
+            t - 1.0
+        } else if t == f {
+            f // keeps −0
+        } else {
+            t
+        }
+    }
+
+    /// `grid_split(f)` is `(fl as i64, f − fl)` with `fl = grid_floor(f)`, as the lookup computed it before, for
+    /// every f64 class (and `grid_floor` is `floor` below 2⁶³).
+    #[test]
+    fn grid_split_is_floor_and_fraction() {
+        let edges = [
+            0.0,
+            -0.0,
+            0.5,
+            -0.5,
+            1.0,
+            -1.0,
+            1.0 - f64::EPSILON / 2.0,
+            -(1.0 - f64::EPSILON / 2.0),
+            4.5e15,
+            -4.5e15 - 0.5,
+            9.3e18,
+            -9.3e18,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+        ];
+        let mut s = 0x2545f4914f6cdd1du64;
+        let samples = (0..100_000).map(|i| {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            ((s >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi(i % 16)
+        });
+        for f in edges.into_iter().chain(samples) {
+            let (i, t) = grid_split(f);
+            let fl = grid_floor(f);
+            assert_eq!((i, t.to_bits()), (fl as i64, (f - fl).to_bits()), "{f}");
+            if f.abs() < 9.2e18 {
+                assert_eq!(fl.to_bits(), f.floor().to_bits(), "{f}");
+            }
+        }
+    }
+}
