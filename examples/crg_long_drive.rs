@@ -1,4 +1,4 @@
-//! Memory benchmark of the OpenCRG road (issue 24): a generated pavé of KM km × 3.4 m at 1 cm (KRBI, float32; 10 km
+//! Memory benchmark of the OpenCRG road: a generated pavé of KM km × 3.4 m at 1 cm (KRBI, float32; 10 km
 //! is 1.36 GB) is written cross section by cross section into a temporary directory, then driven
 //! (`road.generator = OpenCRG`, track v = 0, 60 km/h, 1 ms internal step) through `Simulation`; it prints the peak
 //! RSS and the wall time per internal step, and deletes the file. Opt-in: it writes KM × 136 MB.

@@ -1,4 +1,4 @@
-//! Whole-run benchmark (issue #6): one simulated hour of driving (default road, 60 km/h, engine and comfort
+//! Whole-run benchmark: one simulated hour of driving (default road, 60 km/h, engine and comfort
 //! filters on, 1 ms internal step) through the FMU's C API, from this small Rust host (the same `fmi2*`
 //! functions the cdylib exports), printing wall time, internal steps per second and peak memory.
 //!
@@ -12,7 +12,7 @@
 //!     --only MODEL      `linear` or `contact`: run one model only (default: both, side by side)
 //!
 //! Each drive runs twice, side by side: the linear model (tire.unilateralContact = suspension.stops = false: the
-//! model as it was before issue 9) and the default model with tyre contact and stops, which prints its events
+//! model as it was before tyre contact and stops) and the default model with tyre contact and stops, which prints its events
 //! (lift-offs, stop contacts) and the extra cost per event, (wall time − linear wall time) / switches. On a road
 //! with no events the two should cost the same. The costs are printed, never asserted.
 //!

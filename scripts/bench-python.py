@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Python-level benchmark (issue #6): the default 60 s ride in fmpy beside the same model written the way a user would
+"""Python-level benchmark: the default 60 s ride in fmpy beside the same model written the way a user would
 without this project (scipy.signal.lsim on the state space, scipy.integrate.solve_ivp), all driven by the SAME road.
 
   .venv/bin/python scripts/bench-python.py [--quick] [--fmu path/to/VehicleRide.fmu]

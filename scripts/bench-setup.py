@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Set-up through fmpy: a first and repeated instances of the FMU in one process (issue #32).
+"""Set-up through fmpy: a first and repeated instances of the FMU in one process.
 
   .venv/bin/python scripts/bench-setup.py [--repeat N] [--fmu build/VehicleRide.fmu]
 

@@ -13,10 +13,10 @@ Checks, for each platform:
   every platform and run on to 10 s: bit-identical to the uninterrupted run on the same platform, within BOUND of
   it across platforms.
 * linux64 once more on emulated x86-64 CPUs: without AVX-512 (qemu-x86_64 -cpu Haswell: AVX2 and FMA), which
-  must give the same bits as this CPU (the model picks its step kernel by CPU at run time, issue 13, and the
+  must give the same bits as this CPU (the model picks its step kernel by CPU at run time, and the
   kernels sum in the same order); and without AVX or FMA (-cpu Nehalem), within BOUND: there glibc's libm picks
-  its non-FMA sin, cos, exp and pow, which round differently in the last bit (measured: the build before issue 13
-  differs there just as much).
+  its non-FMA sin, cos, exp and pow, which round differently in the last bit (measured: the build before the blocked
+  kernel differs there just as much).
 Prints the agreement figures (max |difference| / RMS of the linux64 signal, identical samples) per platform.
 """
 
@@ -42,8 +42,8 @@ STANDIN = ROOT / "tests" / "c" / "wine-bcryptprimitives.c"
 # Per signal: max |y_platform - y_linux64| <= BOUND * RMS(y_linux64). The model is linear between switches with
 # an exactly discretised, damped (stable) transition matrix, so a last-bit difference in a libm result (msvcrt's
 # sin/cos/exp/log/pow/hypot against glibc's, which do not round alike) is not amplified by the stepping: it stays
-# at the level of a few ulp of the signal's size. Measured here on win64: 3e-14 of RMS at worst (issue 10, and
-# the figures this script prints); aarch64-linux: bit-identical. 1e-11 leaves a factor of ~300 to that
+# at the level of a few ulp of the signal's size. Measured here on win64: 3e-14 of RMS at worst (the
+# figures this script prints); aarch64-linux: bit-identical. 1e-11 leaves a factor of ~300 to that
 # measurement while still failing on any real disagreement (another road, step or input timing moves a signal
 # by a part of its RMS).
 BOUND = 1e-11

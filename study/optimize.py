@@ -1,4 +1,4 @@
-"""Assessment module (issue #10): find the suspension and tyre pressure that trade ride comfort against road holding
+"""Assessment module: find the suspension and tyre pressure that trade ride comfort against road holding
 and rattle space, by NSGA-II (pymoo) over FMU runs on Dask.
 
 A *design* is one value per design variable (any Real FMU parameter, with bounds). It is evaluated at every

@@ -1,4 +1,4 @@
-//! Reads of all outputs at once (issue 13): the batch of every signal ([`Simulation::outputs`], one pass over the
+//! Reads of all outputs at once: the batch of every signal ([`Simulation::outputs`], one pass over the
 //! mode's output matrix) has the bits of each signal evaluated alone ([`Simulation::output`]) in every kind of mode;
 //! the values the FMU stores for `fmi2Get*` equal the single evaluations; and they are never stale: after a
 //! parameter or input is set, a state restored or deserialized, a reset and a new initialisation, reads equal those

@@ -1,4 +1,4 @@
-//! The blocked step kernel (issue 13) against the dense exact step it replaces: the same discretisation, with the
+//! The blocked step kernel against the dense exact step it replaces: the same discretisation, with the
 //! entries that the structure of `A` makes exactly zero set to zero and the zero blocks skipped.
 //!
 //! - The entries set to zero are rounding in the matrix exponential computed densely (≤ 1e-15 of the block's size),

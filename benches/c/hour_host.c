@@ -1,4 +1,4 @@
-/* An independent C host benchmark of the FMU through its exported FMI 2.0 API (issue 13).
+/* An independent C host benchmark of the FMU through its exported FMI 2.0 API.
  *
  *   hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP]
  *

@@ -33,7 +33,7 @@ pub fn stop_time_for(metres: f64) -> f64 {
 }
 
 /// What a benchmark drives: road class (1 = A … 8 = H), speed, and the linear model (contact and stops off,
-/// the model as it was before issue 9) or the default one.
+/// the model as it was before tyre contact and stops) or the default one.
 #[derive(Clone, Copy, Debug)]
 pub struct Setting {
     pub road_class: i32,
@@ -104,7 +104,7 @@ impl Fmu {
         self.set_real(vr("vehicle.speed"), setting.speed);
     }
 
-    /// `fmi2DoStep(t, h)`: it must return fmi2OK (issue 9: physical events and advisories are not warnings).
+    /// `fmi2DoStep(t, h)`: it must return fmi2OK (physical events and advisories are not warnings).
     #[inline]
     pub fn step(&self, t: f64, h: f64) {
         let s = unsafe { fmi2DoStep(self.0, t, h, 1) };

@@ -1,4 +1,4 @@
-"""Fixtures for the system tests (issue 16): the built FMUs and SSP (./fmu-build once, when missing), and a
+"""Fixtures for the system tests: the built FMUs and SSP (./fmu-build once, when missing), and a
 small fmpy co-simulation slave with name-based get/set."""
 
 from __future__ import annotations

@@ -1,4 +1,4 @@
-"""The SSP system ride-on-measured-road (issue 16) under libcosim (libcosimpy 0.0.6), against single-FMU fmpy runs.
+"""The SSP system ride-on-measured-road under libcosim (libcosimpy 0.0.6), against single-FMU fmpy runs.
 
 How libcosim's fixed-step algorithm moves values (Jacobi): every unit steps from t_i with the inputs it was given,
 then the outputs are read and passed on for the next step. So VehicleRide's step i uses DriveCycle's speed at t_i

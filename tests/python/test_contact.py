@@ -423,7 +423,7 @@ def test_energy_balance_over_bump(slave, model_description):
 
 def test_default_experiment_every_step_ok(slave, model_description):
     """The default experiment (60 s at 1 ms, defaults: contact and stops on) through fmpy's FMU2Slave: every
-    fmi2DoStep returns fmi2OK, although tyres leave the road (issue 9: fusim and OMSimulator stop otherwise)."""
+    fmi2DoStep returns fmi2OK, although tyres leave the road (fmusim and OMSimulator stop otherwise)."""
     de = model_description.defaultExperiment
     stop, h = float(de.stopTime), float(de.stepSize)
     s = slave({})

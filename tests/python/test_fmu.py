@@ -245,7 +245,7 @@ def test_bad_parameter_gives_error(case, unzipdir):
 
 
 def test_default_experiment_returns_ok_from_every_step(unzipdir, model_description):
-    """Issue 9's status policy: the default experiment (60 s at 1 ms, the default road that throws the rear wheel)
+    """The status policy of physical events: the default experiment (60 s at 1 ms, the default road that throws the rear wheel)
     returns fmi2OK from every fmi2DoStep, so importers that stop at the first other status (fmusim, OMSimulator)
     run it to the end; the lift-offs are logged under logEvents, advisories as warning messages."""
     from slave import Slave

@@ -1,4 +1,4 @@
-"""`python -m study optimize` (issue #10): known answers (a 1-D scan, a brute-force Pareto grid), the recommended
+"""`python -m study optimize`: known answers (a 1-D scan, a brute-force Pareto grid), the recommended
 design re-simulated with fmpy on unseen seeds, resume, failure isolation, Dask parity and bad options.
 
 Quick profiles: short drives (10–20 s), one operating point where the answer does not need more; the whole file takes

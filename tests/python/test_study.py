@@ -1,4 +1,4 @@
-"""The `study` package (issue #5): analysis exactness, a_w against the FMU, the studies end to end, Dask parity and
+"""The `study` package: analysis exactness, a_w against the FMU, the studies end to end, Dask parity and
 failure isolation, the measured-record comparison. Short simulated durations; whole file well under 90 s on 2 cores."""
 
 from __future__ import annotations
@@ -241,7 +241,7 @@ def test_measured_comparison_reproduces_known_difference(fmu, tmp_path):
 
 
 # ---------------------------------------------------------------------------------------------------------------------
-# parametric table: airborne time per level, levels with lift-off marked (issue #7)
+# parametric table: airborne time per level, levels with lift-off marked
 # ---------------------------------------------------------------------------------------------------------------------
 
 def test_parametric_table_marks_lift_off_and_reports_airborne_time(fmu, model_description, tmp_path):
