@@ -8,7 +8,7 @@ use criterion::Criterion;
 use vehicle_ride::fmu::DEFAULT_SPEED;
 use vehicle_ride::ride::VehicleParams;
 
-use super::capi::{real_output_vrs, vr, Fmu};
+use super::capi::{self, real_output_vrs, vr, Fmu};
 use super::{record, COMM, H};
 
 pub(super) fn bench_param(c: &mut Criterion) {
