@@ -38,11 +38,11 @@ pub(super) fn summary(test_mode: bool) {
     let (lin, lin_crg) = (m("step/simulation_10ms_linear"), m("step/simulation_10ms_opencrg_linear"));
     println!(
         "   contact and stops off (no events on either road): OpenCRG {lin_crg:.1} ns vs Spectral {lin:.1} ns, \
-         ratio {:.3} (issue 24: within 10 %: {})",
+         ratio {:.3} (target: within 10 %: {})",
         lin_crg / lin,
         verdict(lin_crg <= 1.1 * lin)
     );
-    println!("== targets (issue #6), medians of the samples above; printed, never asserted ==");
+    println!("== targets, medians of the samples above; printed, never asserted ==");
     if test_mode {
         println!(
             "   (criterion test mode: each benchmark ran once, nothing was measured; run `cargo bench --bench fmu`)"
@@ -60,13 +60,13 @@ pub(super) fn summary(test_mode: bool) {
     println!(
         "   Road::heights alone:                                    {road:8.1} ns  (stencils advanced along the grid)"
     );
-    println!("   same heights looked up afresh (before issue 13):        {:8.1} ns", m("step/road_fresh_lookup"));
+    println!("   same heights looked up afresh (before the road cache):  {:8.1} ns", m("step/road_fresh_lookup"));
     println!("   floor, nalgebra x = Φx + Γu u + Γw w:                    {floor:8.1} ns");
     println!("   floor, hand-written 26×30 loop:                         {hand:8.1} ns");
     let floor12 = m("floor/hand_loop_12");
     println!("   floor, the vehicle's own 12 states, 12×16 loop:         {floor12:8.1} ns");
     let dense = m("floor/discrete_step_dense");
-    println!("   Discrete::step_dense (the step before issue 13):        {dense:8.1} ns");
+    println!("   Discrete::step_dense (the dense-matrix step):           {dense:8.1} ns");
     let by_ref = m("floor/nalgebra_by_ref");
     let dstep = m("floor/discrete_step");
     println!("   Discrete::step (blocked kernel) behind an opaque ref.:  {dstep:8.1} ns");
@@ -75,7 +75,7 @@ pub(super) fn summary(test_mode: bool) {
     println!("   ratio C API / nalgebra floor = {ratio:.2} (target ≤ 2): {}", verdict(ratio <= 2.0));
     println!("   ratio C API / hand-loop floor = {:.2}", step / hand);
     let r12 = m("step/capi_10ms_linear") / floor12;
-    println!("   ratio C API (linear) / 12-state floor = {r12:.2} (issue 13 target ≤ 3): {}", verdict(r12 <= 3.0));
+    println!("   ratio C API (linear) / 12-state floor = {r12:.2} (target ≤ 3): {}", verdict(r12 <= 3.0));
     // What the per-step targets leave for everything but the exact step's own products (road, screen, statistics,
     // FMI calls, reads): the kernel alone, which every exact step of the 26 states must run.
     println!(
@@ -91,7 +91,7 @@ pub(super) fn summary(test_mode: bool) {
     let hour_step = step + first_read / 10.0;
     println!(
         "   per internal step of the C-host hour (fmi2DoStep, all {n_out} Real outputs read every 10 ms) = {hour_step:.1} \
-         ns = {:.2} × the exact kernel alone (issue 25 target ≤ 2, printed only): {}",
+         ns = {:.2} × the exact kernel alone (target ≤ 2, printed only): {}",
         hour_step / dstep,
         verdict(hour_step / dstep <= 2.0)
     );
