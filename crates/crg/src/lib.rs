@@ -334,8 +334,8 @@ impl Surface {
     pub fn height(&self, u: f64, v: f64, border: BorderMode) -> Option<f64> {
         let (k, s) = self.locate_v(v)?;
         let (u0, du) = (self.header.start_u, self.header.increment);
-        let Some(u) = map_u(u, u0, self.u_range().1, border) else { return Some(0.0) };
-        Some(interpolate_u(u, u0, du, self.rows, |row| self.row_height(row, k, s, v)))
+        let Some(u) = map_u(u, u0, self.u_range().1, border, &mut Cursor::default()) else { return Some(0.0) };
+        Some(interpolate_rows(u, u0, du, self.rows, |row| self.row_height(row, k, s, v)))
     }
 
     /// The heights along the track at `v`, precomputed per cross section: what a wheel driving at constant v
@@ -376,16 +376,39 @@ impl Track {
     /// z(u), m, with `border` beyond the data.
     #[inline]
     pub fn height(&self, u: f64, border: BorderMode) -> f64 {
-        match map_u(u, self.u0, self.u_range().1, border) {
-            Some(u) => interpolate_u(u, self.u0, self.du, self.heights.len(), |row| self.heights[row]),
+        self.height_near(u, border, &mut Cursor::default())
+    }
+
+    /// z(u), m, as [`Track::height`] bit for bit, for a wheel that `cursor` follows: a lookup in the border period
+    /// of the one before skips the remainder's division and exact product.
+    #[inline]
+    pub fn height_near(&self, u: f64, border: BorderMode, cursor: &mut Cursor) -> f64 {
+        match map_u(u, self.u0, self.u_range().1, border, cursor) {
+            Some(u) => interpolate_u(u, self.u0, self.du, &self.heights),
             None => 0.0,
         }
     }
 }
 
+/// Where a wheel was beyond the data at its last lookup: n · period = hi + lo exactly, for the period (Repeat:
+/// the data's length, Reflect: twice it) whose n-th repetition held it. Any cursor, even a stale one, gives the
+/// same heights; a good one only saves work. The default holds nothing.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Cursor {
+    period: f64,
+    hi: f64,
+    lo: f64,
+}
+
+impl Default for Cursor {
+    fn default() -> Self {
+        Cursor { period: f64::NAN, hi: f64::NAN, lo: f64::NAN }
+    }
+}
+
 /// u moved into [u0, u1] by the border mode; `None`: height 0 (Zero beyond the data).
 #[inline]
-fn map_u(u: f64, u0: f64, u1: f64, border: BorderMode) -> Option<f64> {
+fn map_u(u: f64, u0: f64, u1: f64, border: BorderMode, cursor: &mut Cursor) -> Option<f64> {
     if u >= u0 && u <= u1 {
         return Some(u);
     }
@@ -394,9 +417,9 @@ fn map_u(u: f64, u0: f64, u1: f64, border: BorderMode) -> Option<f64> {
         BorderMode::Keep => Some(u.clamp(u0, u1)),
         BorderMode::Zero => None,
         _ if length <= 0.0 || !u.is_finite() => Some(u.clamp(u0, u1)),
-        BorderMode::Repeat => Some(u0 + remainder(u - u0, length)),
+        BorderMode::Repeat => Some(u0 + remainder_near(u - u0, length, cursor)),
         BorderMode::Reflect => {
-            let x = (u - u0).rem_euclid(2.0 * length);
+            let x = remainder_near(u - u0, 2.0 * length, cursor);
             Some(u0 + if x > length { 2.0 * length - x } else { x })
         }
     }
@@ -406,12 +429,35 @@ fn map_u(u: f64, u0: f64, u1: f64, border: BorderMode) -> Option<f64> {
 /// remainder x − n·length is representable, so computing it from n·length split exactly (Dekker) is exact.
 #[inline]
 pub fn remainder(x: f64, length: f64) -> f64 {
+    remainder_near(x, length, &mut Cursor::default())
+}
+
+/// [`remainder`] (so `x.rem_euclid(period)`) bit for bit, first tried with the cursor's n: x − hi − lo in
+/// [0, period) proves that n is x's and the result exact (x − hi is then exact by Sterbenz; out of Sterbenz's range
+/// the result falls outside [0, period)). Otherwise computed anew, and the cursor keeps the new n.
+#[inline]
+pub fn remainder_near(x: f64, period: f64, cursor: &mut Cursor) -> f64 {
+    if cursor.period == period {
+        let r = (x - cursor.hi) - cursor.lo;
+        if r >= 0.0 && r < period {
+            return r;
+        }
+    }
+    remainder_anew(x, period, cursor)
+}
+
+/// [`remainder`] from the rounded quotient; leaves in `cursor` the n it used (or nothing, for `rem_euclid`'s cases).
+#[inline(never)]
+fn remainder_anew(x: f64, length: f64, cursor: &mut Cursor) -> f64 {
     let q = x / length;
     if !(x >= 0.0 && q < (1u64 << 52) as f64) {
+        *cursor = Cursor::default();
         return x.rem_euclid(length);
     }
-    let n = q.floor();
+    // q.floor() for 0 ≤ q < 2^52 (−0 becomes +0, which leaves x − 0 = x, as rem_euclid does), without libm's call
+    let n = q as i64 as f64;
     let (hi, lo) = two_product(n, length);
+    *cursor = Cursor { period: length, hi, lo };
     // x − hi is exact (Sterbenz), and so is the true remainder; n may be one off from the rounded quotient
     let r = (x - hi) - lo;
     if r < 0.0 {
@@ -436,14 +482,21 @@ fn two_product(a: f64, b: f64) -> (f64, f64) {
     (hi, ((ah * bh - hi) + ah * bl + al * bh) + al * bl)
 }
 
-/// Linear interpolation in u between the rows around `u` (inside the data).
+/// Linear interpolation in u between the heights at the rows around `u` (inside the data).
 #[inline]
-fn interpolate_u(u: f64, u0: f64, du: f64, rows: usize, at: impl Fn(usize) -> f64) -> f64 {
+fn interpolate_u(u: f64, u0: f64, du: f64, heights: &[f64]) -> f64 {
+    interpolate_rows(u, u0, du, heights.len(), |row| heights[row])
+}
+
+/// Linear interpolation in u between the rows around `u` (inside the data), each row's value from `at`.
+#[inline]
+fn interpolate_rows(u: f64, u0: f64, du: f64, rows: usize, at: impl Fn(usize) -> f64) -> f64 {
     if rows == 1 {
         return at(0);
     }
     let t = ((u - u0) / du).max(0.0);
-    let k = (t.floor() as usize).min(rows - 2);
+    // t ≥ 0 (max maps NaN to 0), so the saturating cast is t's floor, without libm's call
+    let k = (t as usize).min(rows - 2);
     let f = t - k as f64;
     let (a, b) = (at(k), at(k + 1));
     a + f * (b - a)
