@@ -1,5 +1,6 @@
 //! The OpenCRG road in VehicleRide: the shipped Belgian block read through the FMU's resources, the wheels'
-//! heights equal the reader's track at u = uStart + distance (rear a wheelbase behind), a copied or serialized run
+//! heights equal the reader's track at u = uStart + distance (rear a wheelbase behind; bit for bit, in every border
+//! mode, whatever each wheel's cursor remembers), a copied or serialized run
 //! continues bit for bit, and a CRG ride equals the same heights fed through the External road within rounding.
 mod common;
 use common::vr;
@@ -10,7 +11,7 @@ use vehicle_ride::fmi2::instance::InstantiateArgs;
 use vehicle_ride::fmi2::types::fmi2Type;
 use vehicle_ride::fmi2::{Instance, Model, Status};
 use vehicle_ride::fmu::{resolve_crg_file, RideModel};
-use vehicle_ride::ride::{Generator, RoadParams, Simulation, VehicleParams};
+use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 fn resources() -> PathBuf {
     PathBuf::from(env!("CARGO_MANIFEST_DIR")).join("resources")
@@ -169,4 +170,24 @@ fn a_crg_ride_equals_the_same_heights_through_external() {
         );
     }
     eprintln!("largest relative difference of any output: {worst:e}; of a wheel's height: {worst_height:e} m");
+}
+
+#[test]
+fn both_wheels_see_the_tracks_heights_bit_for_bit() {
+    // each wheel keeps its own place on the repeated block: the pair per step equals two lookups afresh
+    let wheelbase = VehicleParams::default().wheelbase();
+    let t = track(0.0);
+    for border in [crg::BorderMode::Repeat, crg::BorderMode::Reflect, crg::BorderMode::Keep, crg::BorderMode::Zero] {
+        let mut road = Road::new(&crg_params(border), wheelbase).unwrap();
+        let mut fresh = road.clone();
+        // 60 km/h at 1 ms for 1.2 km, then a restart 3 km on and a step back (the lookups never assume order)
+        let dx = 60.0 / 3.6 * 0.001;
+        let xs = (0..72_000).map(|k| k as f64 * dx).chain([3000.0, 2999.5, 10.0]);
+        for x in xs {
+            // the rear wheel at uStart + (x − wheelbase), rounded as the road rounds it
+            let want = [t.height(730.0 + x, border), t.height(730.0 + (x - wheelbase), border)].map(f64::to_bits);
+            assert_eq!(road.heights(x, 0.0).map(f64::to_bits), want, "{border:?} at x = {x}");
+            assert_eq!([fresh.profile(x), fresh.profile(x - wheelbase)].map(f64::to_bits), want, "{border:?}");
+        }
+    }
 }

@@ -1,6 +1,6 @@
 /* An independent C host benchmark of the FMU through its exported FMI 2.0 API (issue 13).
  *
- *   hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP]
+ *   hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP] [--crg FILE] [--linear]
  *
  * dlopen()s the FMU's shared library, reads the GUID and the Real outputs from modelDescription.xml (as an
  * importer does), runs H simulated hours (default 1) with the model's defaults (1 ms internal step, class C road,
@@ -8,6 +8,9 @@
  * output with one fmi2GetReal (as libcosim does). Then, in the same process, it times the bare floor of a dense
  * exact step: x = Φ x + Γ [u; u̇] for the vehicle's 12 states (12×12 + 12×4) and for today's 26 states (26×26 +
  * 26×4), as column-axpy loops over the same number of steps. Prints figures; asserts nothing about time.
+ * --crg FILE: then the same hours, in the same process, on the OpenCRG road (road.generator = OpenCRG, FILE an
+ * absolute path, road.crg.borderMode = Repeat), and the ratio of its time per internal step to the spectral road's
+ * (issue 24: within 10 %). --linear: tyre contact and stops off on every run (no events on either road).
  * Built and run by scripts/bench-c-host (`--hours 0.05` in ./scripts/test's short profile).
  */
 #include <dlfcn.h>
@@ -24,6 +27,7 @@ typedef unsigned int fmi2ValueReference;
 typedef double fmi2Real;
 typedef int fmi2Boolean;
 typedef const char *fmi2String;
+typedef int fmi2Integer;
 typedef enum { fmi2OK, fmi2Warning, fmi2Discard, fmi2Error, fmi2Fatal, fmi2Pending } fmi2Status;
 typedef enum { fmi2ModelExchange, fmi2CoSimulation } fmi2Type;
 typedef struct {
@@ -39,6 +43,9 @@ static fmi2Status (*ExitInitializationMode)(fmi2Component);
 static fmi2Status (*Terminate)(fmi2Component);
 static fmi2Status (*GetReal)(fmi2Component, const fmi2ValueReference *, size_t, fmi2Real *);
 static fmi2Status (*DoStep)(fmi2Component, fmi2Real, fmi2Real, fmi2Boolean);
+static fmi2Status (*SetInteger)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Integer *);
+static fmi2Status (*SetBoolean)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2Boolean *);
+static fmi2Status (*SetString)(fmi2Component, const fmi2ValueReference *, size_t, const fmi2String *);
 
 #define MAX_VARS 1024
 
@@ -71,9 +78,15 @@ static int attr(const char *from, const char *to, const char *name, char *out, s
     return 1;
 }
 
-/* GUID, the value references of every Real output, and those of two named variables. */
+/* The value references of the variables this host reads or sets by name (NAMED_COUNT of them). */
+static const char *const NAMED[] = {"comfort.seat.aw",     "solver.internalStep",    "road.generatorCode",
+                                    "road.crg.file",       "road.crg.borderModeCode", "tire.unilateralContact",
+                                    "suspension.stops"};
+enum { AW, INTERNAL_STEP, GENERATOR_CODE, CRG_FILE, CRG_BORDER_CODE, UNILATERAL_CONTACT, STOPS, NAMED_COUNT };
+
+/* GUID, the value references of every Real output, and those of the NAMED variables (named[i] = -1: absent). */
 static size_t read_description(const char *path, char *guid, size_t guid_cap, fmi2ValueReference *outs,
-                               fmi2ValueReference *aw, fmi2ValueReference *h_vr) {
+                               long *named) {
     FILE *f = fopen(path, "rb");
     if (!f) {
         perror(path);
@@ -98,8 +111,8 @@ static size_t read_description(const char *path, char *guid, size_t guid_cap, fm
         char name[256], vr[32], causality[32];
         if (!attr(v, end, "name", name, sizeof name) || !attr(v, end, "valueReference", vr, sizeof vr)) continue;
         unsigned ref = (unsigned)strtoul(vr, NULL, 10);
-        if (strcmp(name, "comfort.seat.aw") == 0) *aw = ref;
-        if (strcmp(name, "solver.internalStep") == 0) *h_vr = ref;
+        for (int i = 0; i < NAMED_COUNT; i++)
+            if (strcmp(name, NAMED[i]) == 0) named[i] = ref;
         int is_real = strstr(v, "<Real") && strstr(v, "<Real") < end;
         if (is_real && attr(v, end, "causality", causality, sizeof causality) && strcmp(causality, "output") == 0 &&
             count < MAX_VARS)
@@ -143,15 +156,102 @@ static double floor_ns(int n, long steps) {
     return ns;
 }
 
+/* What one run measured. */
+typedef struct {
+    double init_ms, run_s, per_step_ns, h, aw, checksum;
+    long steps;
+    uint64_t fingerprint;
+} Run;
+
+static long named[NAMED_COUNT];
+
+static fmi2ValueReference need(int which) {
+    if (named[which] < 0) {
+        fprintf(stderr, "hour_host: the model description has no variable %s\n", NAMED[which]);
+        exit(2);
+    }
+    return (fmi2ValueReference)named[which];
+}
+
+/* One run of `hours` from instantiation to free; crg_file != NULL: on that OpenCRG file, repeated end to end. */
+static Run run(const char *guid, const fmi2ValueReference *outs, size_t n_out, double hours, double comm,
+               const char *crg_file, int linear) {
+    Run r = {0};
+    double stop = hours * 3600.0;
+    long n_comm = lround(stop / comm);
+    double t_init = now();
+    fmi2Component c = Instantiate("hour_host", fmi2CoSimulation, guid, NULL, NULL, 0, 0);
+    int ok = c && SetupExperiment(c, 0, 0.0, 0.0, 1, stop) == fmi2OK && EnterInitializationMode(c) == fmi2OK;
+    if (ok && crg_file) {
+        fmi2ValueReference vr[2] = {need(GENERATOR_CODE), need(CRG_BORDER_CODE)}, file_vr = need(CRG_FILE);
+        const fmi2Integer codes[2] = {5, 2}; /* OpenCRG, Repeat */
+        ok = SetInteger(c, vr, 2, codes) == fmi2OK && SetString(c, &file_vr, 1, &crg_file) == fmi2OK;
+    }
+    if (ok && linear) {
+        fmi2ValueReference vr[2] = {need(UNILATERAL_CONTACT), need(STOPS)};
+        const fmi2Boolean off[2] = {0, 0};
+        ok = SetBoolean(c, vr, 2, off) == fmi2OK;
+    }
+    if (!ok || ExitInitializationMode(c) != fmi2OK) {
+        fprintf(stderr, "hour_host: initialisation failed%s%s\n", crg_file ? " on the OpenCRG road " : "",
+                crg_file ? crg_file : "");
+        exit(1);
+    }
+    r.init_ms = (now() - t_init) * 1e3;
+    fmi2ValueReference h_vr = need(INTERNAL_STEP), aw_vr = need(AW);
+    GetReal(c, &h_vr, 1, &r.h);
+    double *values = malloc(sizeof(double) * (n_out ? n_out : 1));
+    // FNV-1a over the bits of every output read: equal fingerprints mean bit-identical runs.
+    r.fingerprint = 1469598103934665603ull;
+    double t0 = now();
+    for (long k = 0; k < n_comm; k++) {
+        fmi2Status s = DoStep(c, k * comm, comm, 1);
+        if (s != fmi2OK && s != fmi2Warning) {
+            fprintf(stderr, "hour_host: fmi2DoStep(%g) returned %d\n", k * comm, s);
+            exit(1);
+        }
+        if (GetReal(c, outs, n_out, values) != fmi2OK) {
+            fprintf(stderr, "hour_host: fmi2GetReal failed\n");
+            exit(1);
+        }
+        r.checksum += values[0];
+        for (size_t i = 0; i < n_out; i++) {
+            uint64_t bits;
+            memcpy(&bits, &values[i], sizeof bits);
+            r.fingerprint = (r.fingerprint ^ bits) * 1099511628211ull;
+        }
+    }
+    r.run_s = now() - t0;
+    r.aw = NAN;
+    GetReal(c, &aw_vr, 1, &r.aw);
+    Terminate(c);
+    FreeInstance(c);
+    free(values);
+    r.steps = lround(stop / r.h);
+    r.per_step_ns = r.run_s / r.steps * 1e9;
+    return r;
+}
+
 int main(int argc, char **argv) {
     if (argc < 3) {
-        fprintf(stderr, "usage: hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP]\n");
+        fprintf(stderr, "usage: hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP] [--crg FILE] [--linear]\n");
         return 2;
     }
     double hours = 1.0, comm = 0.01;
-    for (int i = 3; i + 1 < argc; i += 2) {
-        if (strcmp(argv[i], "--hours") == 0) hours = atof(argv[i + 1]);
-        else if (strcmp(argv[i], "--comm") == 0) comm = atof(argv[i + 1]);
+    const char *crg_file = NULL;
+    int linear = 0;
+    for (int i = 3; i < argc; i++) {
+        if (strcmp(argv[i], "--linear") == 0) {
+            linear = 1;
+            continue;
+        }
+        if (i + 1 >= argc) {
+            fprintf(stderr, "hour_host: %s needs a value\n", argv[i]);
+            return 2;
+        }
+        if (strcmp(argv[i], "--hours") == 0) hours = atof(argv[++i]);
+        else if (strcmp(argv[i], "--comm") == 0) comm = atof(argv[++i]);
+        else if (strcmp(argv[i], "--crg") == 0) crg_file = argv[++i];
         else {
             fprintf(stderr, "hour_host: unknown option %s\n", argv[i]);
             return 2;
@@ -159,8 +259,8 @@ int main(int argc, char **argv) {
     }
     char guid[128];
     static fmi2ValueReference outs[MAX_VARS];
-    fmi2ValueReference aw_vr = 0, h_vr = 0;
-    size_t n_out = read_description(argv[2], guid, sizeof guid, outs, &aw_vr, &h_vr);
+    for (int i = 0; i < NAMED_COUNT; i++) named[i] = -1;
+    size_t n_out = read_description(argv[2], guid, sizeof guid, outs, named);
 
     void *so = dlopen(argv[1], RTLD_NOW | RTLD_LOCAL);
     if (!so) {
@@ -175,65 +275,38 @@ int main(int argc, char **argv) {
     Terminate = sym(so, "fmi2Terminate");
     GetReal = sym(so, "fmi2GetReal");
     DoStep = sym(so, "fmi2DoStep");
+    SetInteger = sym(so, "fmi2SetInteger");
+    SetBoolean = sym(so, "fmi2SetBoolean");
+    SetString = sym(so, "fmi2SetString");
 
-    double stop = hours * 3600.0;
-    long n_comm = lround(stop / comm);
-    double t_init = now();
-    fmi2Component c = Instantiate("hour_host", fmi2CoSimulation, guid, NULL, NULL, 0, 0);
-    if (!c || SetupExperiment(c, 0, 0.0, 0.0, 1, stop) != fmi2OK || EnterInitializationMode(c) != fmi2OK ||
-        ExitInitializationMode(c) != fmi2OK) {
-        fprintf(stderr, "hour_host: initialisation failed\n");
-        return 1;
-    }
-    double init_ms = (now() - t_init) * 1e3;
-    double h = 0;
-    GetReal(c, &h_vr, 1, &h);
-    double *values = malloc(sizeof(double) * (n_out ? n_out : 1));
-    double checksum = 0;
-    // FNV-1a over the bits of every output read: equal fingerprints mean bit-identical runs.
-    uint64_t fingerprint = 1469598103934665603ull;
-    double t0 = now();
-    for (long k = 0; k < n_comm; k++) {
-        fmi2Status s = DoStep(c, k * comm, comm, 1);
-        if (s != fmi2OK && s != fmi2Warning) {
-            fprintf(stderr, "hour_host: fmi2DoStep(%g) returned %d\n", k * comm, s);
-            return 1;
-        }
-        if (GetReal(c, outs, n_out, values) != fmi2OK) {
-            fprintf(stderr, "hour_host: fmi2GetReal failed\n");
-            return 1;
-        }
-        checksum += values[0];
-        for (size_t i = 0; i < n_out; i++) {
-            uint64_t bits;
-            memcpy(&bits, &values[i], sizeof bits);
-            fingerprint = (fingerprint ^ bits) * 1099511628211ull;
-        }
-    }
-    double run = now() - t0;
-    double aw = NAN;
-    GetReal(c, &aw_vr, 1, &aw);
-    Terminate(c);
-    FreeInstance(c);
-    free(values);
-
-    long steps = lround(stop / h);
-    double per_step = run / steps * 1e9;
-    double f12 = floor_ns(12, steps), f26 = floor_ns(26, steps);
+    Run r = run(guid, outs, n_out, hours, comm, NULL, linear);
+    Run crg = {0};
+    if (crg_file) crg = run(guid, outs, n_out, hours, comm, crg_file, linear);
+    double f12 = floor_ns(12, r.steps), f26 = floor_ns(26, r.steps);
     struct rusage ru;
     getrusage(RUSAGE_SELF, &ru);
     printf("hour_host (C, dlopen, %zu Real outputs read after each fmi2DoStep): %g h simulated, internal step %g s, "
-           "%ld fmi2DoStep of %g s\n",
-           n_out, hours, h, n_comm, comm);
-    printf("  initialisation            %.2f ms\n", init_ms);
-    printf("  stepping wall time        %.3f s   (%.3f s per simulated hour; target < 0.36 s: %s)\n", run, run / hours,
-           run / hours < 0.36 ? "met" : "MISSED");
-    printf("  per internal step         %.1f ns  (real-time factor %.0fx)\n", per_step, stop / run);
+           "%ld fmi2DoStep of %g s%s\n",
+           n_out, hours, r.h, lround(hours * 3600.0 / comm), comm, linear ? ", contact and stops off" : "");
+    printf("  initialisation            %.2f ms\n", r.init_ms);
+    printf("  stepping wall time        %.3f s   (%.3f s per simulated hour; target < 0.36 s: %s)\n", r.run_s,
+           r.run_s / hours, r.run_s / hours < 0.36 ? "met" : "MISSED");
+    printf("  per internal step         %.1f ns  (real-time factor %.0fx)\n", r.per_step_ns, hours * 3600.0 / r.run_s);
     printf("  floor 12x12+12x4 mat-vec  %.1f ns   ratio per step / floor = %.2f (target <= 3: %s)\n", f12,
-           per_step / f12, per_step / f12 <= 3.0 ? "met" : "MISSED");
-    printf("  floor 26x26+26x4 mat-vec  %.1f ns   ratio per step / floor = %.2f\n", f26, per_step / f26);
+           r.per_step_ns / f12, r.per_step_ns / f12 <= 3.0 ? "met" : "MISSED");
+    printf("  floor 26x26+26x4 mat-vec  %.1f ns   ratio per step / floor = %.2f\n", f26, r.per_step_ns / f26);
     printf("  peak RSS                  %.1f MB\n", ru.ru_maxrss / 1024.0);
-    printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", aw, checksum);
-    printf("  fingerprint of all reads  %016llx  (aw %a)\n", (unsigned long long)fingerprint, aw);
+    printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", r.aw, r.checksum);
+    printf("  fingerprint of all reads  %016llx  (aw %a)\n", (unsigned long long)r.fingerprint, r.aw);
+    if (crg_file) {
+        double ratio = crg.per_step_ns / r.per_step_ns;
+        printf("OpenCRG road (%s, Repeat), the same run after it in this process:\n", crg_file);
+        printf("  initialisation            %.2f ms\n", crg.init_ms);
+        printf("  stepping wall time        %.3f s\n", crg.run_s);
+        printf("  per internal step         %.1f ns  ratio to the spectral road %.3f (issue 24: within 10 %%: %s)\n",
+               crg.per_step_ns, ratio, ratio <= 1.1 ? "met" : "MISSED");
+        printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", crg.aw, crg.checksum);
+        printf("  fingerprint of all reads  %016llx  (aw %a)\n", (unsigned long long)crg.fingerprint, crg.aw);
+    }
     return 0;
 }

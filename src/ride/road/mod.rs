@@ -110,6 +110,9 @@ impl Road {
         if let Source::Spectral(s) = &mut self.source {
             return s.heights(x_front, x_rear);
         }
+        if let Source::OpenCrg(c) = &mut self.source {
+            return c.heights(x_front, x_rear);
+        }
         self.heights_other(x_front, x_rear, external_front)
     }
 
@@ -130,7 +133,7 @@ impl Road {
                 e.release_before(x_rear);
                 [external_front, r]
             }
-            Source::OpenCrg(c) => [c.height(x_front), c.height(x_rear)],
+            Source::OpenCrg(c) => c.heights(x_front, x_rear),
         }
     }
 

@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crg::{BorderMode, Keep, Track};
+use crg::{BorderMode, Cursor, Keep, Track};
 use serde::{Deserialize, Serialize};
 
 use crate::ride::InvalidParameter;
@@ -104,12 +104,15 @@ impl CrgParams {
     }
 }
 
-/// The road source: the track, where distance 0 is on it, and the border mode.
+/// The road source: the track, where distance 0 is on it, the border mode, and where each wheel was last.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub(super) struct OpenCrg {
     track: Arc<Track>,
     u_start: f64,
     border: BorderMode,
+    /// Front and rear wheel's border periods: they only save work, so a restored state starts without them.
+    #[serde(skip)]
+    cursors: [Cursor; 2],
 }
 
 impl OpenCrg {
@@ -121,12 +124,23 @@ impl OpenCrg {
                 "has not been read: an OpenCRG road is read at fmi2ExitInitializationMode",
             )
         })?;
-        Ok(OpenCrg { u_start: p.start_u(), track, border: p.border })
+        Ok(OpenCrg { u_start: p.start_u(), track, border: p.border, cursors: Default::default() })
     }
 
     #[inline]
     pub fn height(&self, x: f64) -> f64 {
         self.track.height(self.u_start + x, self.border)
+    }
+
+    /// [front, rear] heights, each wheel's lookup starting from its last border period (not inlined into
+    /// `Road::heights_other`, whose prologue saves registers for every source; the lookups inline here).
+    #[inline(never)]
+    pub fn heights(&mut self, x_front: f64, x_rear: f64) -> [f64; 2] {
+        let [front, rear] = &mut self.cursors;
+        [
+            self.track.height_near(self.u_start + x_front, self.border, front),
+            self.track.height_near(self.u_start + x_rear, self.border, rear),
+        ]
     }
 
     pub fn cached_samples(&self) -> usize {
