@@ -359,8 +359,9 @@ pub struct Track {
 
 impl Track {
     /// First and last u, m.
+    #[inline]
     pub fn u_range(&self) -> (f64, f64) {
-        (self.u0, self.u0 + self.du * (self.heights.len() - 1) as f64)
+        (self.u0, self.u0 + self.du * whole(self.heights.len() - 1))
     }
 
     /// The u increment, m.
@@ -495,9 +496,16 @@ fn interpolate_rows(u: f64, u0: f64, du: f64, rows: usize, at: impl Fn(usize) ->
         return at(0);
     }
     let t = ((u - u0) / du).max(0.0);
-    // t ≥ 0 (max maps NaN to 0), so the saturating cast is t's floor, without libm's call
-    let k = (t as usize).min(rows - 2);
+    // min(floor(t), rows − 2) without libm's floor: t ≥ 0 (max maps NaN to 0) and rows − 2 is whole
+    let k = t.min(whole(rows - 2)) as i64;
     let f = t - k as f64;
+    let k = k as usize;
     let (a, b) = (at(k), at(k + 1));
     a + f * (b - a)
+}
+
+/// A row count as f64, exactly (rows ≤ [`MAX_ROWS`]), by the signed conversion: one instruction on x86-64.
+#[inline]
+fn whole(rows: usize) -> f64 {
+    rows as i64 as f64
 }
