@@ -110,9 +110,10 @@ pub(super) struct OpenCrg {
     track: Arc<Track>,
     u_start: f64,
     border: BorderMode,
-    /// Front and rear wheel's border periods: they only save work, so a restored state starts without them.
+    /// Front and rear wheel's border periods: they only save work, so a restored state starts without them. Boxed,
+    /// so that `Source` keeps its layout and the Spectral road's dispatch its three instructions.
     #[serde(skip)]
-    cursors: [Cursor; 2],
+    cursors: Box<[Cursor; 2]>,
 }
 
 impl OpenCrg {
@@ -136,7 +137,7 @@ impl OpenCrg {
     /// `Road::heights_other`, whose prologue saves registers for every source; the lookups inline here).
     #[inline(never)]
     pub fn heights(&mut self, x_front: f64, x_rear: f64) -> [f64; 2] {
-        let [front, rear] = &mut self.cursors;
+        let [front, rear] = &mut *self.cursors;
         [
             self.track.height_near(self.u_start + x_front, self.border, front),
             self.track.height_near(self.u_start + x_rear, self.border, rear),
