@@ -1,4 +1,4 @@
-/* An independent C host benchmark of the FMU through its exported FMI 2.0 API (issue 13).
+/* An independent C host benchmark of the FMU through its exported FMI 2.0 API.
  *
  *   hour_host SO MODEL_DESCRIPTION [--hours H] [--comm STEP] [--crg FILE] [--linear]
  *
@@ -10,7 +10,7 @@
  * 26×4), as column-axpy loops over the same number of steps. Prints figures; asserts nothing about time.
  * --crg FILE: then the same hours, in the same process, on the OpenCRG road (road.generator = OpenCRG, FILE an
  * absolute path, road.crg.borderMode = Repeat), and the ratio of its time per internal step to the spectral road's
- * (issue 24: within 10 %). --linear: tyre contact and stops off on every run (no events on either road).
+ * (the target: within 10 %). --linear: tyre contact and stops off on every run (no events on either road).
  * Built and run by scripts/bench-c-host (`--hours 0.05` in ./scripts/test's short profile).
  */
 #include <dlfcn.h>
@@ -303,7 +303,7 @@ int main(int argc, char **argv) {
         printf("OpenCRG road (%s, Repeat), the same run after it in this process:\n", crg_file);
         printf("  initialisation            %.2f ms\n", crg.init_ms);
         printf("  stepping wall time        %.3f s\n", crg.run_s);
-        printf("  per internal step         %.1f ns  ratio to the spectral road %.3f (issue 24: within 10 %%: %s)\n",
+        printf("  per internal step         %.1f ns  ratio to the spectral road %.3f (target within 10 %%: %s)\n",
                crg.per_step_ns, ratio, ratio <= 1.1 ? "met" : "MISSED");
         printf("  comfort.seat.aw           %.4f m/s2  (checksum %.3e)\n", crg.aw, crg.checksum);
         printf("  fingerprint of all reads  %016llx  (aw %a)\n", (unsigned long long)crg.fingerprint, crg.aw);
