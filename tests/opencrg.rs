@@ -10,7 +10,7 @@ use std::path::PathBuf;
 use vehicle_ride::fmi2::instance::InstantiateArgs;
 use vehicle_ride::fmi2::types::fmi2Type;
 use vehicle_ride::fmi2::{Instance, Model, NoLog, Status};
-use vehicle_ride::fmu::{resolve_crg_file, RideModel};
+use vehicle_ride::fmu::RideModel;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 fn resources() -> PathBuf {
