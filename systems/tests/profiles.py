@@ -38,9 +38,9 @@ def belgian_block():
     """The shipped Belgian block read by numpy (study/crg_surface.py, independent of crates/crg)."""
     if str(ROOT) not in sys.path:
         sys.path.insert(0, str(ROOT))
-    from study.crg_surface import read_krbi
+    from study.crg_surface import read_crg
 
-    return read_krbi()
+    return read_crg()
 
 
 def on_the_block(surface, got, u, v) -> int:
