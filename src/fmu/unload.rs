@@ -7,7 +7,8 @@
 dtor::declarative::dtor! {
     #[dtor(unsafe, method = at_module_exit)]
     fn release_shared_stores_at_unload() {
-        // No panic may leave an exit hook; release_shared_stores neither panics nor blocks, this is the guard.
-        let _ = std::panic::catch_unwind(crate::ride::release_shared_stores);
+        // No panic may leave an exit hook: the FMI layer's one guard, though release_shared_stores neither panics
+        // nor blocks.
+        let _ = fmi2_cs::ffi_guard!(|_message: String| false, crate::ride::release_shared_stores());
     }
 }
