@@ -119,6 +119,55 @@ fn the_batch_kernel_gives_each_row_the_bits_of_the_single_row() {
     assert_eq!((NX, NU), (26, 2), "the kernel's tail is two products");
 }
 
+/// The batch skips a block of four states (or the last two) that no row of a group reads; the single row reads
+/// them all. Rows that read only some blocks (the statistics' rows read the vehicle's 12 states, not the filters'),
+/// in matrices where whole groups skip the same blocks, keep the single row's bits for states of every sign, signed
+/// zeros included; and where a skipped state is infinite or NaN, both read it (0·∞ is NaN, not 0).
+#[test]
+fn the_batch_skips_unread_states_with_the_bits_of_the_single_row() {
+    let mut n = Numbers(0x2545_f491_4f6c_dd1d);
+    let blocks = NX / 4 + 1;
+    for rows in [1usize, 4, 5, 14, 16, 25, 32] {
+        for trial in 0..200 {
+            // Each group of four rows reads a random set of blocks; a row of it reads a random subset of that set.
+            let group_reads: Vec<u64> = (0..rows.div_ceil(4)).map(|_| n.next() % (1 << blocks)).collect();
+            let maps: Vec<OutputMap> = (0..rows)
+                .map(|k| {
+                    let reads = group_reads[k / 4] & n.next();
+                    let mut m = n.map();
+                    for j in 0..NX {
+                        if reads & 1 << (j / 4) == 0 {
+                            m.cx[j] = if n.next() % 2 == 0 { 0.0 } else { -0.0 };
+                        }
+                    }
+                    if k % 3 == 0 {
+                        m.d0 = 0.0;
+                    }
+                    m
+                })
+                .collect();
+            let mut x = State::from_fn(|_, _| n.value());
+            if trial % 4 == 3 {
+                x[(n.next() % NX as u64) as usize] = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN][trial % 3];
+            }
+            let (u, w) = (Input::from_fn(|_, _| n.value()), Input::from_fn(|_, _| n.value()));
+            let matrix = OutputMatrix::new(maps);
+            for linear_only in [false, true] {
+                let mut all = vec![0.5; rows];
+                matrix.eval_all(&x, &u, &w, linear_only, &mut all);
+                for (i, batch) in all.iter().enumerate() {
+                    let single = matrix.eval(i, &x, &u, &w, linear_only);
+                    if single.is_nan() {
+                        assert!(batch.is_nan(), "row {i} of {rows}, trial {trial}: {batch} where alone NaN");
+                    } else {
+                        assert_eq!(batch.to_bits(), single.to_bits(), "row {i} of {rows}, trial {trial}");
+                    }
+                }
+            }
+        }
+    }
+}
+
 // -------------------------------------------------------------------------------------------------------------
 // Every kind of mode
 // -------------------------------------------------------------------------------------------------------------

@@ -321,17 +321,34 @@ struct RowGroup {
     du: [[f64; LANES]; NU],
     dw: [[f64; LANES]; NU],
     d0: [f64; LANES],
+    /// Bit `j` < [`DOT_BLOCKS`]: some row reads one of the states `4j … 4j+3`; bit [`DOT_BLOCKS`]: the last two.
+    /// A block no row reads adds exact zeros to every lane, so [`eval_groups`] skips it (the statistics' rows read
+    /// the vehicle's 12 states, not the filters' 14).
+    live: u8,
+    /// Some row has a constant term.
+    has_d0: bool,
 }
+
+/// Groups of four states in [`dot`]'s lanes; the state's last two are its tail.
+const DOT_BLOCKS: usize = NX / 4;
+/// Every block and the tail read, for a state that is not finite (where 0·∞ would be NaN, not 0).
+const ALL_LIVE: u8 = (1 << (DOT_BLOCKS + 1)) - 1;
 
 impl RowGroup {
     fn new(rows: &[OutputMap]) -> Self {
         let zero = OutputMap::constant(0.0);
         let row = |r: usize| rows.get(r).unwrap_or(&zero);
+        let cx: [[f64; LANES]; NX] = std::array::from_fn(|j| std::array::from_fn(|r| row(r).cx[j]));
+        let reads = |columns: std::ops::Range<usize>| cx[columns].iter().flatten().any(|&c| c != 0.0);
+        let live = (0..=DOT_BLOCKS).filter(|&b| reads(4 * b..(4 * b + 4).min(NX))).fold(0u8, |m, b| m | 1 << b);
+        let d0: [f64; LANES] = std::array::from_fn(|r| row(r).d0);
         Self {
-            cx: std::array::from_fn(|j| std::array::from_fn(|r| row(r).cx[j])),
+            cx,
             du: std::array::from_fn(|j| std::array::from_fn(|r| row(r).du[j])),
             dw: std::array::from_fn(|j| std::array::from_fn(|r| row(r).dw[j])),
-            d0: std::array::from_fn(|r| row(r).d0),
+            d0,
+            live,
+            has_d0: d0.iter().any(|&d| d != 0.0),
         }
     }
 }
@@ -341,10 +358,17 @@ impl RowGroup {
 /// the same bits.
 #[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
 fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &mut [[f64; LANES]]) {
-    const GROUPS: usize = NX / 4;
+    const GROUPS: usize = DOT_BLOCKS;
+    // Skipping a block is exact: a lane starts at +0 and is never −0, so adding ±0 (zero times a finite state)
+    // leaves its bits; with a state not finite every block is read, as `dot` reads them.
+    let finite = x.iter().all(|v| v.is_finite());
     for (g, y) in groups.iter().zip(out) {
+        let live = if finite { g.live } else { ALL_LIVE };
         let mut s = [[0.0; LANES]; 4];
         for j in 0..GROUPS {
+            if live & 1 << j == 0 {
+                continue;
+            }
             for (k, sk) in s.iter_mut().enumerate() {
                 for (acc, c) in sk.iter_mut().zip(&g.cx[4 * j + k]) {
                     *acc += c * x[4 * j + k];
@@ -352,14 +376,15 @@ fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &m
             }
         }
         let (c, du, dw) = (&g.cx, &g.du, &g.dw);
-        for r in 0..LANES {
-            let tail = c[4 * GROUPS][r] * x[4 * GROUPS] + c[4 * GROUPS + 1][r] * x[4 * GROUPS + 1];
-            y[r] = (s[0][r] + s[1][r])
-                + (s[2][r] + s[3][r])
-                + tail
-                + (du[0][r] * u[0] + du[1][r] * u[1])
-                + (dw[0][r] * w[0] + dw[1][r] * w[1]);
+        // Lane by lane in whole arrays, so that each line is one vector operation: the same sums in the same order.
+        let mut tail = [0.0; LANES];
+        if live & 1 << GROUPS != 0 {
+            tail = std::array::from_fn(|r| c[4 * GROUPS][r] * x[4 * GROUPS] + c[4 * GROUPS + 1][r] * x[4 * GROUPS + 1]);
         }
+        let inputs: [f64; LANES] = std::array::from_fn(|r| du[0][r] * u[0] + du[1][r] * u[1]);
+        let rates: [f64; LANES] = std::array::from_fn(|r| dw[0][r] * w[0] + dw[1][r] * w[1]);
+        let lanes: [f64; LANES] = std::array::from_fn(|r| (s[0][r] + s[1][r]) + (s[2][r] + s[3][r]));
+        *y = std::array::from_fn(|r| lanes[r] + tail[r] + inputs[r] + rates[r]);
     }
 }
 
@@ -388,9 +413,13 @@ impl OutputMatrix {
         let lanes = &mut lanes[..self.groups.len()];
         eval_groups(&self.groups, &x.data.0[0], u, w, lanes);
         for ((y, v), g) in out.chunks_mut(LANES).zip(lanes.iter()).zip(&self.groups) {
+            if linear_only || !g.has_d0 {
+                y.copy_from_slice(&v[..y.len()]);
+                continue;
+            }
             for r in 0..y.len() {
                 // As in `OutputMap::eval`: d0 added only when there is one.
-                y[r] = if linear_only || g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] };
+                y[r] = if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] };
             }
         }
     }

@@ -28,6 +28,37 @@ impl Compensated {
     }
 }
 
+/// a_w alone of a weighted signal: the compensated Σa² and the count that [`RunningStatistics`] keeps, without its
+/// window, fourth powers and peak (the pitch's comfort figure is its a_w, so it pays for that only).
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct WeightedRms {
+    count: u64,
+    sum2: Compensated,
+}
+
+impl WeightedRms {
+    /// Push the next sample `a`.
+    #[inline]
+    pub fn push(&mut self, a: f64) {
+        self.count += 1;
+        self.sum2.add(a * a);
+    }
+
+    /// Number of samples pushed.
+    pub fn count(&self) -> u64 {
+        self.count
+    }
+
+    /// RMS of all pushed samples (0 before the first): [`RunningStatistics::aw`]'s arithmetic, so the same bits.
+    pub fn aw(&self) -> f64 {
+        if self.count == 0 {
+            0.0
+        } else {
+            (self.sum2.value().max(0.0) / self.count as f64).sqrt()
+        }
+    }
+}
+
 /// The standard's criteria for the additional evaluation methods (ISO 2631-1 §6.2, §6.3).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub struct Advisories {
@@ -206,7 +237,27 @@ impl RunningStatistics {
 
 #[cfg(test)]
 mod tests {
-    use super::Compensated;
+    use super::{Compensated, RunningStatistics, WeightedRms};
+
+    /// The pitch's a_w alone has the bits of the full statistics' a_w after every sample, for samples of every size
+    /// and sign, zeros included (it replaced them for the pitch).
+    #[test]
+    fn weighted_rms_has_the_bits_of_the_full_statistics() {
+        let (mut full, mut alone) = (RunningStatistics::new(1e-3), WeightedRms::default());
+        assert_eq!(alone.aw().to_bits(), full.aw().to_bits());
+        let mut s = 0x2545f4914f6cdd1du64;
+        for i in 0..200_000 {
+            s ^= s << 13;
+            s ^= s >> 7;
+            s ^= s << 17;
+            let m = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let a = if i % 97 == 0 { 0.0 } else { m * 10f64.powi((i % 23) - 11) };
+            full.push(a);
+            alone.push(a);
+            assert_eq!(alone.count(), full.count());
+            assert_eq!(alone.aw().to_bits(), full.aw().to_bits(), "sample {i}");
+        }
+    }
 
     /// The branch-free two-sum keeps the same error term, bit for bit, as Neumaier's ordered form it replaced,
     /// over samples of every size and sign (each form's error term is the exact rounding error of the sum).

@@ -21,7 +21,7 @@ mod switching;
 
 use serde::{Deserialize, Serialize};
 
-use super::comfort::{Advisories, RunningStatistics};
+use super::comfort::{Advisories, RunningStatistics, WeightedRms};
 use super::half_car::{Input, State};
 use super::mode::{Event, Mode, StopState, Watch};
 use super::params::VehicleParams;
@@ -87,7 +87,8 @@ pub struct Simulation {
     /// Comfort figures count grid samples from this time on, s.
     comfort_start: f64,
     seat_comfort: RunningStatistics,
-    pitch_comfort: RunningStatistics,
+    /// The pitch's a_w (its only comfort figure).
+    pitch_comfort: WeightedRms,
     /// RMS, minimum and maximum of [`STATISTICS_SIGNALS`] over the same grid samples as the comfort figures.
     run_statistics: RunStatistics,
     advisories_reported: Advisories,
@@ -144,7 +145,7 @@ impl Simulation {
             rate_only: false,
             comfort_start: t0,
             seat_comfort: RunningStatistics::new(internal_step),
-            pitch_comfort: RunningStatistics::new(internal_step),
+            pitch_comfort: WeightedRms::default(),
             run_statistics: RunStatistics::default(),
             advisories_reported: Advisories::default(),
             derived: Some(derived),
@@ -301,7 +302,7 @@ impl Simulation {
             rate_only: true,
             comfort_start: self.comfort_start,
             seat_comfort: RunningStatistics::new(self.h),
-            pitch_comfort: RunningStatistics::new(self.h),
+            pitch_comfort: WeightedRms::default(),
             run_statistics: RunStatistics::default(),
             advisories_reported: self.advisories_reported,
             derived: Some(derived),

@@ -120,6 +120,8 @@ impl Simulation {
             i if i == Signal::RearTireLoad as usize => 1,
             _ => return None,
         };
-        Some(-self.params.static_axle_loads()[axle])
+        // The run's cached loads where it has them: the same function of the same parameters.
+        let loads = self.derived.as_ref().map_or_else(|| self.params.static_axle_loads(), |d| d.static_loads);
+        Some(-loads[axle])
     }
 }
