@@ -106,14 +106,12 @@ fn a_resources_name_without_a_resource_location_is_refused_and_an_absolute_path_
     let (v0, v1) = (header.section_v[0], header.section_v[header.section_v.len() - 1]);
     assert!(v1 < 1.8, "the premise: v = 1.8 m lies beyond the data ({v0} … {v1} m)");
     let refused = [
+        ("road.crg.v", 1.8, format!("road.crg.v = 1.8 m lies outside the data of {path} in v ({v0} … {v1} m).")),
         (
-            "road.crg.v",
-            1.8,
-            format!(
-                "road.crg.file: OpenCRG file '{path}': the track at v = 1.8 m lies outside the data in v ({v0} … {v1} m)."
-            ),
+            "road.crg.uStart",
+            740.5,
+            format!("road.crg.uStart = 740.5 m lies outside the data of {path} (u 730 … 740 m)."),
         ),
-        ("road.crg.uStart", 740.5, format!("road.crg.uStart = 740.5 m lies outside the data of {path} (u 730 … 740 m).")),
     ];
     for (name, value, sentence) in refused {
         let mut i = instance(None);

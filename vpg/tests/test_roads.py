@@ -95,6 +95,10 @@ def test_the_list_says_where_each_roads_data_lie(roads_server):
                                     "road.crg.uStart": road["uEnd"] + 0.01}, stop_time=0.1).end
     # refused by the FMU at initialisation: the run ends in error with the FMU's sentence
     assert past["status"] == "error" and "road.crg.uStart = 740.01 m lies outside" in json.dumps(past), past
+    # a track beyond the data's long sections: the FMU's sentence names road.crg.v, so it stands next to that field
+    off = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.v": 1.8}, stop_time=0.1).end
+    assert off["status"] == "error" and list(off["fieldErrors"]) == ["road.crg.v"], off
+    assert off["fieldErrors"]["road.crg.v"].startswith("road.crg.v = 1.8 m lies outside the data of "), off
 
 
 @pytest.mark.parametrize("value, words", [

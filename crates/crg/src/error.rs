@@ -1,11 +1,22 @@
 //! One error type: a sentence that names the file and what is wrong in it.
 use std::fmt;
 
-/// Why a CRG file was refused: `file` is the name it was opened by, `message` one sentence (no file name).
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// Why a CRG file was refused: `file` is the name it was opened by, `message` one sentence (no file name),
+/// `refusal` what it is about, for a caller that names its own variables.
+#[derive(Clone, Debug, PartialEq)]
 pub struct CrgError {
     pub file: String,
     pub message: String,
+    pub refusal: Refusal,
+}
+
+/// What a [`CrgError`] refuses.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub enum Refusal {
+    /// The file: missing, unreadable, or not a CRG file this reader takes.
+    File,
+    /// A valid file, but the track asked for (`Keep::Track(v)`, m) lies outside its long sections `v_min … v_max`.
+    TrackOutside { v: f64, v_min: f64, v_max: f64 },
 }
 
 impl fmt::Display for CrgError {

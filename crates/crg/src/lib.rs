@@ -17,7 +17,7 @@ mod write;
 use std::io::BufRead;
 use std::path::Path;
 
-pub use error::{excerpt, CrgError, EXCERPT_CHARS};
+pub use error::{excerpt, CrgError, Refusal, EXCERPT_CHARS};
 pub use header::{Channel, Format, Header, Mods, NanMode, MAX_CHANNELS, MAX_ROWS};
 pub use write::{write_crg, Grid};
 
@@ -79,7 +79,7 @@ pub struct Surface {
 /// Reads the CRG file at `path` (streamed, once). The error names the file as `path` displays.
 pub fn read_path(path: &Path, keep: Keep) -> Result<Surface, CrgError> {
     let name = path.display().to_string();
-    let fail = |message: String| CrgError { file: name.clone(), message };
+    let fail = |message: String| CrgError { file: name.clone(), message, refusal: Refusal::File };
     let file = std::fs::File::open(path).map_err(|e| {
         fail(match e.kind() {
             std::io::ErrorKind::NotFound => "does not exist".to_string(),
@@ -95,7 +95,7 @@ pub fn read_path(path: &Path, keep: Keep) -> Result<Surface, CrgError> {
 
 /// Reads a CRG file from `r`; `name` is the file's name in error messages.
 pub fn read(r: &mut impl BufRead, name: &str, keep: Keep) -> Result<Surface, CrgError> {
-    let fail = |message: String| CrgError { file: name.to_string(), message };
+    let fail = |message: String| CrgError { file: name.to_string(), message, refusal: Refusal::File };
     let header = header::read_header(r).map_err(fail)?;
     let sections: Vec<usize> =
         (0..header.channels.len()).filter(|&c| matches!(header.channels[c], Channel::Section(_))).collect();
@@ -105,11 +105,11 @@ pub fn read(r: &mut impl BufRead, name: &str, keep: Keep) -> Result<Surface, Crg
         Keep::All => (0, n),
         Keep::Track(v) => {
             if !(v >= vs[0] && v <= vs[n - 1]) {
-                return Err(fail(format!(
-                    "the track at v = {v} m lies outside the data in v ({} … {} m)",
-                    vs[0],
-                    vs[n - 1]
-                )));
+                let (v_min, v_max) = (vs[0], vs[n - 1]);
+                return Err(CrgError {
+                    refusal: Refusal::TrackOutside { v, v_min, v_max },
+                    ..fail(format!("the track at v = {v} m lies outside the data in v ({v_min} … {v_max} m)"))
+                });
             }
             let i = vs.partition_point(|&x| x <= v).saturating_sub(1).min(n.saturating_sub(2));
             (i, n.min(2))
@@ -175,7 +175,7 @@ pub fn read(r: &mut impl BufRead, name: &str, keep: Keep) -> Result<Surface, Crg
     })
     .map_err(fail)?;
     if rows == 0 {
-        return Err(CrgError { file: name.to_string(), message: "has no cross sections".into() });
+        return Err(fail("has no cross sections".into()));
     }
     let length = du * (rows - 1) as f64;
     let z0 = header.start_z + mods.refline_offset_z;

@@ -2,7 +2,7 @@
 //! mutation fuzz over the real files (a short run here; `CRG_FUZZ_INPUTS=1000000` for the long one).
 mod common;
 
-use crg::{read, read_path, Keep};
+use crg::{read, read_path, Keep, Refusal};
 
 fn refused(bytes: &[u8], keep: Keep) -> String {
     match read(&mut &bytes[..], "bad.crg", keep) {
@@ -110,6 +110,15 @@ fn all_nan_cross_section_and_track_outside() {
     let nan = " *missing* *missing* *missing* *missing* *missing* *missing* *missing*";
     expect(t.replacen(row, nan, 1).as_bytes(), Keep::Track(0.0), "cross section 2 (u = 1 m) has no valid height");
     expect(t.as_bytes(), Keep::Track(1.6), "the track at v = 1.6 m lies outside the data in v (-1.5 … 1.5 m)");
+    // what each refuses, for a caller that names its own variable: the track, or the file
+    let refusal = |bytes: &[u8], keep| read(&mut &bytes[..], "bad.crg", keep).unwrap_err().refusal;
+    assert_eq!(refusal(t.as_bytes(), Keep::Track(1.6)), Refusal::TrackOutside { v: 1.6, v_min: -1.5, v_max: 1.5 });
+    assert_eq!(
+        refusal(t.as_bytes(), Keep::Track(-1.5000001)),
+        Refusal::TrackOutside { v: -1.5000001, v_min: -1.5, v_max: 1.5 }
+    );
+    assert_eq!(refusal(t.replacen(row, nan, 1).as_bytes(), Keep::Track(0.0)), Refusal::File);
+    assert_eq!(refusal(b"", Keep::Track(0.0)), Refusal::File);
 }
 
 #[test]

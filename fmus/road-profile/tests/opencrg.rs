@@ -226,8 +226,11 @@ fn bad_crg_settings_are_refused_with_one_sentence_naming_the_variable() {
         absolute(m);
         set_real(m, "crg.v", 2.5).unwrap();
     });
+    let v_range = crg::read_path(&belgian_block(), Keep::Track(0.0)).unwrap().header.section_v;
+    let (v0, v1) = (v_range[0], v_range[v_range.len() - 1]);
+    assert!(v1 < 2.5, "the premise: v = 2.5 m lies beyond the data ({v0} … {v1} m)");
     assert!(
-        e.starts_with("crg.file: OpenCRG file '") && e.contains("the track at v = 2.5 m lies outside the data in v"),
+        e.starts_with("crg.v = 2.5 m lies outside the data of ") && e.ends_with(&format!(" in v ({v0} … {v1} m).")),
         "{e}"
     );
     let e = refusal(Ok(repository_resources()), |m| {
