@@ -361,7 +361,7 @@ fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &m
     const GROUPS: usize = DOT_BLOCKS;
     // Skipping a block is exact: a lane starts at +0 and is never −0, so adding ±0 (zero times a finite state)
     // leaves its bits; with a state not finite every block is read, as `dot` reads them.
-    let finite = x.iter().all(|v| v.is_finite());
+    let finite = all_finite(x);
     for (g, y) in groups.iter().zip(out) {
         let live = if finite { g.live } else { ALL_LIVE };
         let mut s = [[0.0; LANES]; 4];
@@ -423,6 +423,15 @@ impl OutputMatrix {
             }
         }
     }
+}
+
+/// Whether every state is finite: an exponent of all ones marks ∞ and NaN; an integer OR over the states, which
+/// vectorises, where `all(is_finite)` stops at the first and does not.
+#[inline(always)]
+fn all_finite(x: &[f64; NX]) -> bool {
+    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
+    let non_finite = x.iter().fold(0u64, |m, v| m | u64::from(v.to_bits() & EXPONENT == EXPONENT));
+    non_finite == 0
 }
 
 /// Row groups an [`OutputMatrix`] may have (the run's 25 signals need 7).
