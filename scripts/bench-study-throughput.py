@@ -141,7 +141,7 @@ def main(argv=None) -> int:
 
     md = fmpy.read_model_description(str(a.fmu), validate=False)
     duration = 10.0 if a.quick else 40.0
-    designs = 2 if a.quick else 8
+    designs = 2 if a.quick else 24
     problem = build_problem(md, duration=duration)
     per_design = len(problem.points) * len(problem.seeds)
     specs = [s for d in range(designs)

@@ -361,7 +361,13 @@ class Executor:
             pp = os.pathsep.join([str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
             # no dashboard, so no use for Dask's statistical profiler, which samples every task thread 100 times a
             # second: about 1 ms of a worker's CPU per 12 ms run (the nannies hand the setting to their workers)
-            with dask.config.set({"distributed.worker.profile.enabled": False}):
+            # Dask's nannies start workers with MALLOC_TRIM_THRESHOLD_=65536, so glibc hands freed heap back at once;
+            # a run frees and takes again its modes' matrices, and paid the page faults anew each time (9 % of its
+            # CPU, measured): the workers keep glibc's own adaptive threshold instead
+            environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
+                       if k != "MALLOC_TRIM_THRESHOLD_"}
+            with dask.config.set({"distributed.worker.profile.enabled": False,
+                                  "distributed.nanny.pre-spawn-environ": environ}):
                 self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
                                             host="127.0.0.1", dashboard_address=None, env={"PYTHONPATH": pp})
             self.client = Client(self.cluster)
