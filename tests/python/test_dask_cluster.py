@@ -35,9 +35,13 @@ def _env():
     return dict(os.environ, PYTHONPATH=pp)
 
 
-def _start(args, log: Path):
-    return subprocess.Popen(args, stdout=log.open("w"), stderr=subprocess.STDOUT, env=_env(), cwd=ROOT,
-                            start_new_session=True)
+# How docs/studies-performance.md has workers started: without the nanny's MALLOC_TRIM_THRESHOLD_ (None unsets it).
+WORKER_ENV = {"DASK_DISTRIBUTED__NANNY__PRE_SPAWN_ENVIRON": "{'MALLOC_TRIM_THRESHOLD_': None}"}
+
+
+def _start(args, log: Path, extra_env=None):
+    return subprocess.Popen(args, stdout=log.open("w"), stderr=subprocess.STDOUT, env=dict(_env(), **(extra_env or {})),
+                            cwd=ROOT, start_new_session=True)
 
 
 def _end(proc):
@@ -73,7 +77,8 @@ def cluster(tmp: Path, workers=2):
         ws = []
         for i in range(workers):
             ws.append(_start([str(BIN / "dask"), "worker", address, "--nworkers", "1", "--nthreads", "1",
-                              "--no-dashboard", "--name", f"w{i}", "--host", "127.0.0.1"], tmp / f"worker{i}.log"))
+                              "--no-dashboard", "--name", f"w{i}", "--host", "127.0.0.1"], tmp / f"worker{i}.log",
+                             WORKER_ENV))
         procs += ws
         from distributed import Client
 
@@ -122,8 +127,14 @@ def serial_history(fmu_path, tmp_path_factory):
 
 
 def test_dask_command_line_cluster_gives_the_serial_history(fmu_path, tmp_path, serial_history):
+    from distributed import Client
+
     with cluster(tmp_path) as (address, _):
         assert address.startswith("tcp://127.0.0.1:")
+        with Client(address, timeout=30) as c:  # the documented way to start workers keeps glibc's adaptive heap
+            # a lambda travels by value: the command-line workers cannot import this module
+            trim = c.run(lambda: __import__("os").environ.get("MALLOC_TRIM_THRESHOLD_"))
+            assert list(trim.values()) == [None, None], trim
         out = tmp_path / "dist"
         _finish(_optimize(out, fmu_path, ["--scheduler", address], GENERATIONS), "optimisation on the cluster")
     assert _history(out) == serial_history
