@@ -872,11 +872,11 @@ def test_deserialize_other_version_and_other_fmu(new, blob):
     """A blob with another layout version, another version of the model's state, or of another FMU (another
     GUID), with a consistent CRC: refused with a sentence naming the version / the GUID."""
     i = new()
-    assert struct.unpack_from("<II", blob, 4) == (4, 5)  # the layout's version; the model's (5: the OpenCRG track)
+    assert struct.unpack_from("<II", blob, 4) == (4, 6)  # the layout's version; the model's (6: the pitch's a_w sums)
     for v in (0, 1, 2, 3, 5, 0xFFFFFFFF):
         data = fix_crc(blob[:4] + struct.pack("<I", v) + blob[8:])
         _deserialize_bad(i, data, "deserialize other version", "format version", str(v))
-    for v in (0, 1, 2, 3, 4, 6, 0xFFFFFFFF):
+    for v in (0, 1, 2, 3, 4, 5, 7, 0xFFFFFFFF):
         data = fix_crc(blob[:8] + struct.pack("<I", v) + blob[12:])
         _deserialize_bad(i, data, "deserialize other model version", "the model's state in version", str(v))
     glen = struct.unpack_from("<I", blob, 12)[0]
