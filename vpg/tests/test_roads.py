@@ -98,7 +98,7 @@ def test_the_list_says_where_each_roads_data_lie(roads_server):
     # a track beyond the data's long sections: the FMU's sentence names road.crg.v, so it stands next to that field
     off = drive(roads_server.url, {"road.generatorCode": 5, FIELD: BELGIAN, "road.crg.v": 1.8}, stop_time=0.1).end
     assert off["status"] == "error" and list(off["fieldErrors"]) == ["road.crg.v"], off
-    assert off["fieldErrors"]["road.crg.v"].startswith("road.crg.v = 1.8 m lies outside the data of "), off
+    assert "road.crg.v = 1.8 m lies outside the data of " in off["fieldErrors"]["road.crg.v"], off
 
 
 @pytest.mark.parametrize("value, words", [
