@@ -361,9 +361,9 @@ class Executor:
             pp = os.pathsep.join([str(ROOT)] + [p for p in os.environ.get("PYTHONPATH", "").split(os.pathsep) if p])
             # no dashboard, so no use for Dask's statistical profiler, which samples every task thread 100 times a
             # second: about 1 ms of a worker's CPU per 12 ms run (the nannies hand the setting to their workers)
-            # Dask's nannies start workers with MALLOC_TRIM_THRESHOLD_=65536, so glibc hands freed heap back at once;
-            # a run frees and takes again its modes' matrices, and paid the page faults anew each time (9 % of its
-            # CPU, measured): the workers keep glibc's own adaptive threshold instead
+            # Dask's nannies start workers with MALLOC_TRIM_THRESHOLD_=65536, which also fixes glibc's mmap threshold:
+            # each run then took its road's 256 KiB half-segments in fresh pages (324 page faults, 9 % of its CPU,
+            # measured), so the workers keep glibc's own adaptive thresholds instead
             environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
                        if k != "MALLOC_TRIM_THRESHOLD_"}
             with dask.config.set({"distributed.worker.profile.enabled": False,

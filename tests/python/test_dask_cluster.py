@@ -40,8 +40,9 @@ WORKER_ENV = {"DASK_DISTRIBUTED__NANNY__PRE_SPAWN_ENVIRON": "{'MALLOC_TRIM_THRES
 
 
 def _start(args, log: Path, extra_env=None):
-    return subprocess.Popen(args, stdout=log.open("w"), stderr=subprocess.STDOUT, env=dict(_env(), **(extra_env or {})),
-                            cwd=ROOT, start_new_session=True)
+    env = dict(_env(), **(extra_env or {}))
+    return subprocess.Popen(args, stdout=log.open("w"), stderr=subprocess.STDOUT, env=env, cwd=ROOT,
+                            start_new_session=True)
 
 
 def _end(proc):
