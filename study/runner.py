@@ -364,12 +364,19 @@ class Executor:
             # Dask's nannies start workers with MALLOC_TRIM_THRESHOLD_=65536, which also fixes glibc's mmap threshold:
             # each run then took its road's 256 KiB half-segments in fresh pages (324 page faults, 9 % of its CPU,
             # measured), so the workers keep glibc's own adaptive thresholds instead
+            # (a nanny also writes its variables into this process's environment, which every later spawn inherits,
+            # so the variable is kept out of that too while these workers start)
             environ = {k: v for k, v in dask.config.get("distributed.nanny.pre-spawn-environ", {}).items()
                        if k != "MALLOC_TRIM_THRESHOLD_"}
-            with dask.config.set({"distributed.worker.profile.enabled": False,
-                                  "distributed.nanny.pre-spawn-environ": environ}):
-                self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
-                                            host="127.0.0.1", dashboard_address=None, env={"PYTHONPATH": pp})
+            inherited = os.environ.pop("MALLOC_TRIM_THRESHOLD_", None)
+            try:
+                with dask.config.set({"distributed.worker.profile.enabled": False,
+                                      "distributed.nanny.pre-spawn-environ": environ}):
+                    self.cluster = LocalCluster(n_workers=self.workers, threads_per_worker=1, processes=True,
+                                                host="127.0.0.1", dashboard_address=None, env={"PYTHONPATH": pp})
+            finally:
+                if inherited is not None:
+                    os.environ["MALLOC_TRIM_THRESHOLD_"] = inherited
             self.client = Client(self.cluster)
         if self.send_fmu:
             self._fmu_arg = self.client.scatter(FmuBytes.read(self.fmu_path), broadcast=True)

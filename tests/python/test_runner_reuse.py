@@ -7,6 +7,7 @@ the repeated roads and cold ones for the others."""
 
 from __future__ import annotations
 
+import os
 import struct
 import sys
 from pathlib import Path
@@ -90,17 +91,17 @@ def test_kept_instance_gives_the_fresh_instances_results_bit_for_bit(fmu_path):
 
 def _worker_settings():
     """What a worker process runs with: its malloc trim setting and Dask's profiler switch."""
-    import os
-
     import dask
 
     return os.environ.get("MALLOC_TRIM_THRESHOLD_"), dask.config.get("distributed.worker.profile.enabled")
 
 
-def test_the_runners_own_cluster_keeps_glibcs_heap_and_gives_the_serial_results(fmu_path):
+def test_the_runners_own_cluster_keeps_glibcs_heap_and_gives_the_serial_results(fmu_path, monkeypatch):
     """The Executor's LocalCluster starts its workers without Dask's MALLOC_TRIM_THRESHOLD_ (a fixed threshold also
     fixes glibc's mmap threshold, and each run then took its road's half-segments in fresh pages again: 324 page
-    faults and 9 % of a run's CPU, measured) and without the profiler; its runs equal the serial ones bit for bit."""
+    faults and 9 % of a run's CPU, measured) and without the profiler; its runs equal the serial ones bit for bit.
+    Also when a default cluster started earlier in the process has left the variable in its environment (a nanny
+    writes it there), which is given back afterwards."""
     import dask
     import distributed  # noqa: F401  (its defaults join Dask's configuration on import)
 
@@ -110,10 +111,12 @@ def test_the_runners_own_cluster_keeps_glibcs_heap_and_gives_the_serial_results(
     specs = [s for s in SEQUENCE if s.key != "refused: negative damping"][:3]
     with Executor(fmu_path, serial=True, progress=False) as ex:
         serial = ex.map(specs)
+    monkeypatch.setenv("MALLOC_TRIM_THRESHOLD_", "65536")  # as a default LocalCluster's nanny leaves it
     with Executor(fmu_path, workers=1, progress=False) as ex:
         settings = ex.client.run(_worker_settings)
         cluster = ex.map(specs)
     assert list(settings.values()) == [(None, False)], settings
+    assert os.environ["MALLOC_TRIM_THRESHOLD_"] == "65536", "this process's own environment is given back"
     for spec, a, b in zip(specs, serial, cluster):
         assert a["ok"] and not (diffs := _same(a, b)), (spec.key, a["error"], diffs)
     assert {r["worker"] for r in cluster} != {serial[0]["worker"]}, "premise: the runs ran in the worker"
