@@ -10,6 +10,7 @@ use nalgebra::{SMatrix, SVector};
 
 use super::comfort::{FilterStateSpace, Weighting};
 use super::mode::{Mode, StopState};
+pub use super::output_matrix::OutputMatrix;
 use super::params::VehicleParams;
 
 /// Degrees of freedom.
@@ -258,7 +259,7 @@ impl OutputMap {
         Self { cx, du: SMatrix::zeros(), dw: SMatrix::zeros(), d0: 0.0 }
     }
 
-    fn constant(d0: f64) -> Self {
+    pub(super) fn constant(d0: f64) -> Self {
         Self { cx: OutputRow::zeros(), du: SMatrix::zeros(), dw: SMatrix::zeros(), d0 }
     }
 
@@ -299,143 +300,6 @@ impl OutputMap {
         dot(cx, &x.data.0[0]) + (self.du[0] * u[0] + self.du[1] * u[1]) + (self.dw[0] * w[0] + self.dw[1] * w[1])
     }
 }
-
-/// The output maps of one mode as one matrix, a row `[cx | du | dw | d0]` per output: [`OutputMatrix::eval`] evaluates
-/// one row by [`OutputMap::eval`]; [`OutputMatrix::eval_all`] evaluates every row in one pass, [`LANES`] rows at a time
-/// in the lanes of vector registers (rows interleaved in memory), each lane with the arithmetic of
-/// [`OutputMap::eval_linear`] in the same order, so a value read alone and read with the others has the same bits.
-#[derive(Clone, Debug, PartialEq)]
-pub struct OutputMatrix {
-    rows: Vec<OutputMap>,
-    /// Rows `LANES·i …` interleaved (the last group filled up with zero rows).
-    groups: Vec<RowGroup>,
-}
-
-/// Rows evaluated side by side by [`OutputMatrix::eval_all`]: two SSE2 or one AVX2 register.
-const LANES: usize = 4;
-
-/// [`LANES`] output rows, element by element side by side.
-#[derive(Clone, Debug, PartialEq)]
-struct RowGroup {
-    cx: [[f64; LANES]; NX],
-    du: [[f64; LANES]; NU],
-    dw: [[f64; LANES]; NU],
-    d0: [f64; LANES],
-    /// Bit `j` < [`DOT_BLOCKS`]: some row reads one of the states `4j … 4j+3`; bit [`DOT_BLOCKS`]: the last two.
-    /// A block no row reads adds exact zeros to every lane, so [`eval_groups`] skips it (the statistics' rows read
-    /// the vehicle's 12 states, not the filters' 14).
-    live: u8,
-    /// Some row has a constant term.
-    has_d0: bool,
-}
-
-/// Groups of four states in [`dot`]'s lanes; the state's last two are its tail.
-const DOT_BLOCKS: usize = NX / 4;
-/// Every block and the tail read, for a state that is not finite (where 0·∞ would be NaN, not 0).
-const ALL_LIVE: u8 = (1 << (DOT_BLOCKS + 1)) - 1;
-
-impl RowGroup {
-    fn new(rows: &[OutputMap]) -> Self {
-        let zero = OutputMap::constant(0.0);
-        let row = |r: usize| rows.get(r).unwrap_or(&zero);
-        let cx: [[f64; LANES]; NX] = std::array::from_fn(|j| std::array::from_fn(|r| row(r).cx[j]));
-        let reads = |columns: std::ops::Range<usize>| cx[columns].iter().flatten().any(|&c| c != 0.0);
-        let live = (0..=DOT_BLOCKS).filter(|&b| reads(4 * b..(4 * b + 4).min(NX))).fold(0u8, |m, b| m | 1 << b);
-        let d0: [f64; LANES] = std::array::from_fn(|r| row(r).d0);
-        Self {
-            cx,
-            du: std::array::from_fn(|j| std::array::from_fn(|r| row(r).du[j])),
-            dw: std::array::from_fn(|j| std::array::from_fn(|r| row(r).dw[j])),
-            d0,
-            live,
-            has_d0: d0.iter().any(|&d| d != 0.0),
-        }
-    }
-}
-
-/// [`OutputMap::eval_linear`] of every row of `g`: lane `r` adds the same products in the same order as [`dot`] and
-/// `eval_linear` do for row `r`. Compiled also for AVX-512 and AVX2, chosen at run time; no FMA, so every path gives
-/// the same bits.
-#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
-fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &mut [[f64; LANES]]) {
-    const GROUPS: usize = DOT_BLOCKS;
-    // Skipping a block is exact: a lane starts at +0 and is never −0, so adding ±0 (zero times a finite state)
-    // leaves its bits; with a state not finite every block is read, as `dot` reads them.
-    let finite = all_finite(x);
-    for (g, y) in groups.iter().zip(out) {
-        let live = if finite { g.live } else { ALL_LIVE };
-        let mut s = [[0.0; LANES]; 4];
-        for j in 0..GROUPS {
-            if live & 1 << j == 0 {
-                continue;
-            }
-            for (k, sk) in s.iter_mut().enumerate() {
-                for (acc, c) in sk.iter_mut().zip(&g.cx[4 * j + k]) {
-                    *acc += c * x[4 * j + k];
-                }
-            }
-        }
-        let (c, du, dw) = (&g.cx, &g.du, &g.dw);
-        // Lane by lane in whole arrays, so that each line is one vector operation: the same sums in the same order.
-        let mut tail = [0.0; LANES];
-        if live & 1 << GROUPS != 0 {
-            tail = std::array::from_fn(|r| c[4 * GROUPS][r] * x[4 * GROUPS] + c[4 * GROUPS + 1][r] * x[4 * GROUPS + 1]);
-        }
-        let inputs: [f64; LANES] = std::array::from_fn(|r| du[0][r] * u[0] + du[1][r] * u[1]);
-        let rates: [f64; LANES] = std::array::from_fn(|r| dw[0][r] * w[0] + dw[1][r] * w[1]);
-        let lanes: [f64; LANES] = std::array::from_fn(|r| (s[0][r] + s[1][r]) + (s[2][r] + s[3][r]));
-        *y = std::array::from_fn(|r| lanes[r] + tail[r] + inputs[r] + rates[r]);
-    }
-}
-
-impl OutputMatrix {
-    pub fn new(rows: Vec<OutputMap>) -> Self {
-        let groups: Vec<RowGroup> = rows.chunks(LANES).map(RowGroup::new).collect();
-        assert!(groups.len() <= MAX_GROUPS, "at most {} output rows", MAX_GROUPS * LANES);
-        Self { rows, groups }
-    }
-
-    /// Output `i`: [`OutputMap::eval`], or with `linear_only` [`OutputMap::eval_linear`].
-    #[inline]
-    pub fn eval(&self, i: usize, x: &State, u: &Input, w: &Input, linear_only: bool) -> f64 {
-        let map = &self.rows[i];
-        if linear_only {
-            map.eval_linear(x, u, w)
-        } else {
-            map.eval(x, u, w)
-        }
-    }
-
-    /// Every output into `out` (as long as the matrix), each with the bits [`OutputMatrix::eval`] gives it.
-    pub fn eval_all(&self, x: &State, u: &Input, w: &Input, linear_only: bool, out: &mut [f64]) {
-        assert_eq!(out.len(), self.rows.len(), "one value per output row");
-        let mut lanes = [[0.0; LANES]; MAX_GROUPS];
-        let lanes = &mut lanes[..self.groups.len()];
-        eval_groups(&self.groups, &x.data.0[0], u, w, lanes);
-        for ((y, v), g) in out.chunks_mut(LANES).zip(lanes.iter()).zip(&self.groups) {
-            if linear_only || !g.has_d0 {
-                y.copy_from_slice(&v[..y.len()]);
-                continue;
-            }
-            for r in 0..y.len() {
-                // As in `OutputMap::eval`: d0 added only when there is one.
-                y[r] = if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] };
-            }
-        }
-    }
-}
-
-/// Whether every state is finite: an exponent of all ones marks ∞ and NaN; an integer OR over the states, which
-/// vectorises, where `all(is_finite)` stops at the first and does not.
-#[inline(always)]
-fn all_finite(x: &[f64; NX]) -> bool {
-    const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let non_finite = x.iter().fold(0u64, |m, v| m | u64::from(v.to_bits() & EXPONENT == EXPONENT));
-    non_finite == 0
-}
-
-/// Row groups an [`OutputMatrix`] may have (the run's 25 signals need 7).
-const MAX_GROUPS: usize = 8;
 
 /// `a · b` with four running sums, which the compiler keeps in vector registers (a 1×26 by 26×1 `Mul` goes through
 /// nalgebra's general product and cost 14 % of a run's profile): lane `k` sums the products `4j + k`, the lanes are

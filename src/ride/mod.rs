@@ -7,6 +7,7 @@ pub use error::InvalidParameter;
 mod discretize;
 mod half_car;
 mod mode;
+mod output_matrix;
 pub use mode::{AxleMode, Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
 mod params;
 

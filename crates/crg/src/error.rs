@@ -19,6 +19,19 @@ pub enum Refusal {
     TrackOutside { v: f64, v_min: f64, v_max: f64 },
 }
 
+impl CrgError {
+    /// The refusal as one sentence naming the caller's variable: `v_variable` for a track outside the data,
+    /// `file_variable` for the file.
+    pub fn sentence(&self, file_variable: &str, v_variable: &str) -> String {
+        match self.refusal {
+            Refusal::TrackOutside { v, v_min, v_max } => {
+                format!("{v_variable} = {v} m lies outside the data of {} in v ({v_min} … {v_max} m).", self.file)
+            }
+            Refusal::File => format!("{file_variable}: {self}."),
+        }
+    }
+}
+
 impl fmt::Display for CrgError {
     fn fmt(&self, f: &mut fmt::Formatter<'_>) -> fmt::Result {
         write!(f, "OpenCRG file '{}': {}", self.file, self.message)

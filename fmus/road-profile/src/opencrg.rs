@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use crg::{BorderMode, Keep, Refusal, Track};
+use crg::{BorderMode, Keep, Track};
 use fmi2_cs::fmi2::{resources, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
 
@@ -101,14 +101,7 @@ impl CrgSource {
 
 /// The track at `v` of the CRG file at `path`, with `u_start` (NaN: unset) inside its data.
 fn read_track(path: &Path, v: f64, u_start: f64) -> ModelResult<Track> {
-    let surface = crg::read_path(path, Keep::Track(v)).map_err(|e| {
-        ModelError::new(match e.refusal {
-            Refusal::TrackOutside { v, v_min, v_max } => {
-                format!("crg.v = {v} m lies outside the data of {} in v ({v_min} … {v_max} m).", e.file)
-            }
-            Refusal::File => format!("crg.file: {e}."),
-        })
-    })?;
+    let surface = crg::read_path(path, Keep::Track(v)).map_err(|e| ModelError::new(e.sentence("crg.file", "crg.v")))?;
     let track = surface.track(v).ok_or_else(|| ModelError::invalid("crg.v", v, "it lies outside the data"))?;
     let (u0, u1) = track.u_range();
     if !u_start.is_nan() && !(u0..=u1).contains(&u_start) {

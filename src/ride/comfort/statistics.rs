@@ -28,7 +28,7 @@ impl Compensated {
     }
 }
 
-/// a_w alone of a weighted signal: the compensated Σa² and the count that [`RunningStatistics`] keeps, without its
+/// a_w alone of a weighted signal: the count and the compensated Σa², which [`RunningStatistics`] keeps beside its
 /// window, fourth powers and peak (the pitch's comfort figure is its a_w, so it pays for that only).
 #[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
 pub struct WeightedRms {
@@ -49,7 +49,7 @@ impl WeightedRms {
         self.count
     }
 
-    /// RMS of all pushed samples (0 before the first): [`RunningStatistics::aw`]'s arithmetic, so the same bits.
+    /// RMS of all pushed samples (0 before the first); [`RunningStatistics::aw`] is this.
     pub fn aw(&self) -> f64 {
         if self.count == 0 {
             0.0
@@ -94,9 +94,9 @@ pub struct RunningStatistics {
     ring: Vec<f64>,
     /// Next slot of the ring to write.
     pos: usize,
-    count: u64,
+    /// The count and the compensated Σa², a_w's sums (the pitch keeps these alone).
+    rms: WeightedRms,
     window: Compensated,
-    sum2: Compensated,
     sum4: Compensated,
     peak: f64,
     /// Largest window sum so far (MTVV = its running RMS).
@@ -123,9 +123,8 @@ impl RunningStatistics {
             tau,
             ring: vec![0.0; n],
             pos: 0,
-            count: 0,
+            rms: WeightedRms::default(),
             window: Compensated::default(),
-            sum2: Compensated::default(),
             sum4: Compensated::default(),
             peak: 0.0,
             max_window: 0.0,
@@ -150,8 +149,7 @@ impl RunningStatistics {
             self.window.add(a2);
             self.window.add(-old);
         }
-        self.count += 1;
-        self.sum2.add(a2);
+        self.rms.push(a);
         self.sum4.add(a2 * a2);
         self.peak = self.peak.max(a.abs());
         self.max_window = self.max_window.max(self.window.value());
@@ -174,21 +172,17 @@ impl RunningStatistics {
 
     /// Number of samples pushed.
     pub fn count(&self) -> u64 {
-        self.count
+        self.rms.count()
     }
 
     /// Duration `T = N h` of the pushed record (s).
     pub fn duration(&self) -> f64 {
-        self.count as f64 * self.h
+        self.count() as f64 * self.h
     }
 
     /// a_w: RMS of all pushed samples (0 before the first).
     pub fn aw(&self) -> f64 {
-        if self.count == 0 {
-            0.0
-        } else {
-            (self.sum2.value().max(0.0) / self.count as f64).sqrt()
-        }
+        self.rms.aw()
     }
 
     /// Running RMS at the last sample, linear integration over τ (see the type's docs for the filling phase).
@@ -239,18 +233,25 @@ impl RunningStatistics {
 mod tests {
     use super::{Compensated, RunningStatistics, WeightedRms};
 
+    /// Reproducible values in [−0.5, 0.5) from `seed` (xorshift64).
+    fn uniform(mut seed: u64) -> impl FnMut() -> f64 {
+        move || {
+            seed ^= seed << 13;
+            seed ^= seed >> 7;
+            seed ^= seed << 17;
+            (seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5
+        }
+    }
+
     /// The pitch's a_w alone has the bits of the full statistics' a_w after every sample, for samples of every size
     /// and sign, zeros included (it replaced them for the pitch).
     #[test]
     fn weighted_rms_has_the_bits_of_the_full_statistics() {
         let (mut full, mut alone) = (RunningStatistics::new(1e-3), WeightedRms::default());
         assert_eq!(alone.aw().to_bits(), full.aw().to_bits());
-        let mut s = 0x2545f4914f6cdd1du64;
+        let mut next = uniform(0x2545f4914f6cdd1d);
         for i in 0..200_000 {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            let m = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let m = next();
             let a = if i % 97 == 0 { 0.0 } else { m * 10f64.powi((i % 23) - 11) };
             full.push(a);
             alone.push(a);
@@ -265,12 +266,9 @@ mod tests {
     fn two_sum_equals_neumaier() {
         let mut neumaier = (0.0f64, 0.0f64);
         let mut two_sum = Compensated::default();
-        let mut s = 0x9e3779b97f4a7c15u64;
+        let mut next = uniform(0x9e3779b97f4a7c15);
         for i in 0..1_000_000 {
-            s ^= s << 13;
-            s ^= s >> 7;
-            s ^= s << 17;
-            let m = (s >> 11) as f64 / (1u64 << 53) as f64 - 0.5;
+            let m = next();
             let x = m * 10f64.powi((i % 31) - 15);
             let t = neumaier.0 + x;
             neumaier.1 += if neumaier.0.abs() >= x.abs() { (neumaier.0 - t) + x } else { (x - t) + neumaier.0 };

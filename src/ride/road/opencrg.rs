@@ -5,7 +5,7 @@
 use std::path::Path;
 use std::sync::Arc;
 
-use crg::{BorderMode, Cursor, Keep, Refusal, Track};
+use crg::{BorderMode, Cursor, Keep, Track};
 use serde::{Deserialize, Serialize};
 
 use crate::ride::InvalidParameter;
@@ -79,12 +79,8 @@ impl CrgParams {
     /// Reads the track at `v` from the CRG file at `path` and checks `u_start` against the data; the error is one
     /// sentence naming the file (or the variable).
     pub fn load(&mut self, path: &Path) -> Result<(), String> {
-        let surface = crg::read_path(path, Keep::Track(self.v)).map_err(|e| match e.refusal {
-            Refusal::TrackOutside { v, v_min, v_max } => {
-                format!("road.crg.v = {v} m lies outside the data of {} in v ({v_min} … {v_max} m).", e.file)
-            }
-            Refusal::File => format!("road.crg.file: {e}."),
-        })?;
+        let surface =
+            crg::read_path(path, Keep::Track(self.v)).map_err(|e| e.sentence("road.crg.file", "road.crg.v"))?;
         let track = surface.track(self.v).ok_or_else(|| format!("road.crg.v = {} lies outside the data.", self.v))?;
         let (u0, u1) = track.u_range();
         if !self.u_start.is_nan() && !(u0..=u1).contains(&self.u_start) {
