@@ -14,8 +14,8 @@ pub struct OutputMatrix {
     groups: Vec<RowGroup>,
 }
 
-/// Rows evaluated side by side by [`OutputMatrix::eval_all`]: two SSE2 or one AVX2 register.
-const LANES: usize = 4;
+/// Rows evaluated side by side by [`OutputMatrix::eval_all`]: one AVX-512 register, two AVX2 or four SSE2.
+const LANES: usize = 8;
 
 /// [`LANES`] output rows, element by element side by side.
 #[derive(Clone, Debug, PartialEq)]
@@ -117,7 +117,11 @@ impl OutputMatrix {
         eval_groups(&self.groups, &x.data.0[0], u, w, lanes);
         for ((y, v), g) in out.chunks_mut(LANES).zip(lanes.iter()).zip(&self.groups) {
             if linear_only || !g.has_d0 {
-                y.copy_from_slice(&v[..y.len()]);
+                match <&mut [f64; LANES]>::try_from(&mut *y) {
+                    // A whole group as one fixed-size copy, not a call to `memcpy`.
+                    Ok(whole) => *whole = *v,
+                    Err(_) => y.copy_from_slice(&v[..y.len()]),
+                }
                 continue;
             }
             for r in 0..y.len() {
@@ -128,14 +132,59 @@ impl OutputMatrix {
     }
 }
 
-/// Whether every state is finite: an exponent of all ones marks ∞ and NaN; an integer OR over the states, which
-/// vectorises, where `all(is_finite)` stops at the first and does not.
+/// Whether every state is finite: an exponent of all ones marks ∞ and NaN, and adding one at the exponent's last
+/// place carries into the sign bit exactly then. An OR of integer sums over the states, which vectorises without
+/// the per-lane mask moves a comparison per state costs, and without `all(is_finite)`'s early exit.
 #[inline(always)]
 fn all_finite(x: &[f64; NX]) -> bool {
     const EXPONENT: u64 = 0x7ff0_0000_0000_0000;
-    let non_finite = x.iter().fold(0u64, |m, v| m | u64::from(v.to_bits() & EXPONENT == EXPONENT));
-    non_finite == 0
+    const EXPONENT_ONE: u64 = 1 << 52;
+    let carries = x.iter().fold(0u64, |m, v| m | ((v.to_bits() & EXPONENT) + EXPONENT_ONE));
+    carries >> 63 == 0
 }
 
-/// Row groups an [`OutputMatrix`] may have (the run's 25 signals need 7).
-const MAX_GROUPS: usize = 8;
+/// Row groups an [`OutputMatrix`] may have (the run's 25 signals need 4).
+const MAX_GROUPS: usize = 4;
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The carry test agrees with `is_finite` at every edge of the exponent: zeros, subnormals, the largest finite
+    /// values, both infinities and NaNs of either sign and any payload, in every position of the state.
+    #[test]
+    fn all_finite_is_is_finite_for_every_kind_of_number() {
+        let edges = [
+            0.0,
+            -0.0,
+            f64::from_bits(1),
+            -f64::MIN_POSITIVE / 2.0,
+            f64::MIN_POSITIVE,
+            1.0,
+            -3.5e300,
+            f64::MAX,
+            f64::MIN,
+            f64::INFINITY,
+            f64::NEG_INFINITY,
+            f64::NAN,
+            -f64::NAN,
+            f64::from_bits(0x7ff0_0000_0000_0001),
+            f64::from_bits(0xfff8_dead_beef_0001),
+        ];
+        let (mut finite_seen, mut other_seen) = (0, 0);
+        for (i, &e) in edges.iter().enumerate() {
+            for at in 0..NX {
+                let mut x: [f64; NX] = std::array::from_fn(|j| edges[(i + j) % 9]);
+                x[at] = e;
+                let expected = x.iter().all(|v| v.is_finite());
+                assert_eq!(all_finite(&x), expected, "{e:e} at {at}");
+                if expected {
+                    finite_seen += 1;
+                } else {
+                    other_seen += 1;
+                }
+            }
+        }
+        assert!(finite_seen > 0 && other_seen > 0);
+    }
+}
