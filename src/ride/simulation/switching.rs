@@ -180,9 +180,9 @@ impl AxleSignals {
 /// values, decided without a match per boundary.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub(super) struct ScreenRow {
-    pub(super) axle: usize,
-    pub(super) value: usize,
-    pub(super) rate: usize,
+    /// The value's and the rate's places in both axles' signals side by side (`8·axle + index`).
+    pub(super) value_at: usize,
+    pub(super) rate_at: usize,
     pub(super) sign: f64,
     pub(super) offset: f64,
 }
@@ -205,7 +205,12 @@ impl Screen {
         let axle = watch.axle;
         let am = mode.axles[axle];
         let (bump, rebound, vk) = (limits.bump[axle], limits.rebound[axle], limits.curves[axle].vk);
-        let row = |value, rate, sign, offset| ScreenRow { axle, value, rate, sign, offset };
+        let row = |value: usize, rate: usize, sign, offset| ScreenRow {
+            value_at: 8 * axle + value,
+            rate_at: 8 * axle + rate,
+            sign,
+            offset,
+        };
         match watch.boundary {
             Boundary::Tyre if !am.airborne => vec![row(G, DG, 1.0, 0.0)],
             Boundary::Tyre => vec![row(KTD, DKTD, -1.0, 0.0), row(G, DG, -1.0, 0.0)],
@@ -232,16 +237,21 @@ impl Screen {
     ///
     /// The test is spelt as four comparisons, which is the same answer for every input, NaN included (`min` and
     /// `max` pass over a NaN; a comparison with one is false; and max(2|d0|t, 2|d1|t) = 2·max(|d0|, |d1|)·t, rounding
-    /// being monotone), without `min`'s and `max`'s NaN handling.
+    /// being monotone), without `min`'s and `max`'s NaN handling. The bounds 2·|S|·t are formed once per signal, not
+    /// per row (|sign·S| is |S| for sign ±1), and every row is tested without a branch.
     #[inline]
     pub(super) fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
-        self.rows.iter().all(|r| {
-            let (a, b) = (&s0[r.axle & 1], &s1[r.axle & 1]);
-            let (v, k) = (r.value & 7, r.rate & 7);
+        let flat = |s: &[SignalArray; 2]| -> [f64; 16] { std::array::from_fn(|i| s[i >> 3][i & 7]) };
+        let (a, b) = (flat(s0), flat(s1));
+        let bounds = |s: &[f64; 16]| -> [f64; 16] { std::array::from_fn(|i| 2.0 * s[i].abs() * t) };
+        let (b0, b1) = (bounds(&a), bounds(&b));
+        let mut near = false;
+        for r in &self.rows {
+            let (v, k) = (r.value_at & 15, r.rate_at & 15);
             let (f0, f1) = (r.sign * a[v] + r.offset, r.sign * b[v] + r.offset);
-            let (b0, b1) = (2.0 * (r.sign * a[k]).abs() * t, 2.0 * (r.sign * b[k]).abs() * t);
-            !((f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1))
-        })
+            near |= (f0 <= b0[k]) | (f0 <= b1[k]) | (f1 <= b0[k]) | (f1 <= b1[k]);
+        }
+        !near
     }
 }
 
@@ -337,5 +347,40 @@ mod tests {
             }
         }
         assert!(near_seen > 1000 && far_seen > 1000, "both answers tested: {near_seen} near, {far_seen} far");
+    }
+
+    /// A mode's whole screen is clear exactly when the screen of each of its boundaries alone is: its rows are tested
+    /// together, without a branch, and read both axles' signals side by side.
+    #[test]
+    fn a_modes_screen_is_clear_when_each_boundary_is() {
+        let curved = DamperCurve { rebound_ratio: 2.5, knee_velocity: 0.1, high_speed_ratio: 0.4 };
+        let mut every = VehicleParams { dampers: [curved; 2], ..VehicleParams::default() };
+        every.tire.damping = 300.0;
+        // Tyres only: two or three rows a mode, so that many pieces are clear of all of them.
+        let mut tyres = VehicleParams::default();
+        tyres.limits.stops = false;
+        let mut seed = 0x2545_f491_4f6c_dd1du64;
+        let (mut clear_seen, mut near_seen) = (0, 0);
+        for p in [every, tyres] {
+            let limits = Limits::new(&p);
+            for mode in all_modes().filter(|m| limits.watches(*m).count() > 0) {
+                let watches: Vec<Watch> = limits.watches(mode).collect();
+                let whole = Screen::new(&limits, mode, &watches);
+                let each: Vec<Screen> = watches.iter().map(|&w| Screen::new(&limits, mode, &[w])).collect();
+                for _ in 0..60 {
+                    let s0 = [0, 1].map(|_| random_signals(&mut seed).values());
+                    let s1 = [0, 1].map(|_| random_signals(&mut seed).values());
+                    let t = 1e-3 * (seed % 3) as f64;
+                    let clear = whole.clear(&s0, &s1, t);
+                    assert_eq!(clear, each.iter().all(|e| e.clear(&s0, &s1, t)), "{mode:?} over {t}");
+                    if clear {
+                        clear_seen += 1;
+                    } else {
+                        near_seen += 1;
+                    }
+                }
+            }
+        }
+        assert!(clear_seen > 50 && near_seen > 50, "both answers tested: {clear_seen} clear, {near_seen} near");
     }
 }
