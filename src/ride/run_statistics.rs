@@ -50,6 +50,28 @@ impl Default for RunStatistics {
     }
 }
 
+/// [`RunStatistics::push`]'s sums and extremes, lane by lane in whole arrays, so that each line is a few vector
+/// operations; compiled also for AVX-512 and AVX2 and chosen at run time (no FMA: every path gives the same bits).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+fn push_lanes(
+    sum2: &mut [f64; N_STATISTICS],
+    comp: &mut [f64; N_STATISTICS],
+    min: &mut [f64; N_STATISTICS],
+    max: &mut [f64; N_STATISTICS],
+    y: &[f64; N_STATISTICS],
+) {
+    for i in 0..N_STATISTICS {
+        let (s, x) = (sum2[i], y[i] * y[i]);
+        // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
+        let t = s + x;
+        let x_part = t - s;
+        comp[i] += (s - (t - x_part)) + (x - x_part);
+        sum2[i] = t;
+        min[i] = if y[i] < min[i] { y[i] } else { min[i] };
+        max[i] = if y[i] > max[i] { y[i] } else { max[i] };
+    }
+}
+
 /// One figure of a signal's run statistics.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub enum Figure {
@@ -62,16 +84,7 @@ impl RunStatistics {
     /// Take one sample of every signal, in [`STATISTICS_SIGNALS`] order.
     #[inline]
     pub fn push(&mut self, y: &[f64; N_STATISTICS]) {
-        for (i, &yi) in y.iter().enumerate() {
-            let (s, x) = (self.sum2[i], yi * yi);
-            // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
-            let t = s + x;
-            let x_part = t - s;
-            self.comp[i] += (s - (t - x_part)) + (x - x_part);
-            self.sum2[i] = t;
-            self.min[i] = if yi < self.min[i] { yi } else { self.min[i] };
-            self.max[i] = if yi > self.max[i] { yi } else { self.max[i] };
-        }
+        push_lanes(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, y);
         self.count += 1;
     }
 
