@@ -175,84 +175,102 @@ impl AxleSignals {
     }
 }
 
-/// One switching function of a mode as the screen reads it: φ = sign·S[value] + offset, φ' = sign·S[rate], with
-/// S an axle's [`SignalArray`] and sign ±1: [`Limits::phi`]'s arithmetic (a − b is a + (−b) in IEEE), so the same
-/// values, decided without a match per boundary.
-#[derive(Clone, Copy, Debug, PartialEq)]
-pub(super) struct ScreenRow {
-    /// The value's and the rate's places in both axles' signals side by side (`8·axle + index`).
-    pub(super) value_at: usize,
-    pub(super) rate_at: usize,
-    pub(super) sign: f64,
-    pub(super) offset: f64,
-}
+/// Where each switching function an axle can have sits in the screen's lanes: a fixed place per boundary (two for
+/// the tyre, whose φ in the air is the larger of two functions), so that a mode's screen is its signs and offsets,
+/// and the lanes' values are the same shuffle of the axles' signals in every mode.
+pub(super) const SLOTS: usize = 8;
+const TYRE: usize = 0;
+const TYRE_IN_AIR_KTD: usize = 1;
+const BUMP: usize = 2;
+const REBOUND: usize = 3;
+const DAMPER_ZERO: usize = 4;
+const COMPRESSION_KNEE: usize = 5;
+const REBOUND_KNEE: usize = 6;
+/// The signal whose value (and whose rate) each slot's φ reads; the last slot reads the zero and is never used.
+const VALUE_OF: [usize; SLOTS] = [G, KTD, S, S, DS, DS, DS, 7];
+const RATE_OF: [usize; SLOTS] = [DG, DKTD, DS, DS, DDS, DDS, DDS, 7];
+/// Both axles' slots side by side.
+const LANES: usize = 2 * SLOTS;
 
-/// The screen of one mode: a row per boundary on its list, two for a tyre in the air (its φ is the larger of
-/// −kt·δ and −(kt·δ + ct·δ̇), each with its own rate; a piece is near if either is).
+/// The screen of one mode: per slot of both axles the switching function φ = sign·S[value] + offset,
+/// φ' = sign·S[rate] (S an axle's [`SignalArray`], sign ±1: [`Limits::phi`]'s arithmetic, a − b being a + (−b) in
+/// IEEE, so the same values, decided without a match per boundary). A slot the mode does not watch has offset NaN,
+/// so its φ is NaN and it is never near.
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct Screen {
-    pub(super) rows: Vec<ScreenRow>,
+    sign: [f64; LANES],
+    offset: [f64; LANES],
 }
 
 impl Screen {
     pub(super) fn new(limits: &Limits, mode: Mode, watches: &[Watch]) -> Self {
-        let rows = watches.iter().flat_map(|&w| Self::rows_of(limits, mode, w)).collect();
-        Self { rows }
+        let mut screen = Self { sign: [0.0; LANES], offset: [f64::NAN; LANES] };
+        for &w in watches {
+            for (slot, sign, offset) in Self::rows_of(limits, mode, w) {
+                let lane = SLOTS * w.axle + slot;
+                (screen.sign[lane], screen.offset[lane]) = (sign, offset);
+            }
+        }
+        screen
     }
 
-    /// [`Limits::phi`] of `watch` in `mode` as rows.
-    pub(super) fn rows_of(limits: &Limits, mode: Mode, watch: Watch) -> Vec<ScreenRow> {
+    /// [`Limits::phi`] of `watch` in `mode` as `(slot, sign, offset)`: one function, two for a tyre in the air.
+    fn rows_of(limits: &Limits, mode: Mode, watch: Watch) -> Vec<(usize, f64, f64)> {
         let axle = watch.axle;
         let am = mode.axles[axle];
         let (bump, rebound, vk) = (limits.bump[axle], limits.rebound[axle], limits.curves[axle].vk);
-        let row = |value: usize, rate: usize, sign, offset| ScreenRow {
-            value_at: 8 * axle + value,
-            rate_at: 8 * axle + rate,
-            sign,
-            offset,
-        };
         match watch.boundary {
-            Boundary::Tyre if !am.airborne => vec![row(G, DG, 1.0, 0.0)],
-            Boundary::Tyre => vec![row(KTD, DKTD, -1.0, 0.0), row(G, DG, -1.0, 0.0)],
-            Boundary::Bump if am.stop == StopState::Bump => vec![row(S, DS, 1.0, -bump)],
-            Boundary::Bump => vec![row(S, DS, -1.0, bump)],
-            Boundary::Rebound if am.stop == StopState::Rebound => vec![row(S, DS, -1.0, -rebound)],
-            Boundary::Rebound => vec![row(S, DS, 1.0, rebound)],
+            Boundary::Tyre if !am.airborne => vec![(TYRE, 1.0, 0.0)],
+            Boundary::Tyre => vec![(TYRE_IN_AIR_KTD, -1.0, 0.0), (TYRE, -1.0, 0.0)],
+            Boundary::Bump if am.stop == StopState::Bump => vec![(BUMP, 1.0, -bump)],
+            Boundary::Bump => vec![(BUMP, -1.0, bump)],
+            Boundary::Rebound if am.stop == StopState::Rebound => vec![(REBOUND, -1.0, -rebound)],
+            Boundary::Rebound => vec![(REBOUND, 1.0, rebound)],
             Boundary::DamperZero if am.damper == DamperRegion::ReboundLow => {
-                vec![row(DS, DDS, -1.0, DAMPER_ZERO_BAND)]
+                vec![(DAMPER_ZERO, -1.0, DAMPER_ZERO_BAND)]
             }
-            Boundary::DamperZero => vec![row(DS, DDS, 1.0, DAMPER_ZERO_BAND)],
-            Boundary::CompressionKnee if am.damper == DamperRegion::CompressionHigh => vec![row(DS, DDS, 1.0, -vk)],
-            Boundary::CompressionKnee => vec![row(DS, DDS, -1.0, vk)],
-            Boundary::ReboundKnee if am.damper == DamperRegion::ReboundHigh => vec![row(DS, DDS, -1.0, -vk)],
-            Boundary::ReboundKnee => vec![row(DS, DDS, 1.0, vk)],
+            Boundary::DamperZero => vec![(DAMPER_ZERO, 1.0, DAMPER_ZERO_BAND)],
+            Boundary::CompressionKnee if am.damper == DamperRegion::CompressionHigh => {
+                vec![(COMPRESSION_KNEE, 1.0, -vk)]
+            }
+            Boundary::CompressionKnee => vec![(COMPRESSION_KNEE, -1.0, vk)],
+            Boundary::ReboundKnee if am.damper == DamperRegion::ReboundHigh => vec![(REBOUND_KNEE, -1.0, -vk)],
+            Boundary::ReboundKnee => vec![(REBOUND_KNEE, 1.0, vk)],
         }
     }
 
     /// Whether the piece of length `t` with signals `s0` at its start and `s1` at its end is far from every
-    /// boundary: for each row, min φ > 2·max|φ'|·t, [`find_switch`]'s test. A tyre in the air is near here whenever
-    /// it is near by its φ (for each end the larger value and that value's rate; if the rate with the larger
-    /// magnitude is one row's, that row's test holds), so the search is entered at least as often as the test on
-    /// φ itself asks (for finite signals).
+    /// boundary: for each function, min φ > 2·max|φ'|·t, [`find_switch`]'s test. A tyre in the air is near here
+    /// whenever it is near by its φ (for each end the larger value and that value's rate; if the rate with the larger
+    /// magnitude is one function's, that function's test holds), so the search is entered at least as often as the
+    /// test on φ itself asks (for finite signals).
     ///
     /// The test is spelt as four comparisons, which is the same answer for every input, NaN included (`min` and
     /// `max` pass over a NaN; a comparison with one is false; and max(2|d0|t, 2|d1|t) = 2·max(|d0|, |d1|)·t, rounding
-    /// being monotone), without `min`'s and `max`'s NaN handling. The bounds 2·|S|·t are formed once per signal, not
-    /// per row (|sign·S| is |S| for sign ±1), and every row is tested without a branch.
+    /// being monotone), without `min`'s and `max`'s NaN handling; 2·|sign·S|·t is 2·|S|·t for sign ±1. Every lane is
+    /// tested, without a branch.
     #[inline]
     pub(super) fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
-        let flat = |s: &[SignalArray; 2]| -> [f64; 16] { std::array::from_fn(|i| s[i >> 3][i & 7]) };
-        let (a, b) = (flat(s0), flat(s1));
-        let bounds = |s: &[f64; 16]| -> [f64; 16] { std::array::from_fn(|i| 2.0 * s[i].abs() * t) };
-        let (b0, b1) = (bounds(&a), bounds(&b));
-        let mut near = false;
-        for r in &self.rows {
-            let (v, k) = (r.value_at & 15, r.rate_at & 15);
-            let (f0, f1) = (r.sign * a[v] + r.offset, r.sign * b[v] + r.offset);
-            near |= (f0 <= b0[k]) | (f0 <= b1[k]) | (f1 <= b0[k]) | (f1 <= b1[k]);
-        }
-        !near
+        let lanes = |s: &[SignalArray; 2], of: &[usize; SLOTS]| -> [f64; LANES] {
+            std::array::from_fn(|i| s[i / SLOTS][of[i % SLOTS]])
+        };
+        let (v0, v1) = (lanes(s0, &VALUE_OF), lanes(s1, &VALUE_OF));
+        let (r0, r1) = (lanes(s0, &RATE_OF), lanes(s1, &RATE_OF));
+        !any_near(&self.sign, &self.offset, [&v0, &v1, &r0, &r1], t)
     }
+}
+
+/// Whether some lane's φ is within its bound at either end: [`Screen::clear`]'s test over all lanes at once,
+/// compiled also for AVX-512 and AVX2 (no FMA: the same values on every path).
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+fn any_near(sign: &[f64; LANES], offset: &[f64; LANES], [v0, v1, r0, r1]: [&[f64; LANES]; 4], t: f64) -> bool {
+    let mut near = [false; LANES];
+    for i in 0..LANES {
+        let (f0, f1) = (sign[i] * v0[i] + offset[i], sign[i] * v1[i] + offset[i]);
+        let (b0, b1) = (2.0 * r0[i].abs() * t, 2.0 * r1[i].abs() * t);
+        near[i] = (f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1);
+    }
+    near.iter().fold(false, |a, &n| a | n)
 }
 
 #[cfg(test)]
