@@ -116,7 +116,9 @@ pub(super) fn find_switch(
 /// the switching quantities at both ends. Almost every piece is: that answer stays in this small function, and the
 /// search with its Taylor series (kilobytes of stack) is entered only for a piece that needs it (a boundary just
 /// crossed is always searched; it is on the mode's list, docs/model/contact.md/docs/model/dampers.md).
-#[inline]
+/// Compiled also for AVX-512 and AVX2 (no FMA: the same values on every path), with the screen's lanes built in
+/// registers: stored as scalars and loaded as vectors, they would wait for store forwarding.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
 pub(super) fn screen_clear(
     limits: &Limits,
     sw: &Switching,

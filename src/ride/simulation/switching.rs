@@ -249,7 +249,7 @@ impl Screen {
     /// `max` pass over a NaN; a comparison with one is false; and max(2|d0|t, 2|d1|t) = 2·max(|d0|, |d1|)·t, rounding
     /// being monotone), without `min`'s and `max`'s NaN handling; 2·|sign·S|·t is 2·|S|·t for sign ±1. Every lane is
     /// tested, without a branch.
-    #[inline]
+    #[inline(always)]
     pub(super) fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
         let lanes = |s: &[SignalArray; 2], of: &[usize; SLOTS]| -> [f64; LANES] {
             std::array::from_fn(|i| s[i / SLOTS][of[i % SLOTS]])
@@ -260,9 +260,8 @@ impl Screen {
     }
 }
 
-/// Whether some lane's φ is within its bound at either end: [`Screen::clear`]'s test over all lanes at once,
-/// compiled also for AVX-512 and AVX2 (no FMA: the same values on every path).
-#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+/// Whether some lane's φ is within its bound at either end: [`Screen::clear`]'s test over all lanes at once.
+#[inline(always)]
 fn any_near(sign: &[f64; LANES], offset: &[f64; LANES], [v0, v1, r0, r1]: [&[f64; LANES]; 4], t: f64) -> bool {
     let mut near = [false; LANES];
     for i in 0..LANES {
