@@ -15,7 +15,7 @@ pub struct OutputMatrix {
 }
 
 /// Rows evaluated side by side by [`OutputMatrix::eval_all`]: one AVX-512 register, two AVX2 or four SSE2.
-const LANES: usize = 8;
+pub const LANES: usize = 8;
 
 /// [`LANES`] output rows, element by element side by side.
 #[derive(Clone, Debug, PartialEq)]
@@ -61,6 +61,12 @@ impl RowGroup {
 /// the same bits.
 #[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
 fn eval_groups(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &mut [[f64; LANES]]) {
+    eval_groups_inline(groups, x, u, w, out);
+}
+
+/// [`eval_groups`]' body, compiled into its caller (for a caller compiled for the same vector registers).
+#[inline(always)]
+fn eval_groups_inline(groups: &[RowGroup], x: &[f64; NX], u: &Input, w: &Input, out: &mut [[f64; LANES]]) {
     const GROUPS: usize = DOT_BLOCKS;
     // Skipping a block is exact: a lane starts at +0 and is never −0, so adding ±0 (zero times a finite state)
     // leaves its bits; with a state not finite every block is read, as the single row reads them.
@@ -107,6 +113,23 @@ impl OutputMatrix {
         } else {
             map.eval(x, u, w)
         }
+    }
+
+    /// [`OutputMatrix::eval_all`] of a matrix of `G` whole groups (`G·LANES` rows), compiled into its caller, as
+    /// the groups' vectors: a caller compiled for the same vector registers keeps them there, where values stored
+    /// as vectors and read back another way would wait for store forwarding.
+    #[inline(always)]
+    pub fn eval_groups<const G: usize>(&self, x: &State, u: &Input, w: &Input, linear_only: bool) -> [[f64; LANES]; G] {
+        assert!(self.groups.len() == G && self.rows.len() == G * LANES, "{G} whole groups of {LANES} rows");
+        let mut lanes = [[0.0; LANES]; G];
+        eval_groups_inline(&self.groups[..G], &x.data.0[0], u, w, &mut lanes);
+        for (v, g) in lanes.iter_mut().zip(&self.groups[..G]) {
+            if !(linear_only || !g.has_d0) {
+                // As in `OutputMap::eval`: d0 added only when there is one.
+                *v = std::array::from_fn(|r| if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] });
+            }
+        }
+        lanes
     }
 
     /// Every output into `out` (as long as the matrix), each with the bits [`OutputMatrix::eval`] gives it.

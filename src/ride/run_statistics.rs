@@ -60,6 +60,17 @@ fn push_lanes(
     max: &mut [f64; N_STATISTICS],
     y: &[f64; N_STATISTICS],
 ) {
+    push_lanes_inline(sum2, comp, min, max, y);
+}
+
+#[inline(always)]
+fn push_lanes_inline(
+    sum2: &mut [f64; N_STATISTICS],
+    comp: &mut [f64; N_STATISTICS],
+    min: &mut [f64; N_STATISTICS],
+    max: &mut [f64; N_STATISTICS],
+    y: &[f64; N_STATISTICS],
+) {
     for i in 0..N_STATISTICS {
         let (s, x) = (sum2[i], y[i] * y[i]);
         // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
@@ -85,6 +96,14 @@ impl RunStatistics {
     #[inline]
     pub fn push(&mut self, y: &[f64; N_STATISTICS]) {
         push_lanes(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, y);
+        self.count += 1;
+    }
+
+    /// [`RunStatistics::push`] compiled into its caller, for a caller compiled for wider vector registers that has
+    /// the sample in them.
+    #[inline(always)]
+    pub fn push_inline(&mut self, y: &[f64; N_STATISTICS]) {
+        push_lanes_inline(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, y);
         self.count += 1;
     }
 

@@ -12,7 +12,6 @@ use crate::ride::comfort::Advisories;
 use crate::ride::discretize::Discrete;
 use crate::ride::half_car::Input;
 use crate::ride::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopState, Watch};
-use crate::ride::run_statistics::N_STATISTICS;
 
 impl Simulation {
     /// Advance to `target` (≥ the current time, checked by [`Self::check_target`]).
@@ -67,11 +66,7 @@ impl Simulation {
                     report.lift_off = self.check_lift_off();
                 }
                 if t_grid >= self.comfort_start - snap {
-                    let y = self.sampled_signals();
-                    self.seat_comfort.push(y[0]);
-                    self.pitch_comfort.push(y[1]);
-                    let rest: &[f64; N_STATISTICS] = y[2..].try_into().expect("the statistics' signals follow");
-                    self.run_statistics.push(rest);
+                    self.push_grid_sample();
                 }
                 // Reached: the run stays on the grid time, not the importer's rounding of it.
                 if (target - t_grid).abs() <= snap {

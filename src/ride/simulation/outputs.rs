@@ -3,7 +3,9 @@
 
 use super::mode_cache::{ModeData, SAMPLED, SAMPLED_TIRE_LOADS};
 use super::Simulation;
-use crate::ride::comfort::{overall, Advisories, ComfortReaction};
+use crate::ride::comfort::{overall, Advisories, ComfortReaction, RunningStatistics, WeightedRms};
+use crate::ride::half_car::{Input, State};
+use crate::ride::output_matrix::LANES;
 use crate::ride::run_statistics::RunStatistics;
 use crate::ride::signal::Signal;
 
@@ -35,6 +37,34 @@ pub struct ComfortFigures {
     /// a_v = √(aw² + (0.4 m/rad · pitch aw)²), m/s².
     pub overall: f64,
     pub reaction: ComfortReaction,
+}
+
+type Sinks<'a> = (&'a mut RunningStatistics, &'a mut WeightedRms, &'a mut RunStatistics);
+
+/// [`Simulation::push_grid_sample`]'s evaluation and sums as one function, compiled also for AVX-512 and AVX2 (no
+/// FMA: the same bits on every path), so that the signals stay in the registers they were evaluated in: stored as
+/// vectors and read back at other offsets, they would wait for store forwarding.
+#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
+fn push_sample(
+    md: &ModeData,
+    x: &State,
+    u: &Input,
+    w: &Input,
+    linear_only: bool,
+    floors: [Option<f64>; 2],
+    (seat, pitch, statistics): Sinks,
+) {
+    const GROUPS: usize = SAMPLED.len() / LANES;
+    let groups: [[f64; LANES]; GROUPS] = md.sampled.eval_groups::<GROUPS>(x, u, w, linear_only);
+    let mut y: [f64; SAMPLED.len()] = std::array::from_fn(|i| groups[i / LANES][i % LANES]);
+    for ((i, _), floor) in SAMPLED_TIRE_LOADS.into_iter().zip(floors) {
+        if let Some(floor) = floor {
+            y[i] = y[i].max(floor);
+        }
+    }
+    seat.push(y[0]);
+    pitch.push(y[1]);
+    statistics.push_inline(y[2..].try_into().expect("the statistics' signals follow"));
 }
 
 impl Simulation {
@@ -83,20 +113,17 @@ impl Simulation {
         })
     }
 
-    /// [`SAMPLED`] now, in one pass: the bits [`Simulation::output`] gives each.
-    pub(super) fn sampled_signals(&self) -> [f64; SAMPLED.len()] {
-        self.with_mode_data(|md| {
-            let mut y = [0.0; SAMPLED.len()];
-            md.sampled.eval_all(&self.x, &self.u_t, &self.w, self.rate_only, &mut y);
-            for (i, signal) in SAMPLED_TIRE_LOADS {
-                if let Some(floor) = self.tire_load_floor(signal as usize) {
-                    y[i] = y[i].max(floor);
-                }
-            }
-            y
-        })
+    /// Take the grid sample now: [`SAMPLED`] in one pass, each with the bits [`Simulation::output`] gives it, into
+    /// the seat's and the pitch's comfort sums and the run statistics.
+    pub(super) fn push_grid_sample(&mut self) {
+        let floors = SAMPLED_TIRE_LOADS.map(|(_, signal)| self.tire_load_floor(signal as usize));
+        let (x, u, w, linear_only) = (&self.x, &self.u_t, &self.w, self.rate_only);
+        let sinks = (&mut self.seat_comfort, &mut self.pitch_comfort, &mut self.run_statistics);
+        match self.derived.as_ref().and_then(|d| d.modes[self.mode.index()].as_deref()) {
+            Some(md) => push_sample(md, x, u, w, linear_only, floors, sinks),
+            None => push_sample(&ModeData::new(&self.params, self.h, self.mode), x, u, w, linear_only, floors, sinks),
+        }
     }
-
     /// RMS, minimum and maximum of [`STATISTICS_SIGNALS`] over the grid samples of the comfort window so far (in a
     /// rate view: none, so every figure reads 0, their rate between grid samples).
     pub fn run_statistics(&self) -> &RunStatistics {
