@@ -124,7 +124,7 @@ impl OutputMatrix {
         let mut lanes = [[0.0; LANES]; G];
         eval_groups_inline(&self.groups[..G], &x.data.0[0], u, w, &mut lanes);
         for (v, g) in lanes.iter_mut().zip(&self.groups[..G]) {
-            if !(linear_only || !g.has_d0) {
+            if !linear_only && g.has_d0 {
                 // As in `OutputMap::eval`: d0 added only when there is one.
                 *v = std::array::from_fn(|r| if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] });
             }
