@@ -60,26 +60,29 @@ fn push_lanes(
     max: &mut [f64; N_STATISTICS],
     y: &[f64; N_STATISTICS],
 ) {
-    push_lanes_inline(sum2, comp, min, max, y);
+    push_lanes_at(sum2, comp, min, max, 0, y);
 }
 
+/// [`push_lanes`]' arithmetic for the lanes `at …` of the sums, from the sample's part `y`.
 #[inline(always)]
-fn push_lanes_inline(
+fn push_lanes_at<const K: usize>(
     sum2: &mut [f64; N_STATISTICS],
     comp: &mut [f64; N_STATISTICS],
     min: &mut [f64; N_STATISTICS],
     max: &mut [f64; N_STATISTICS],
-    y: &[f64; N_STATISTICS],
+    at: usize,
+    y: &[f64; K],
 ) {
-    for i in 0..N_STATISTICS {
-        let (s, x) = (sum2[i], y[i] * y[i]);
+    for (k, &yk) in y.iter().enumerate() {
+        let i = at + k;
+        let (s, x) = (sum2[i], yk * yk);
         // Knuth's two-sum: the rounding error of s + x, exactly, without a branch.
         let t = s + x;
         let x_part = t - s;
         comp[i] += (s - (t - x_part)) + (x - x_part);
         sum2[i] = t;
-        min[i] = if y[i] < min[i] { y[i] } else { min[i] };
-        max[i] = if y[i] > max[i] { y[i] } else { max[i] };
+        min[i] = if yk < min[i] { yk } else { min[i] };
+        max[i] = if yk > max[i] { yk } else { max[i] };
     }
 }
 
@@ -99,11 +102,15 @@ impl RunStatistics {
         self.count += 1;
     }
 
-    /// [`RunStatistics::push`] compiled into its caller, for a caller compiled for wider vector registers that has
-    /// the sample in them.
+    /// [`RunStatistics::push`] of the sample `first` followed by `second`, compiled into its caller: for a caller
+    /// compiled for wider vector registers that has the two parts in them.
     #[inline(always)]
-    pub fn push_inline(&mut self, y: &[f64; N_STATISTICS]) {
-        push_lanes_inline(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, y);
+    pub fn push_parts<const A: usize, const B: usize>(&mut self, first: &[f64; A], second: &[f64; B]) {
+        const { assert!(A + B == N_STATISTICS, "the parts make one sample") };
+        let (sum2, comp) = (&mut self.sum2, &mut self.comp);
+        let (min, max) = (&mut self.min, &mut self.max);
+        push_lanes_at(sum2, comp, min, max, 0, first);
+        push_lanes_at(sum2, comp, min, max, A, second);
         self.count += 1;
     }
 

@@ -55,16 +55,20 @@ fn push_sample(
     (seat, pitch, statistics): Sinks,
 ) {
     const GROUPS: usize = SAMPLED.len() / LANES;
-    let groups: [[f64; LANES]; GROUPS] = md.sampled.eval_groups::<GROUPS>(x, u, w, linear_only);
-    let mut y: [f64; SAMPLED.len()] = std::array::from_fn(|i| groups[i / LANES][i % LANES]);
+    let mut groups: [[f64; LANES]; GROUPS] = md.sampled.eval_groups::<GROUPS>(x, u, w, linear_only);
     for ((i, _), floor) in SAMPLED_TIRE_LOADS.into_iter().zip(floors) {
         if let Some(floor) = floor {
-            y[i] = y[i].max(floor);
+            let y = &mut groups[i / LANES][i % LANES];
+            *y = y.max(floor);
         }
     }
-    seat.push(y[0]);
-    pitch.push(y[1]);
-    statistics.push_inline(y[2..].try_into().expect("the statistics' signals follow"));
+    seat.push(groups[0][0]);
+    pitch.push(groups[0][1]);
+    // The statistics' lanes by group, each read where its group's vector was stored (a read straddling two groups'
+    // stores would wait for store forwarding).
+    let [first, second] = &groups;
+    let head: &[f64; LANES - 2] = first[2..].try_into().expect("the first group's last six");
+    statistics.push_parts(head, second);
 }
 
 impl Simulation {
