@@ -263,13 +263,14 @@ impl Screen {
 /// Whether some lane's φ is within its bound at either end: [`Screen::clear`]'s test over all lanes at once.
 #[inline(always)]
 fn any_near(sign: &[f64; LANES], offset: &[f64; LANES], [v0, v1, r0, r1]: [&[f64; LANES]; 4], t: f64) -> bool {
-    let mut near = [false; LANES];
+    // One bit per lane: the comparisons' masks OR-ed, not bytes reduced.
+    let mut near = 0u32;
     for i in 0..LANES {
         let (f0, f1) = (sign[i] * v0[i] + offset[i], sign[i] * v1[i] + offset[i]);
         let (b0, b1) = (2.0 * r0[i].abs() * t, 2.0 * r1[i].abs() * t);
-        near[i] = (f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1);
+        near |= u32::from((f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1)) << i;
     }
-    near.iter().fold(false, |a, &n| a | n)
+    near != 0
 }
 
 #[cfg(test)]
