@@ -119,7 +119,13 @@ impl OutputMatrix {
     /// the groups' vectors: a caller compiled for the same vector registers keeps them there, where values stored
     /// as vectors and read back another way would wait for store forwarding.
     #[inline(always)]
-    pub fn eval_groups<const G: usize>(&self, x: &State, u: &Input, w: &Input, linear_only: bool) -> [[f64; LANES]; G] {
+    pub fn eval_whole_groups<const G: usize>(
+        &self,
+        x: &State,
+        u: &Input,
+        w: &Input,
+        linear_only: bool,
+    ) -> [[f64; LANES]; G] {
         assert!(self.groups.len() == G && self.rows.len() == G * LANES, "{G} whole groups of {LANES} rows");
         let mut lanes = [[0.0; LANES]; G];
         eval_groups_inline(&self.groups[..G], &x.data.0[0], u, w, &mut lanes);

@@ -175,6 +175,29 @@ mod tests {
         assert!(stats.is_valid());
     }
 
+    /// A sample pushed in two parts (as the step does, six lanes and eight) leaves every sum and extreme with the
+    /// bits of the same sample pushed whole, for samples of every sign and size.
+    #[test]
+    fn a_sample_in_two_parts_is_the_sample_whole() {
+        let (mut whole, mut parts) = (RunStatistics::default(), RunStatistics::default());
+        let mut seed = 0x9e37_79b9_7f4a_7c15u64;
+        for _ in 0..10_000 {
+            let y: [f64; N_STATISTICS] = std::array::from_fn(|_| {
+                seed ^= seed << 13;
+                seed ^= seed >> 7;
+                seed ^= seed << 17;
+                ((seed >> 11) as f64 / (1u64 << 53) as f64 - 0.5) * 10f64.powi((seed % 13) as i32 - 6)
+            });
+            whole.push(&y);
+            let (first, second) = y.split_at(6);
+            parts.push_parts::<6, 8>(first.try_into().unwrap(), second.try_into().unwrap());
+        }
+        let bits = |s: &RunStatistics| {
+            [s.sum2, s.comp, s.min, s.max].iter().flatten().map(|v| v.to_bits()).collect::<Vec<_>>()
+        };
+        assert_eq!((whole.count, bits(&whole)), (parts.count, bits(&parts)));
+    }
+
     #[test]
     fn no_sample_reads_zero() {
         let stats = RunStatistics::default();

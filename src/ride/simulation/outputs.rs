@@ -39,6 +39,10 @@ pub struct ComfortFigures {
     pub reaction: ComfortReaction,
 }
 
+/// Where [`SAMPLED`] keeps what: the seat's and the pitch's weighted accelerations, then the run statistics' signals.
+const _: () = assert!(matches!(SAMPLED[0], Signal::WeightedSeat) && matches!(SAMPLED[1], Signal::WeightedPitch));
+
+/// The seat's and the pitch's comfort sums and the run statistics, which a grid sample goes into.
 type Sinks<'a> = (&'a mut RunningStatistics, &'a mut WeightedRms, &'a mut RunStatistics);
 
 /// [`Simulation::push_grid_sample`]'s evaluation and sums as one function, compiled also for AVX-512 and AVX2 (no
@@ -55,7 +59,7 @@ fn push_sample(
     (seat, pitch, statistics): Sinks,
 ) {
     const GROUPS: usize = SAMPLED.len() / LANES;
-    let mut groups: [[f64; LANES]; GROUPS] = md.sampled.eval_groups::<GROUPS>(x, u, w, linear_only);
+    let mut groups: [[f64; LANES]; GROUPS] = md.sampled.eval_whole_groups::<GROUPS>(x, u, w, linear_only);
     for ((i, _), floor) in SAMPLED_TIRE_LOADS.into_iter().zip(floors) {
         if let Some(floor) = floor {
             let y = &mut groups[i / LANES][i % LANES];

@@ -178,7 +178,7 @@ impl AxleSignals {
 /// Where each switching function an axle can have sits in the screen's lanes: a fixed place per boundary (two for
 /// the tyre, whose φ in the air is the larger of two functions), so that a mode's screen is its signs and offsets,
 /// and the lanes' values are the same shuffle of the axles' signals in every mode.
-pub(super) const SLOTS: usize = 8;
+const SLOTS: usize = 8;
 const TYRE: usize = 0;
 const TYRE_IN_AIR_KTD: usize = 1;
 const BUMP: usize = 2;
@@ -190,7 +190,7 @@ const REBOUND_KNEE: usize = 6;
 const VALUE_OF: [usize; SLOTS] = [G, KTD, S, S, DS, DS, DS, 7];
 const RATE_OF: [usize; SLOTS] = [DG, DKTD, DS, DS, DDS, DDS, DDS, 7];
 /// Both axles' slots side by side.
-const LANES: usize = 2 * SLOTS;
+const SCREEN_LANES: usize = 2 * SLOTS;
 
 /// The screen of one mode: per slot of both axles the switching function φ = sign·S[value] + offset,
 /// φ' = sign·S[rate] (S an axle's [`SignalArray`], sign ±1: [`Limits::phi`]'s arithmetic, a − b being a + (−b) in
@@ -198,13 +198,13 @@ const LANES: usize = 2 * SLOTS;
 /// so its φ is NaN and it is never near.
 #[derive(Clone, Debug, PartialEq)]
 pub(super) struct Screen {
-    sign: [f64; LANES],
-    offset: [f64; LANES],
+    sign: [f64; SCREEN_LANES],
+    offset: [f64; SCREEN_LANES],
 }
 
 impl Screen {
     pub(super) fn new(limits: &Limits, mode: Mode, watches: &[Watch]) -> Self {
-        let mut screen = Self { sign: [0.0; LANES], offset: [f64::NAN; LANES] };
+        let mut screen = Self { sign: [0.0; SCREEN_LANES], offset: [f64::NAN; SCREEN_LANES] };
         for &w in watches {
             for (slot, sign, offset) in Self::rows_of(limits, mode, w) {
                 let lane = SLOTS * w.axle + slot;
@@ -251,7 +251,7 @@ impl Screen {
     /// tested, without a branch.
     #[inline(always)]
     pub(super) fn clear(&self, s0: &[SignalArray; 2], s1: &[SignalArray; 2], t: f64) -> bool {
-        let lanes = |s: &[SignalArray; 2], of: &[usize; SLOTS]| -> [f64; LANES] {
+        let lanes = |s: &[SignalArray; 2], of: &[usize; SLOTS]| -> [f64; SCREEN_LANES] {
             std::array::from_fn(|i| s[i / SLOTS][of[i % SLOTS]])
         };
         let (v0, v1) = (lanes(s0, &VALUE_OF), lanes(s1, &VALUE_OF));
@@ -262,10 +262,15 @@ impl Screen {
 
 /// Whether some lane's φ is within its bound at either end: [`Screen::clear`]'s test over all lanes at once.
 #[inline(always)]
-fn any_near(sign: &[f64; LANES], offset: &[f64; LANES], [v0, v1, r0, r1]: [&[f64; LANES]; 4], t: f64) -> bool {
+fn any_near(
+    sign: &[f64; SCREEN_LANES],
+    offset: &[f64; SCREEN_LANES],
+    [v0, v1, r0, r1]: [&[f64; SCREEN_LANES]; 4],
+    t: f64,
+) -> bool {
     // One bit per lane: the comparisons' masks OR-ed, not bytes reduced.
     let mut near = 0u32;
-    for i in 0..LANES {
+    for i in 0..SCREEN_LANES {
         let (f0, f1) = (sign[i] * v0[i] + offset[i], sign[i] * v1[i] + offset[i]);
         let (b0, b1) = (2.0 * r0[i].abs() * t, 2.0 * r1[i].abs() * t);
         near |= u32::from((f0 <= b0) | (f0 <= b1) | (f1 <= b0) | (f1 <= b1)) << i;
@@ -367,14 +372,14 @@ mod tests {
         assert!(near_seen > 1000 && far_seen > 1000, "both answers tested: {near_seen} near, {far_seen} far");
     }
 
-    /// A mode's whole screen is clear exactly when the screen of each of its boundaries alone is: its rows are tested
-    /// together, without a branch, and read both axles' signals side by side.
+    /// A mode's whole screen is clear exactly when the screen of each of its boundaries alone is: its functions are
+    /// tested together, without a branch, and read both axles' signals side by side.
     #[test]
     fn a_modes_screen_is_clear_when_each_boundary_is() {
         let curved = DamperCurve { rebound_ratio: 2.5, knee_velocity: 0.1, high_speed_ratio: 0.4 };
         let mut every = VehicleParams { dampers: [curved; 2], ..VehicleParams::default() };
         every.tire.damping = 300.0;
-        // Tyres only: two or three rows a mode, so that many pieces are clear of all of them.
+        // Tyres only: two to four functions a mode, so that many pieces are clear of all of them.
         let mut tyres = VehicleParams::default();
         tyres.limits.stops = false;
         let mut seed = 0x2545_f491_4f6c_dd1du64;
