@@ -7,6 +7,8 @@
  * 50 communication steps at a time, the order rotated every round: a drift of the machine's speed over seconds or
  * minutes falls on every build alike. Prints each build's time per internal step, its ratio to the first build's and
  * the fingerprint of everything it read (equal fingerprints: bit-identical runs). Asserts nothing about time.
+ * The places are not quite equal (the same build in both has run 1-6 % faster in the second, from where each
+ * instance's memory falls): compare in both orders.
  * Built and run by scripts/bench-ab.
  */
 #define main hour_host_main /* the description reader and the FMI types come from hour_host.c */
