@@ -38,6 +38,16 @@ const DOT_BLOCKS: usize = NX / 4;
 const ALL_LIVE: u8 = (1 << (DOT_BLOCKS + 1)) - 1;
 
 impl RowGroup {
+    /// The group's linear parts `v` with their constant terms, as `OutputMap::eval` adds them: d0 only where there is
+    /// one, and none with `linear_only`.
+    #[inline(always)]
+    fn with_constants(&self, v: &[f64; LANES], linear_only: bool) -> [f64; LANES] {
+        if linear_only || !self.has_d0 {
+            return *v;
+        }
+        std::array::from_fn(|r| if self.d0[r] == 0.0 { v[r] } else { v[r] + self.d0[r] })
+    }
+
     fn new(rows: &[OutputMap]) -> Self {
         let zero = OutputMap::constant(0.0);
         let row = |r: usize| rows.get(r).unwrap_or(&zero);
@@ -130,9 +140,9 @@ impl OutputMatrix {
         let mut lanes = [[0.0; LANES]; G];
         eval_groups_inline(&self.groups[..G], &x.data.0[0], u, w, &mut lanes);
         for (v, g) in lanes.iter_mut().zip(&self.groups[..G]) {
+            // Only a group with constants is written again.
             if !linear_only && g.has_d0 {
-                // As in `OutputMap::eval`: d0 added only when there is one.
-                *v = std::array::from_fn(|r| if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] });
+                *v = g.with_constants(v, linear_only);
             }
         }
         lanes
@@ -145,17 +155,11 @@ impl OutputMatrix {
         let lanes = &mut lanes[..self.groups.len()];
         eval_groups(&self.groups, &x.data.0[0], u, w, lanes);
         for ((y, v), g) in out.chunks_mut(LANES).zip(lanes.iter()).zip(&self.groups) {
-            if linear_only || !g.has_d0 {
-                match <&mut [f64; LANES]>::try_from(&mut *y) {
-                    // A whole group as one fixed-size copy, not a call to `memcpy`.
-                    Ok(whole) => *whole = *v,
-                    Err(_) => y.copy_from_slice(&v[..y.len()]),
-                }
-                continue;
-            }
-            for r in 0..y.len() {
-                // As in `OutputMap::eval`: d0 added only when there is one.
-                y[r] = if g.d0[r] == 0.0 { v[r] } else { v[r] + g.d0[r] };
+            let v = g.with_constants(v, linear_only);
+            match <&mut [f64; LANES]>::try_from(&mut *y) {
+                // A whole group as one fixed-size copy, not a call to `memcpy`.
+                Ok(whole) => *whole = v,
+                Err(_) => y.copy_from_slice(&v[..y.len()]),
             }
         }
     }

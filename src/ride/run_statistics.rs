@@ -50,20 +50,8 @@ impl Default for RunStatistics {
     }
 }
 
-/// [`RunStatistics::push`]'s sums and extremes, lane by lane in whole arrays, so that each line is a few vector
-/// operations; compiled also for AVX-512 and AVX2 and chosen at run time (no FMA: every path gives the same bits).
-#[multiversion::multiversion(targets("x86_64+avx512f+avx2", "x86_64+avx2"))]
-fn push_lanes(
-    sum2: &mut [f64; N_STATISTICS],
-    comp: &mut [f64; N_STATISTICS],
-    min: &mut [f64; N_STATISTICS],
-    max: &mut [f64; N_STATISTICS],
-    y: &[f64; N_STATISTICS],
-) {
-    push_lanes_at(sum2, comp, min, max, 0, y);
-}
-
-/// [`push_lanes`]' arithmetic for the lanes `at …` of the sums, from the sample's part `y`.
+/// [`RunStatistics::push`]'s sums and extremes for the lanes `at …`, from the sample's part `y`: lane by lane in whole
+/// arrays, so that each line is a few vector operations where the caller is compiled for them.
 #[inline(always)]
 fn push_lanes_at<const K: usize>(
     sum2: &mut [f64; N_STATISTICS],
@@ -98,7 +86,7 @@ impl RunStatistics {
     /// Take one sample of every signal, in [`STATISTICS_SIGNALS`] order.
     #[inline]
     pub fn push(&mut self, y: &[f64; N_STATISTICS]) {
-        push_lanes(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, y);
+        push_lanes_at(&mut self.sum2, &mut self.comp, &mut self.min, &mut self.max, 0, y);
         self.count += 1;
     }
 
