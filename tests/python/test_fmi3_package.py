@@ -1,14 +1,12 @@
 """The FMI 3.0 package (build/fmi3/VehicleRide.fmu, written by ./fmu-build beside build/VehicleRide.fmu;
 VEHICLE_RIDE_FMU3 overrides): its files, its description against the vendored FMI 3.0 schema and against the
-FMI 2.0 FMU's description, and fmpy's validation. Both FMUs carry the same libraries, resources and pages."""
+FMI 2.0 FMU's description (fmpy's validation is in test_fmi3.py). Both FMUs carry the same libraries, resources and
+pages."""
 
 from __future__ import annotations
 
-import os
 import zipfile
 from pathlib import Path
-
-import pytest
 
 from checks import ROOT
 
@@ -16,15 +14,6 @@ SCHEMA = ROOT / "crates" / "fmi2-cs" / "schema" / "fmi-3.0" / "fmi3ModelDescript
 # FMI 2.0 platform folder -> FMI 3.0 platform tuple.
 TUPLES = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "aarch64-linux": "aarch64-linux"}
 EXTENSIONS = {"linux64": "so", "win64": "dll", "aarch64-linux": "so"}
-
-
-@pytest.fixture(scope="module")
-def fmu3_path(fmu_path) -> Path:
-    env = os.environ.get("VEHICLE_RIDE_FMU3")
-    p = Path(env).resolve() if env else fmu_path.parent / "fmi3" / "VehicleRide.fmu"
-    if not p.is_file():
-        pytest.fail(f"{p} is missing: ./fmu-build writes it beside {fmu_path}")
-    return p
 
 
 def entries(path: Path) -> dict[str, bytes]:
@@ -60,13 +49,6 @@ def test_the_description_validates_against_the_fmi3_schema(fmu3_path):
     # The committed file is the packaged one.
     committed = (ROOT / "modelDescription" / "fmi3" / "modelDescription.xml").read_bytes()
     assert entries(fmu3_path)["modelDescription.xml"] == committed
-
-
-def test_fmpy_validation_is_clean(fmu3_path):
-    import fmpy.validation
-
-    problems = fmpy.validation.validate_fmu(str(fmu3_path))
-    assert problems == [], "\n".join(problems)
 
 
 def test_the_same_variables_as_the_fmi2_fmu(fmu_path, fmu3_path):

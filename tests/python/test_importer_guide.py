@@ -1,11 +1,13 @@
-"""docs/importers.md's fmpy and libcosim snippets, run exactly as the page prints them (read from the page, so a
-stale page fails): each from a fresh folder holding `build/VehicleRide.fmu`, the Python ones with this venv's
-interpreter and the shell ones with its `fmpy` on PATH.
+"""docs/importers.md's fmpy and libcosim snippets and docs/fmi3.md's fmpy snippet, run exactly as the pages print
+them (read from the page, so a stale page fails): each from a fresh folder holding `build/VehicleRide.fmu` and
+`build/fmi3/VehicleRide.fmu`, the Python ones with this venv's interpreter and the shell ones with its `fmpy` on
+PATH.
 
 What they must show: the fmpy and libcosim runs print the same seat a_w, bit for bit (two importers that round time
 differently, one setting the Enumeration road.class and the other its Integer twin road.classCode), the class D
 roughness of ISO 8608's table (1024e-6 m3, the class's geometric mean), and the command line's CSV ends on the
-same a_w (its last row, to the CSV's printed precision).
+same a_w (its last row, to the CSV's printed precision); the FMI 3.0 FMU's snippet prints the FMI 2.0 figures, bit
+for bit.
 """
 
 from __future__ import annotations
@@ -22,6 +24,7 @@ import pytest
 from checks import ROOT
 
 GUIDE = ROOT / "docs" / "importers.md"
+FMI3_PAGE = ROOT / "docs" / "fmi3.md"
 CLASS_D_ROUGHNESS = 1024e-6  # ISO 8608, class D: G_d(n0) geometric mean, m3
 FIGURE = re.compile(r"^(seat a_w|roughness) (\S+) (m/s2|m3)$")
 
@@ -46,16 +49,17 @@ def _sections(text: str) -> dict[str, list[tuple[str, str]]]:
     return sections
 
 
-def _blocks(section: str, language: str) -> list[str]:
-    blocks = [code for lang, code in _sections(GUIDE.read_text())[section] if lang == language]
-    assert blocks, f"docs/importers.md: no {language} block under ## {section}"
+def _blocks(section: str, language: str, page: Path = GUIDE) -> list[str]:
+    blocks = [code for lang, code in _sections(page.read_text())[section] if lang == language]
+    assert blocks, f"docs/{page.name}: no {language} block under ## {section}"
     return blocks
 
 
 @pytest.fixture
-def workdir(fmu_path, tmp_path):
-    (tmp_path / "build").mkdir()
+def workdir(fmu_path, fmu3_path, tmp_path):
+    (tmp_path / "build" / "fmi3").mkdir(parents=True)
     (tmp_path / "build" / "VehicleRide.fmu").symlink_to(fmu_path)
+    (tmp_path / "build" / "fmi3" / "VehicleRide.fmu").symlink_to(fmu3_path)
     return tmp_path
 
 
@@ -72,8 +76,8 @@ def _figures(stdout: str, label: str) -> dict[str, float]:
     return found
 
 
-def _python_snippet(section: str, workdir: Path) -> dict[str, float]:
-    (code,) = _blocks(section, "python")
+def _python_snippet(section: str, workdir: Path, page: Path = GUIDE) -> dict[str, float]:
+    (code,) = _blocks(section, "python", page)
     script = workdir / "snippet.py"
     script.write_text(code)
     return _figures(_run([sys.executable, str(script)], workdir, f"the {section} snippet"), section)
@@ -102,6 +106,14 @@ def test_the_fmpy_command_line_writes_the_same_ride(workdir):
     assert float(rows[-1]["time"]) == pytest.approx(20.0, abs=1e-12)
     last = float(rows[-1]["comfort.seat.aw"])
     assert last == pytest.approx(fmpy["seat a_w"], rel=1e-12), "the command line's ride differs from the snippet's"
+
+
+def test_the_fmi3_page_snippet_prints_the_fmi2_ride(workdir):
+    fmi2 = _python_snippet("fmpy", workdir)
+    fmi3 = _python_snippet("Loading it", workdir, FMI3_PAGE)
+    print(f"\nFMI 2.0: {fmi2}\nFMI 3.0: {fmi3}")
+    assert fmi3["roughness"] == CLASS_D_ROUGHNESS, "road.class = 4 through FMI 3.0 is not ISO 8608 class D"
+    assert fmi3 == fmi2, "the FMI 3.0 FMU's ride differs from the FMI 2.0 FMU's"
 
 
 def test_the_page_parser_finds_blocks_per_section():

@@ -1,0 +1,138 @@
+"""Illegal calls on build/fmi3/VehicleRide.fmu through fmpy's `FMU3Slave` (fmpy 0.3.32).
+
+FMI 3.0 ("Status Returned by Functions"): "When detecting illegal arguments or a function call not allowed in the
+current state according to the respective state machine, the FMU must return fmi3Error", after which the
+simulation cannot be continued until fmi3SetFMUState restores a state got before or fmi3Reset is called. So each
+call here must raise fmi3Error with exactly one logged error sentence naming the function (and the variable, for a
+value), after which the instance refuses fmi3DoStep (the Error state), and fmi3Reset or fmi3SetFMUState makes it
+usable again. Calls after fmi3FreeInstance cannot be made: the instance pointer is gone.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+
+from slave3 import ERROR, FMICallException
+
+CLASS_E = 5  # RoadClass item E
+
+
+def refused(s, call, *words: str) -> str:
+    """`call` raises fmi3Error and the FMU logs exactly one error sentence that contains each of `words`."""
+    before = len(s.messages)
+    with pytest.raises(FMICallException) as info:
+        call()
+    assert info.value.status == ERROR, info.value
+    errors = s.errors_since(before)
+    assert len(errors) == 1, s.messages[before:]
+    (error,) = errors
+    for w in words:
+        assert w in error, error
+    assert error.endswith(".") and error.count(". ") == 0, f"not one sentence: {error}"
+    return error
+
+
+def fenced_then_reset(s, float_outputs):
+    """In the Error state a step is refused; fmi3Reset returns to Instantiated and a new run steps again."""
+    refused(s, lambda: s.fmu.doStep(s.time, 0.01), "fmi3DoStep", "Error")
+    s.fmu.reset()
+    s.initialize()
+    before = len(s.messages)
+    s.step(0.01)
+    assert s.errors_since(before) == [] and np.all(np.isfinite(s.floats(float_outputs)))
+
+
+def test_do_step_before_initialisation(slave3, float_outputs3):
+    s = slave3()
+    refused(s, lambda: s.fmu.doStep(0.0, 0.01), "fmi3DoStep", "Instantiated")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_setting_a_fixed_parameter_in_step_mode(slave3, float_outputs3):
+    s = slave3()
+    s.initialize()
+    s.step(0.01)
+    refused(s, lambda: s.set("road.class", CLASS_E), "fmi3SetInt64", "road.class", "StepMode")
+    fenced_then_reset(s, float_outputs3)
+
+
+@pytest.mark.parametrize("kind", ["get", "set"])
+@pytest.mark.parametrize("which", ["unknown", "another type's"])
+def test_an_unknown_value_reference(kind, which, slave3, model_description3, float_outputs3):
+    """A reference no variable has, and an Int32's reference through the Float64 functions."""
+    s = slave3()
+    s.initialize()
+    if which == "unknown":
+        vr = max(v.valueReference for v in model_description3.modelVariables) + 7
+    else:
+        vr = s.vr("road.classCode")
+    if kind == "get":
+        refused(s, lambda: s.fmu.getFloat64([vr]), "fmi3GetFloat64", f"value reference {vr}")
+    else:
+        refused(s, lambda: s.fmu.setFloat64([vr], [1.0]), "fmi3SetFloat64", f"value reference {vr}")
+    fenced_then_reset(s, float_outputs3)
+
+
+@pytest.mark.parametrize("h", [-0.01, 0.0, math.nan, math.inf])
+def test_a_step_size_that_is_not_positive_and_finite(h, slave3, float_outputs3):
+    s = slave3()
+    s.initialize()
+    refused(s, lambda: s.fmu.doStep(0.0, h), "fmi3DoStep", "communicationStepSize")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_a_step_from_the_wrong_communication_point(slave3, float_outputs3):
+    s = slave3()
+    s.initialize()
+    s.step(0.01)
+    refused(s, lambda: s.fmu.doStep(0.5, 0.01), "fmi3DoStep", "currentCommunicationPoint = 0.5")
+    fenced_then_reset(s, float_outputs3)
+
+
+@pytest.mark.parametrize("value, rule", [(-1.0, "min = 0"), (150.5, "max = 150"), (math.nan, "NaN")])
+def test_a_value_out_of_its_range(value, rule, slave3, float_outputs3):
+    """vehicle.speed is declared min = 0, max = 150 (m/s)."""
+    s = slave3()
+    s.initialize()
+    refused(s, lambda: s.set("vehicle.speed", value), "fmi3SetFloat64", "vehicle.speed", rule)
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_a_damaged_serialized_state(slave3, float_outputs3):
+    s = slave3()
+    s.initialize()
+    data = s.fmu.serializeFMUState(s.fmu.getFMUState())
+    refused(s, lambda: s.fmu.deserializeFMUState(data[: len(data) // 2]), "fmi3DeserializeFMUState")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_terminate_twice(slave3, float_outputs3):
+    s = slave3()
+    s.initialize()
+    s.step(0.01)
+    s.fmu.terminate()
+    refused(s, lambda: s.fmu.terminate(), "fmi3Terminate", "Terminated")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_set_fmu_state_after_an_error_continues_the_run(slave3, float_outputs3):
+    """The standard's other way out of fmi3Error: a state got before the error, set, continues as if no error."""
+    s = slave3()
+    s.initialize({"road.class": CLASS_E})
+    for _ in range(20):
+        s.step(0.01)
+    state, mark = s.fmu.getFMUState(), s.time
+    for _ in range(20):
+        s.step(0.01)
+    expected = s.floats(float_outputs3)
+    s.fmu.setFMUState(state)
+    s.time = mark
+    refused(s, lambda: s.set("vehicle.speed", -1.0), "vehicle.speed")
+    s.fmu.setFMUState(state)
+    for _ in range(20):
+        s.step(0.01)
+    assert s.floats(float_outputs3).tobytes() == expected.tobytes()
+    s.fmu.freeFMUState(state)
