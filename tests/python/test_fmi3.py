@@ -153,8 +153,9 @@ def _logged_event_times(messages) -> list[float]:
     return times
 
 
-def _run_to(s, stop: float, h: float) -> list[float]:
-    """Steps of h (the last one shorter) to `stop`, each from the last lastSuccessfulTime; the early returns."""
+def _run_to(s, stop: float, h: float, each_step=None) -> list[float]:
+    """Steps of h (the last one shorter) to `stop`, each from the last lastSuccessfulTime; the early returns.
+    `each_step(start, end)` runs after every step."""
     returns = []
     while stop - s.time > 1e-9:
         start = s.time
@@ -165,17 +166,27 @@ def _run_to(s, stop: float, h: float) -> list[float]:
             returns.append(last)
         else:
             assert last == pytest.approx(start + min(h, stop - start), abs=1e-12)
+        if each_step is not None:
+            each_step(start, last)
         assert len(returns) < 10_000
     return returns
 
 
-def test_early_return_at_the_logged_events_then_on_to_the_stop(slave3, float_outputs3):
+def test_early_return_at_the_logged_events_with_the_fmi2_values_there(slave3, slave, float_outputs3):
     """Class E at 80 km/h in 0.1 s steps: each early return lies inside its step at an event a run without early
-    return logs, and the run goes on from each lastSuccessfulTime to the stop."""
+    return logs, the outputs there are those of the FMI 2.0 FMU stepped to the same times (bit for bit), and the
+    run goes on from each lastSuccessfulTime to the stop."""
     stop, h = 10.0, 0.1
     early = slave3(name="early", early_return=True)
     early.initialize({"road.class": CLASS_E}, speed=SPEED, stop_time=stop)
-    returns = _run_to(early, stop, h)
+    two = slave({"road.class": CLASS_E}, initialize=False)
+    two.initialize({"road.class": CLASS_E}, stop_time=stop, inputs={"vehicle.speed": SPEED})
+
+    def same_as_fmi2(start, end):
+        two.fmu.doStep(currentCommunicationPoint=start, communicationStepSize=end - start)
+        assert early.floats(float_outputs3).tobytes() == two.reals(float_outputs3).tobytes(), f"at t = {end} s"
+
+    returns = _run_to(early, stop, h, same_as_fmi2)
     plain = slave3(name="plain")
     plain.initialize({"road.class": CLASS_E}, speed=SPEED, stop_time=stop)
     assert _run_to(plain, stop, h) == []
@@ -184,8 +195,11 @@ def test_early_return_at_the_logged_events_then_on_to_the_stop(slave3, float_out
     assert len(returns) > 5, f"class E at 80 km/h has events: {returns}"
     for t in returns:
         assert min(abs(t - e) for e in events) <= 1e-9 * t, f"the early return at {t} s is no logged event"
+    print(f"{len(set(returns) & set(events))} of them at exactly the logged time")
+    # Every logged event was returned at, unless it falls on a step's end, where no return is needed.
+    missed = [e for e in events if min(abs(e - r) for r in returns) > 1e-9 * e and abs(e / h - round(e / h)) > 1e-6]
+    assert missed == []
     assert early.time == pytest.approx(stop, abs=1e-9)
-    assert np.all(np.isfinite(early.floats(float_outputs3)))
 
 
 def test_simulate_fmu_with_early_return_adds_rows_at_the_logged_events(fmu3_path):
