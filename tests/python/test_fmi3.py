@@ -74,8 +74,8 @@ def test_the_fmi3_oscillator_is_the_closed_form(oscillator_path, oscillator3_pat
     p = {"mass": 0.5, "stiffness": 200.0, "damping": 1.5, "x0": -0.02, "v0": 0.3, "force": 4.0}
     kw = dict(start_values=p, stop_time=3.0, output_interval=0.01, output=["x", "v", "a"])
     three = fmpy.simulate_fmu(str(oscillator3_path), **kw)
-    exact = _oscillator_closed_form()(three["time"], *(p[k] for k in ("mass", "stiffness", "damping", "x0", "v0",
-                                                                      "force")))
+    closed_form = _oscillator_closed_form()  # (t, m, k, c, x0, v0, f)
+    exact = closed_form(three["time"], *(p[k] for k in ("mass", "stiffness", "damping", "x0", "v0", "force")))
     # The FMU steps exactly: only rounding separates the two (amplitude ~0.03 m, 300 steps of ~1e-17 m each).
     assert len(three) == 301 and np.max(np.abs(three["x"] - exact)) < 1e-13
     newton = (p["force"] - p["damping"] * three["v"] - p["stiffness"] * three["x"]) / p["mass"]
@@ -116,6 +116,29 @@ def test_fmu_state_round_trip_and_serialization_repeat_the_run(slave3, float_out
     assert other.floats(float_outputs3).tobytes() == first.tobytes()
     other.fmu.freeFMUState(restored)
     s.fmu.freeFMUState(state)
+
+
+def test_a_serialized_state_moves_between_the_standards(slave3, slave, float_outputs3):
+    """The library stores an FMI 3.0 state as the FMI 2.0 state it equals: bytes serialized through fmi3 restore
+    through fmi2DeSerializeFMUstate (and back), and both continue bit for bit."""
+    three = slave3()
+    three.initialize({"road.class": CLASS_E}, speed=SPEED)
+    _steps(three, 50)
+    data3 = three.fmu.serializeFMUState(three.fmu.getFMUState())
+    mark = three.time
+    two = slave()
+    state2 = two.fmu.deSerializeFMUstate(data3)
+    two.fmu.setFMUstate(state2)
+    two.time = mark
+    data2 = two.fmu.serializeFMUstate(state2)
+    _steps(three, 50)
+    two.run([0.01] * 50, [])
+    assert two.reals(float_outputs3).tobytes() == three.floats(float_outputs3).tobytes()
+    back = slave3(name="back")
+    back.fmu.setFMUState(back.fmu.deserializeFMUState(data2))
+    back.time = mark
+    _steps(back, 50)
+    assert back.floats(float_outputs3).tobytes() == three.floats(float_outputs3).tobytes()
 
 
 def test_reset_gives_the_run_of_a_new_instance(slave3, float_outputs3):
