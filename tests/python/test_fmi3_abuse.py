@@ -136,3 +136,34 @@ def test_set_fmu_state_after_an_error_continues_the_run(slave3, float_outputs3):
         s.step(0.01)
     assert s.floats(float_outputs3).tobytes() == expected.tobytes()
     s.fmu.freeFMUState(state)
+
+
+def test_an_enumeration_through_the_int32_functions(slave3, float_outputs3):
+    """FMI 3.0 Enumerations are Int64 (fmi3SetInt64); road.class's reference through fmi3SetInt32 is refused."""
+    s = slave3()
+    refused(s, lambda: s.fmu.setInt32([s.vr("road.class")], [CLASS_E]), "fmi3SetInt32", "road.class",
+            "fmi3SetInt64")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_more_values_than_value_references(slave3, float_outputs3):
+    """This FMU has no arrays: nValues must equal nValueReferences."""
+    s = slave3()
+    s.initialize()
+    refused(s, lambda: s.fmu.getFloat64([s.vr("body.heave")], nValues=2), "fmi3GetFloat64", "nValues = 2")
+    fenced_then_reset(s, float_outputs3)
+
+
+def test_a_wrong_instantiation_token_gives_no_instance(unzipdir3, model_description3):
+    """fmi3InstantiateCoSimulation returns NULL, logging one sentence with both tokens."""
+    from fmpy.fmi3 import FMU3Slave
+
+    messages = []
+    fmu = FMU3Slave(guid="{00000000-0000-0000-0000-000000000000}", unzipDirectory=str(unzipdir3),
+                    modelIdentifier=model_description3.coSimulation.modelIdentifier, instanceName="wrong")
+    with pytest.raises(Exception, match="Failed to instantiate"):
+        fmu.instantiate(loggingOn=True, logMessage=lambda env, status, category, m: messages.append((status, m)))
+    errors = [m.decode() for status, m in messages if status >= ERROR]
+    assert len(errors) == 1, messages
+    assert errors[0].startswith("fmi3InstantiateCoSimulation") and model_description3.guid in errors[0], errors
+    assert "{00000000-0000-0000-0000-000000000000}" in errors[0]
