@@ -167,3 +167,68 @@ def test_a_wrong_instantiation_token_gives_no_instance(unzipdir3, model_descript
     assert len(errors) == 1, messages
     assert errors[0].startswith("fmi3InstantiateCoSimulation") and model_description3.guid in errors[0], errors
     assert "{00000000-0000-0000-0000-000000000000}" in errors[0]
+
+
+# --- every variable ------------------------------------------------------------------------------------------------
+
+
+def _beyond_range(v) -> list:
+    """Values just outside v's declared range: the next double past a Float64 bound (and NaN), one past an Int32
+    bound (within int32), one past the smallest and the largest item of an Enumeration."""
+    if v.type == "Float64":
+        out = [math.nan]
+        if v.min is not None:
+            out.append(float(np.nextafter(float(v.min), -math.inf)))
+        if v.max is not None:
+            out.append(float(np.nextafter(float(v.max), math.inf)))
+        return out
+    if v.type == "Int32":
+        bounds = [(v.min, -1), (v.max, 1)]
+        return [int(b) + d for b, d in bounds if b is not None and -2**31 <= int(b) + d < 2**31]
+    if v.type == "Enumeration":
+        items = [int(i.value) for i in v.declaredType.items]
+        return [min(items) - 1, max(items) + 1]
+    return []
+
+
+def _restart(s, step_mode: bool):
+    s.fmu.reset()
+    s.fmu.enterInitializationMode(startTime=0.0)
+    if step_mode:
+        s.fmu.exitInitializationMode()
+        s.time = 0.0
+
+
+def test_every_value_beyond_its_declared_range(slave3, model_description3):
+    """In initialisation mode, where every parameter and input may be set: each refused, naming the variable."""
+    s = slave3(logging=False)  # errors are logged whatever the setting
+    tried = 0
+    for v in model_description3.modelVariables:
+        if v.causality not in ("parameter", "input"):
+            continue
+        for x in _beyond_range(v):
+            _restart(s, step_mode=False)
+            refused(s, lambda: s.set(v.name, x), f"fmi3Set{'Int64' if v.type == 'Enumeration' else v.type}",
+                    f"{v.name} = ")
+            tried += 1
+    print(f"\n{tried} values beyond a declared range refused")
+    assert tried > 50
+
+
+def test_every_variable_that_cannot_be_set_there(slave3, model_description3):
+    """Outputs, calculated parameters and time in initialisation mode; fixed parameters in step mode."""
+    s = slave3(logging=False)
+    example = {"Float64": 1.0, "Int32": 1, "Enumeration": 1, "Boolean": True, "String": "x", "Binary": b"x"}
+    tried = 0
+    for v in model_description3.modelVariables:
+        if v.causality in ("output", "calculatedParameter", "independent"):
+            step_mode = False
+        elif v.variability == "fixed":
+            step_mode = True
+        else:
+            continue
+        _restart(s, step_mode)
+        refused(s, lambda: s.set(v.name, example[v.type]), v.name, "cannot be set")
+        tried += 1
+    print(f"\n{tried} variables refused where they cannot be set")
+    assert tried > 100
