@@ -216,19 +216,24 @@ def test_every_value_beyond_its_declared_range(slave3, model_description3):
 
 
 def test_every_variable_that_cannot_be_set_there(slave3, model_description3):
-    """Outputs, calculated parameters and time in initialisation mode; fixed parameters in step mode."""
+    """Outputs, calculated parameters and time in initialisation mode; fixed parameters in step mode. Tunable
+    parameters and inputs set to their start values in step mode are accepted."""
     s = slave3(logging=False)
     example = {"Float64": 1.0, "Int32": 1, "Enumeration": 1, "Boolean": True, "String": "x", "Binary": b"x"}
-    tried = 0
+    tried, accepted = 0, 0
     for v in model_description3.modelVariables:
         if v.causality in ("output", "calculatedParameter", "independent"):
-            step_mode = False
+            _restart(s, step_mode=False)
         elif v.variability == "fixed":
-            step_mode = True
+            _restart(s, step_mode=True)
         else:
+            _restart(s, step_mode=True)
+            before = len(s.messages)
+            s.set(v.name, float(v.start))
+            assert s.errors_since(before) == [], v.name
+            accepted += 1
             continue
-        _restart(s, step_mode)
         refused(s, lambda: s.set(v.name, example[v.type]), v.name, "cannot be set")
         tried += 1
-    print(f"\n{tried} variables refused where they cannot be set")
-    assert tried > 100
+    print(f"\n{tried} variables refused where they cannot be set, {accepted} accepted in step mode")
+    assert tried > 100 and accepted > 10
