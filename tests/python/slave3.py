@@ -66,6 +66,18 @@ class Slave3:
     def floats(self, names) -> np.ndarray:
         return np.array(self.fmu.getFloat64([self.vr(n) for n in names]))
 
+    def outputs(self) -> tuple:
+        """Every output, by type (Float64 as bytes, so equal means bit for bit): counters and flags included."""
+        by_type: dict[str, list[int]] = {}
+        for v in self.vars.values():
+            if v.causality == "output":
+                by_type.setdefault(v.type, []).append(v.valueReference)
+        getters = {"Float64": self.fmu.getFloat64, "Int32": self.fmu.getInt32, "Enumeration": self.fmu.getInt64,
+                   "Boolean": self.fmu.getBoolean}
+        values = {t: getters[t](vrs) for t, vrs in sorted(by_type.items())}
+        values["Float64"] = np.array(values["Float64"]).tobytes()
+        return tuple(values.items())
+
     def errors_since(self, start: int) -> list[str]:
         return [m for status, _, m in self.messages[start:] if status >= ERROR]
 

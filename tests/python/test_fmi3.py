@@ -93,7 +93,7 @@ def _steps(s, n: int, h: float = 0.01):
         s.step(h)
 
 
-def test_fmu_state_round_trip_and_serialization_repeat_the_run(slave3, float_outputs3):
+def test_fmu_state_round_trip_and_serialization_repeat_the_run(slave3):
     s = slave3()
     s.initialize({"road.class": CLASS_E}, speed=SPEED)
     _steps(s, 50)
@@ -101,11 +101,11 @@ def test_fmu_state_round_trip_and_serialization_repeat_the_run(slave3, float_out
     data = s.fmu.serializeFMUState(state)
     mark = s.time
     _steps(s, 50)
-    first = s.floats(float_outputs3)
+    first = s.outputs()
     s.fmu.setFMUState(state)
     s.time = mark
     _steps(s, 50)
-    assert s.floats(float_outputs3).tobytes() == first.tobytes()
+    assert s.outputs() == first
     # A second instance, left on the default road, takes the serialized bytes and continues identically.
     other = slave3(name="other")
     other.initialize()
@@ -113,7 +113,7 @@ def test_fmu_state_round_trip_and_serialization_repeat_the_run(slave3, float_out
     other.fmu.setFMUState(restored)
     other.time = mark
     _steps(other, 50)
-    assert other.floats(float_outputs3).tobytes() == first.tobytes()
+    assert other.outputs() == first
     other.fmu.freeFMUState(restored)
     s.fmu.freeFMUState(state)
 
@@ -138,29 +138,29 @@ def test_a_serialized_state_moves_between_the_standards(slave3, slave, float_out
     back.fmu.setFMUState(back.fmu.deserializeFMUState(data2))
     back.time = mark
     _steps(back, 50)
-    assert back.floats(float_outputs3).tobytes() == three.floats(float_outputs3).tobytes()
+    assert back.outputs() == three.outputs()
 
 
-def test_reset_gives_the_run_of_a_new_instance(slave3, float_outputs3):
+def test_reset_gives_the_run_of_a_new_instance(slave3):
     """fmi3Reset restores the start values too: a class E run, Reset, then the default road equals a new instance's
     default road; a second Reset and class E again repeats the first run."""
     s = slave3()
     s.initialize({"road.class": CLASS_E}, speed=SPEED)
     _steps(s, 30)
-    rough = s.floats(float_outputs3)
+    rough = s.outputs()
     s.fmu.reset()
     s.initialize()
     _steps(s, 30)
     fresh = slave3(name="fresh")
     fresh.initialize()
     _steps(fresh, 30)
-    default = fresh.floats(float_outputs3)
-    assert s.floats(float_outputs3).tobytes() == default.tobytes()
-    assert rough.tobytes() != default.tobytes()
+    default = fresh.outputs()
+    assert s.outputs() == default
+    assert rough != default
     s.fmu.reset()
     s.initialize({"road.class": CLASS_E}, speed=SPEED)
     _steps(s, 30)
-    assert s.floats(float_outputs3).tobytes() == rough.tobytes()
+    assert s.outputs() == rough
 
 
 # --- early return -------------------------------------------------------------------------------------------------
