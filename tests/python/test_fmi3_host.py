@@ -19,10 +19,8 @@ HOST3 = ROOT / "tests" / "c" / "lifecycle3.c"
 
 
 @pytest.fixture(scope="module")
-def host3(tmp_path_factory, fmu_path):
-    fmu3 = fmu_path.parent / "fmi3" / "VehicleRide.fmu"
-    if not fmu3.is_file():
-        pytest.fail(f"{fmu3} is missing: ./fmu-build writes it beside {fmu_path}")
+def host3(tmp_path_factory, fmu3_path):
+    fmu3 = fmu3_path
     cc = shutil.which("cc")
     if cc is None:
         pytest.fail("no C compiler (cc) on this machine")
