@@ -1,11 +1,12 @@
 """Illegal calls on build/fmi3/VehicleRide.fmu through fmpy's `FMU3Slave` (fmpy 0.3.32).
 
 FMI 3.0 ("Status Returned by Functions"): "When detecting illegal arguments or a function call not allowed in the
-current state according to the respective state machine, the FMU must return fmi3Error", after which the
-simulation cannot be continued until fmi3SetFMUState restores a state got before or fmi3Reset is called. So each
-call here must raise fmi3Error with exactly one logged error sentence naming the function (and the variable, for a
-value), after which the instance refuses fmi3DoStep (the Error state), and fmi3Reset or fmi3SetFMUState makes it
-usable again. Calls after fmi3FreeInstance cannot be made: the instance pointer is gone.
+current state according to the respective state machine, the FMU must return fmi3Error"; and ("State Machine and
+Semantics") "If any function called in super state FMU State Setable returns fmi3Error, the FMU enters state
+Terminated", from which fmi3Reset, or fmi3SetFMUState with a state got before, starts again. So each call here must
+raise fmi3Error with exactly one logged error sentence naming the function (and the variable, for a value), after
+which the instance refuses fmi3DoStep, and fmi3Reset or fmi3SetFMUState makes it usable again. Calls after
+fmi3FreeInstance cannot be made: the instance pointer is gone.
 """
 
 from __future__ import annotations
@@ -36,8 +37,8 @@ def refused(s, call, *words: str) -> str:
 
 
 def fenced_then_reset(s, float_outputs):
-    """In the Error state a step is refused; fmi3Reset returns to Instantiated and a new run steps again."""
-    refused(s, lambda: s.fmu.doStep(s.time, 0.01), "fmi3DoStep", "Error")
+    """After the error a step is refused; fmi3Reset returns to Instantiated and a new run steps again."""
+    refused(s, lambda: s.fmu.doStep(s.time, 0.01), "fmi3DoStep", "not allowed in state")
     s.fmu.reset()
     s.initialize()
     before = len(s.messages)
@@ -116,6 +117,43 @@ def test_terminate_twice(slave3, float_outputs3):
     s.fmu.terminate()
     refused(s, lambda: s.fmu.terminate(), "fmi3Terminate", "Terminated")
     fenced_then_reset(s, float_outputs3)
+
+
+def _probe_terminated(s) -> list[str]:
+    """The calls the standard's Terminated state allows (get, fmi3GetFMUState, fmi3Reset) and some it does not, each
+    on its own copy of the instance's state; "ok" or "refused" for each."""
+    state = s.fmu.getFMUState()
+    probes = [lambda: s.floats(["body.heave"]), lambda: s.set("vehicle.speed", 20.0),
+              lambda: s.fmu.doStep(s.time, 0.01), lambda: s.fmu.terminate(),
+              lambda: s.fmu.freeFMUState(s.fmu.getFMUState()), lambda: s.fmu.enterInitializationMode(startTime=0.0),
+              lambda: s.fmu.reset()]
+    outcomes = []
+    for probe in probes:
+        s.fmu.setFMUState(state)
+        try:
+            probe()
+            outcomes.append("ok")
+        except FMICallException as e:
+            assert e.status == ERROR
+            outcomes.append("refused")
+    s.fmu.setFMUState(state)
+    s.fmu.freeFMUState(state)
+    return outcomes
+
+
+def test_after_an_error_the_instance_is_as_terminated(slave3):
+    """The standard's Terminated state, whether reached by fmi3Terminate or by an fmi3Error."""
+    terminated = slave3(name="terminated")
+    terminated.initialize()
+    terminated.step(0.01)
+    terminated.fmu.terminate()
+    failed = slave3(name="failed")
+    failed.initialize()
+    failed.step(0.01)
+    refused(failed, lambda: failed.set("vehicle.speed", -1.0), "vehicle.speed")
+    expected = ["ok", "refused", "refused", "refused", "ok", "refused", "ok"]
+    assert _probe_terminated(terminated) == expected
+    assert _probe_terminated(failed) == expected
 
 
 def test_set_fmu_state_after_an_error_continues_the_run(slave3, float_outputs3):
