@@ -52,7 +52,7 @@ def figure(path: Path):
     ax.axhline(0, color="0.6", lw=0.6), ax.axvline(0, color="0.6", lw=0.6)
     ax.set_xlabel("suspension compression velocity v, m/s (compression +)")
     ax.set_ylabel("damper force, kN (compression +)")
-    ax.set_title("Damper curves per axle (docs/model/dampers.md)", fontsize=10)
+    ax.set_title("Damper curves per axle", fontsize=10)
     ax.grid(alpha=0.3), ax.legend(fontsize=8, loc="upper left")
     fig.tight_layout()
     path.parent.mkdir(parents=True, exist_ok=True)
