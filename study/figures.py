@@ -81,9 +81,13 @@ def software() -> str:
         if line.startswith("version"):
             version = line.split("=", 1)[1].strip().strip('"')
             break
+    git = ["git", "-C", str(ROOT)]
     try:
-        rev = subprocess.run(["git", "describe", "--always", "--dirty"], cwd=ROOT, capture_output=True, text=True,
-                             check=True).stdout.strip()
+        rev = subprocess.run(git + ["describe", "--always"], capture_output=True, text=True, check=True).stdout.strip()
+        # dirty when the code that draws is: the figures themselves, rewritten by this command, do not count
+        changed = subprocess.run(git + ["status", "--porcelain", "--untracked-files=no", "--", ".",
+                                        ":(exclude)docs/figures"], capture_output=True, text=True, check=True).stdout
+        rev += "-dirty" if changed.strip() else ""
     except (OSError, subprocess.CalledProcessError):
         rev = "no git"
     return f"vehicle-ride {version} ({rev})"

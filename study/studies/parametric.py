@@ -39,6 +39,21 @@ SPEC_AW_B = {("stiffness", 0): 0.529, ("stiffness", 2): 0.551, ("damping", 0): 0
              ("pressure", 0): 0.479, ("pressure", 2): 0.587, ("speed", 0): 0.484, ("speed", 2): 0.449, "base": 0.539}
 
 
+# The summary figure's group titles carry the levels' unit, so that a group's three ticks fit under it.
+GROUP_TITLES = {"pressure": "tyre pressure, MPa", "pressure_tc": "tyre pressure, MPa,\nenveloping tyre",
+                "speed": "speed, km/h", "rebound": "damper rebound ratio r", "knee": "damper knee vk, m/s\n(h = 0.4)"}
+
+
+def _tick(level_shown):
+    """A level's tick in the summary figure: its number without the unit its group title gives, † below it."""
+    label, mark = level_shown.removesuffix(f" {LIFTOFF_MARK}"), level_shown.endswith(LIFTOFF_MARK)
+    for prefix in ("r = ", "vk = "):
+        label = label.removeprefix(prefix)
+    for unit in (" MPa", " km/h", " m/s"):
+        label = label.removesuffix(unit)
+    return label + (f"\n{LIFTOFF_MARK}" if mark else "")
+
+
 def _factor_values(factor, x):
     if factor == "stiffness":
         return {"suspension.front.stiffness": 45000.0 * x, "suspension.rear.stiffness": 36000.0 * x}
@@ -232,16 +247,17 @@ def parametric_study(ex, out: Path, st: Settings, road_class=3, engine=False) ->
             spec = [r["exact a_w (class C, cut-off road)"] for r in rows]
             ax.plot(pos, [np.nan if v is None else v for v in spec], "k_", ms=16, mew=2,
                     label="exact (cut-off road)" if k == 0 else None)
-        ax.text(pos[1], 1.0, flabel, transform=ax.get_xaxis_transform(), ha="center", va="bottom", fontsize=9)
+        ax.text(pos[1], 1.0, GROUP_TITLES.get(factor, flabel), transform=ax.get_xaxis_transform(), ha="center",
+                va="bottom", fontsize=9)
         xs += list(pos)
-        labels += [r["level shown"].replace(f" {LIFTOFF_MARK}", f"\n{LIFTOFF_MARK}") for r in rows]
+        labels += [_tick(r["level shown"]) for r in rows]
         k += 4
     ax.set_xticks(xs, labels, fontsize=8)
     if any(LIFTOFF_MARK in r["level shown"] for r in table):
         fig.text(0.01, -0.01, f"{LIFTOFF_MARK}: levels with runs in which a tyre left the road (see the table)",
                  fontsize=7, va="top", color="0.3")
     ax.set_ylabel("seat a_w, m/s²")
-    ax.set_title(f"Seat a_w (ISO 2631-1 Wk) per factor level, {seeds} seeds × {duration:g} s", fontsize=10, pad=18)
+    ax.set_title(f"Seat a_w (ISO 2631-1 Wk) per factor level, {seeds} seeds × {duration:g} s", fontsize=10, pad=30)
     ax.grid(axis="y", alpha=0.3)
     ax.legend(fontsize=8, loc="lower left")
     fig.tight_layout()
