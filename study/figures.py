@@ -72,7 +72,8 @@ def figures() -> dict[str, Job]:
 def description(name: str) -> str:
     """The Description a figure carries: the command that drew it and where it lands in that command's folder."""
     job = figures()[name]
-    return f"{' '.join(job.command).replace('{out}', 'DIR')} -> DIR/{job.figures[name]} (all figures: ./scripts/figures)"
+    command = " ".join(job.command).replace("{out}", "DIR")
+    return f"{command} -> DIR/{job.figures[name]} (all figures: ./scripts/figures)"
 
 
 def software() -> str:
