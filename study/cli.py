@@ -14,7 +14,6 @@ where a run executed.
 from __future__ import annotations
 
 import argparse
-import shutil
 import sys
 import time
 from pathlib import Path
@@ -26,11 +25,6 @@ from .runner import DEFAULT_FMU, Executor
 from .studies import Settings, parametric_study, parse_param, psd_study, speed_sweep_study, sweep_study
 
 DEFAULT_SWEEP = ["suspension.front.damping=2550,3400,4250", "vehicle.speed=13.889,16.667,19.444"]
-DOCS_FIGURES = {"psd/psd_places.png": "psd_places.png", "parametric/parametric_aw.png": "parametric_aw.png",
-                "parametric/parametric_speed.png": "parametric_speed.png",
-                "parametric/parametric_damping.png": "parametric_damping.png",
-                "speed-sweep/speed_sweep_aw.png": "speed_sweep_aw.png", "pave/pave_tracks.png": "pave_tracks.png",
-                "pave/pave_comfort.png": "pave_comfort.png"}
 
 
 def _parser():
@@ -63,7 +57,6 @@ def _parser():
     p.add_argument("--set", action="append", default=[], metavar="NAME=V", help="sweep, optimize: a fixed start value")
     p.add_argument("--monte-carlo", type=int, default=1, metavar="N", help="sweep: road seeds per grid point")
     p.add_argument("--seed-base", type=int, default=1, help="sweep: first road seed (1)")
-    p.add_argument("--docs-figures", type=Path, help="all: also copy the headline PNGs into this folder")
     o = p.add_argument_group("optimize")
     o.add_argument("--var", action="append", default=[], metavar="NAME=LO:HI",
                    help="a design variable: any Real FMU parameter with bounds; repeat (default: both suspensions' "
@@ -221,11 +214,6 @@ def main(argv=None):
         write_index(out, done, f"Ran on {where} in {wall:.1f} s wall time (cluster start {startup:.1f} s; "
                                f"{timing}). Each section: headline figures, verdicts and the study's main figure; "
                                "the heading opens the full report.")
-        if args.docs_figures:
-            args.docs_figures.mkdir(parents=True, exist_ok=True)
-            for src, dst in DOCS_FIGURES.items():
-                if (out / src).is_file():
-                    shutil.copyfile(out / src, args.docs_figures / dst)
     for d in done:
         nf = len(d.get("failed") or [])
         print(f"{d['name']}: {d['report']}" + (f"  ({nf} failed runs, see the report)" if nf else ""))

@@ -136,7 +136,7 @@ def _check_report(path: Path, min_images: int):
 def test_all_studies_end_to_end(fmu, tmp_path):
     out = tmp_path / "out"
     rc = cli.main(["all", "--out", str(out), "--fmu", str(fmu), "--serial", "--duration", "12", "--seeds", "1",
-                   "--monte-carlo", "2", "--no-progress", "--docs-figures", str(tmp_path / "docs")])
+                   "--monte-carlo", "2", "--no-progress"])
     assert rc == 0
     _check_report(out / "psd" / "report.html", 2)
     _check_report(out / "parametric" / "report.html", 5)
@@ -163,7 +163,6 @@ def test_all_studies_end_to_end(fmu, tmp_path):
         assert place in peaks
     trends = (out / "parametric" / "parametric_trends.csv").read_text()
     assert "faster: more acceleration" in trends and "more damping: lower main resonance peak" in trends
-    assert len(list((tmp_path / "docs").glob("*.png"))) >= 4
 
 
 # ---------------------------------------------------------------------------------------------------------------------
