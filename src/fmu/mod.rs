@@ -61,6 +61,18 @@ impl Model for RideModel {
         probe.take_events().into_iter().map(|e| e.time).find(|&t| t > now + reached && t < target - reached)
     }
 
+    /// The run's next grid point, unless the run reaches `end` first (a grid point within the run's snap of `end`
+    /// is `end`: `Simulation::advance_to` lands there).
+    fn next_grid_point(&self, end: f64) -> Option<f64> {
+        let sim = self.sim.get()?;
+        let t = sim.next_grid_time();
+        (t < end - sim.grid_snap(end)).then_some(t)
+    }
+
+    fn events_in_last_step(&self) -> usize {
+        self.events_in_last_step
+    }
+
     fn exit_initialization(&mut self, experiment: &Experiment, log: &mut dyn Log) -> ModelResult {
         self.start_time = experiment.start_time;
         // The OpenCRG file is read here, once (before, the getters of road heights answer NaN).
@@ -82,13 +94,16 @@ impl Model for RideModel {
         // From the run's own time: the layer accepted current_time within its tolerance of it, and a host that
         // accumulates t += h drifts from the grid by more than the grid's snap, which would cost a partial step
         // (a matrix exponential) per call.
-        let target = sim.time() + step;
+        let (start, target) = (sim.time(), sim.time() + step);
         sim.check_target(target).map_err(model_error)?;
         let report = sim.advance_to(target);
         // Status policy: physical events and ISO 2631 advisories are facts about the ride, not failures of the
         // call, so they leave fmi2DoStep at fmi2OK. Events go to logEvents; each advisory is logged once, as a
         // warning message.
         let events = sim.take_events();
+        // An event at the step's start was the previous step's (an early return stopped there).
+        let reached = fmi2_cs::fmi2::time_tolerance(start);
+        self.events_in_last_step = events.iter().filter(|e| e.time > start + reached).count();
         if log.enabled("logEvents") {
             for e in &events {
                 log.info("logEvents", &describe_event(e));
@@ -166,6 +181,7 @@ impl Model for RideModel {
             sim: Run::started(view),
             probe: StartProbe::default(),
             resource_dir: self.resource_dir.clone(),
+            events_in_last_step: 0,
         })
     }
 

@@ -49,6 +49,9 @@ pub struct RideModel {
     /// The FMU's resources/ folder from fmi2Instantiate, or why there is none (for `road.crg.file`).
     #[serde(skip, default = "no_resource_dir")]
     pub(super) resource_dir: Result<PathBuf, String>,
+    /// Events the last step located (for FMI 3.0's `eventHandlingNeeded`; read right after the step).
+    #[serde(skip)]
+    pub(super) events_in_last_step: usize,
 }
 
 fn no_resource_dir() -> Result<PathBuf, String> {
@@ -94,6 +97,7 @@ impl Default for RideModel {
             sim: Run::default(),
             probe: StartProbe::default(),
             resource_dir: no_resource_dir(),
+            events_in_last_step: 0,
         }
     }
 }

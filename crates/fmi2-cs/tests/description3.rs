@@ -616,13 +616,24 @@ fn fmi3_capabilities_and_intermediate_update_follow_the_model() {
         assert_eq!(cs[declared], "true", "{declared}");
     }
     assert_eq!(cs["@fixedInternalStepSize"].parse::<f64>().unwrap(), 0.0005);
-    // Every input and output, and nothing else, is accessible in Intermediate Update Mode.
+    // Every continuous-time (Float64, continuous) input and output, and nothing else, is accessible in
+    // Intermediate Update Mode: the standard allows the attribute on continuous-time variables only.
     for v in &md.model_variables.variables {
         let a = v.a();
-        let expected = matches!(a.causality.as_str(), "input" | "output").then(|| "true".to_owned());
+        let continuous = v.type_name() == "Float64" && a.variability == "continuous";
+        let expected = (continuous && matches!(a.causality.as_str(), "input" | "output")).then(|| "true".to_owned());
         assert_eq!(a.intermediate_update, expected, "{}", a.name);
     }
-    assert!(md.model_variables.variables.iter().any(|v| v.a().causality == "input"));
+    assert!(md
+        .model_variables
+        .variables
+        .iter()
+        .any(|v| v.a().causality == "input" && v.a().intermediate_update.is_some()));
+    assert!(md
+        .model_variables
+        .variables
+        .iter()
+        .any(|v| v.a().causality == "output" && v.a().intermediate_update.is_none()));
 }
 
 #[test]

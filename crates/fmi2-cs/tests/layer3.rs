@@ -426,6 +426,12 @@ fn value_references_are_unique_across_types() {
     assert!(f.one_error("fmi3SetFloat64").contains("independent variable"));
 }
 
+/// `fmi3DoStep` with every out-argument present.
+fn do_step_outs(c: fmi3Instance, t: f64, h: f64) -> fmi3Status {
+    let (mut a, mut b, mut e, mut last) = (0, 0, 0, 0.0);
+    unsafe { fmi3DoStep(c, t, h, false, &mut a, &mut b, &mut e, &mut last) }
+}
+
 #[test]
 fn null_and_out_of_range_arguments_are_errors_with_one_sentence() {
     type Call = fn(fmi3Instance) -> fmi3Status;
@@ -438,15 +444,22 @@ fn null_and_out_of_range_arguments_are_errors_with_one_sentence() {
         ("fmi3GetFloat64", |c| unsafe { fmi3GetFloat64(c, &99, 1, &mut 0.0, 1) }, "value reference 99 is unknown"),
         ("fmi3SetBinary", |c| unsafe { fmi3SetBinary(c, &VR_BLOB, 1, &4, &null(), 1) }, "values[0] is NULL"),
         ("fmi3GetString", |c| unsafe { fmi3GetString(c, &VR_NAME, 1, null_mut(), 1) }, "is NULL"),
+        ("fmi3DoStep", |c| do_step_outs(c, 0.5, 0.1), "must equal the FMU's current time"),
+        ("fmi3DoStep", |c| do_step_outs(c, 0.0, -1.0), "greater than 0"),
         (
             "fmi3DoStep",
-            |c| unsafe { fmi3DoStep(c, 0.5, 0.1, false, null_mut(), null_mut(), null_mut(), null_mut()) },
-            "must equal the FMU's current time",
+            |c| unsafe { fmi3DoStep(c, 0.0, 0.1, false, null_mut(), null_mut(), null_mut(), null_mut()) },
+            "argument eventHandlingNeeded is NULL",
         ),
         (
             "fmi3DoStep",
-            |c| unsafe { fmi3DoStep(c, 0.0, -1.0, false, null_mut(), null_mut(), null_mut(), null_mut()) },
-            "greater than 0",
+            |c| unsafe { fmi3DoStep(c, 0.0, 0.1, false, &mut 0, &mut 0, &mut 0, null_mut()) },
+            "argument lastSuccessfulTime is NULL",
+        ),
+        (
+            "fmi3DoStep",
+            |c| unsafe { fmi3DoStep(c, 0.0, 0.1, false, &mut 0, &mut 0, null_mut(), &mut 0.0) },
+            "argument earlyReturn is NULL",
         ),
         ("fmi3SetFMUState", |c| unsafe { fmi3SetFMUState(c, null_mut()) }, "is NULL"),
         (

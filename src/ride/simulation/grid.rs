@@ -19,7 +19,7 @@ impl Simulation {
         let mut report = StepReport::default();
         // A target this close to a grid point is that grid point, whatever the importer's rounding of time
         // (fmpy passes k·H, libcosim whole nanoseconds, others accumulate t += H).
-        let snap = 1e-6 * self.h + 4.0 * f64::EPSILON * target.abs();
+        let snap = self.grid_snap(target);
         loop {
             let t_grid = self.grid_time(self.n + 1);
             let reaches_grid = target >= t_grid - snap;

@@ -443,6 +443,16 @@ impl Simulation {
         self.t0 + n as f64 * self.h
     }
 
+    /// The next point of the internal grid after the current time, s.
+    pub fn next_grid_time(&self) -> f64 {
+        self.grid_time(self.n + 1)
+    }
+
+    /// How close a target must be to a grid point to be that grid point (the importer's rounding of time), s.
+    pub fn grid_snap(&self, target: f64) -> f64 {
+        1e-6 * self.h + 4.0 * f64::EPSILON * target.abs()
+    }
+
     /// Whether `advance_to(target)` can be done: a finite target on a grid whose index stays exact.
     pub fn check_target(&self, target: f64) -> Result<(), InvalidParameter> {
         let steps = (target - self.t0) / self.h;

@@ -199,8 +199,7 @@ fn typed_variable<'a, M>(v: &'a Variable<M>, default: &M, intermediate_update: b
         causality: causality_str(v.causality),
         variability: variability_str(v.variability),
         initial: v.initial.map(initial_str),
-        intermediate_update: (intermediate_update && matches!(v.causality, Causality::Input | Causality::Output))
-            .then_some(true),
+        intermediate_update: (intermediate_update && crate::fmi3::intermediate_update(v)).then_some(true),
         ..Attributes::default()
     };
     match &v.kind {

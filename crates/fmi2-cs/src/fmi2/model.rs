@@ -438,6 +438,22 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
         None
     }
 
+    /// FMI 3.0 intermediate update: the model's next internal grid point after its current time and before `end`
+    /// (s), where `fmi3DoStep` stops to call the importer's intermediate-update callback. A grid point within the
+    /// model's own rounding of `end` is `end` itself (`None`). Asked only when `provides_intermediate_update` is
+    /// true and the importer gave a callback. Default: `None`, no points inside a step.
+    fn next_grid_point(&self, end: f64) -> Option<f64> {
+        let _ = end;
+        None
+    }
+
+    /// FMI 3.0 event mode: how many events (those [`Model::early_return_time`] would stop at) the last
+    /// [`Model::do_step`] passed or stopped at; `fmi3DoStep` then sets `eventHandlingNeeded` for an importer that
+    /// uses event mode. Default: 0.
+    fn events_in_last_step(&self) -> usize {
+        0
+    }
+
     /// `fmi2GetRealOutputDerivatives` (first order): a model whose Real outputs read, through the table's
     /// getters, as the time derivatives of this model's outputs now. `None`: not provided.
     fn rate_view(&self) -> Option<Self> {

@@ -53,6 +53,64 @@ impl LogSink for Callbacks {
     }
 }
 
+/// The importer's `fmi3IntermediateUpdateCallback` and its `instanceEnvironment`.
+#[derive(Clone, Copy)]
+pub struct UpdateCallback {
+    callback: fmi3IntermediateUpdateCallback,
+    environment: fmi3InstanceEnvironment,
+}
+
+// SAFETY: as for `Callbacks`: the environment is passed back verbatim, from the thread that calls fmi3DoStep.
+unsafe impl Send for UpdateCallback {}
+
+/// What `fmi3DoStep` tells the importer at an intermediate point (the callback's arguments).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct IntermediatePoint {
+    pub time: f64,
+    pub set_requested: bool,
+    pub get_allowed: bool,
+    pub step_finished: bool,
+    pub can_return_early: bool,
+}
+
+/// The importer's answer: `Some(earlyReturnTime)` when it requested an early return.
+pub type EarlyReturnRequest = Option<f64>;
+
+impl UpdateCallback {
+    /// # Safety
+    /// `callback`, if not NULL, has the `fmi3IntermediateUpdateCallback` signature and stays callable while the
+    /// instance lives.
+    pub unsafe fn new(
+        callback: Option<fmi3IntermediateUpdateCallback>,
+        environment: fmi3InstanceEnvironment,
+    ) -> Option<Self> {
+        callback.map(|callback| Self { callback, environment })
+    }
+
+    /// Calls the importer at `point`. The caller holds no reference to the instance: the importer calls back into
+    /// it from inside. `earlyReturnRequested` starts false and `earlyReturnTime` at the point's time, so an
+    /// importer that writes neither requests nothing.
+    pub fn call(&self, point: &IntermediatePoint) -> EarlyReturnRequest {
+        // Read back as a byte: whatever the importer stores there is then a valid value.
+        let (mut requested, mut time) = (0u8, point.time);
+        // SAFETY: `new`'s contract makes the callback callable; both out-pointers are valid for the call and a C
+        // `bool` is one byte.
+        unsafe {
+            (self.callback)(
+                self.environment,
+                point.time,
+                point.set_requested,
+                point.get_allowed,
+                point.step_finished,
+                point.can_return_early,
+                (&mut requested as *mut u8).cast::<bool>(),
+                &mut time,
+            )
+        };
+        (requested != 0).then_some(time)
+    }
+}
+
 /// The layer's status as `fmi3Status`.
 pub fn to_fmi3(s: Status) -> fmi3Status {
     match s {
@@ -61,6 +119,17 @@ pub fn to_fmi3(s: Status) -> fmi3Status {
         Status::Discard => fmi3Status::fmi3Discard,
         Status::Error => fmi3Status::fmi3Error,
         Status::Fatal => fmi3Status::fmi3Fatal,
+    }
+}
+
+/// An `fmi3Status` as the layer's status.
+pub fn to_status(s: fmi3Status) -> Status {
+    match s {
+        fmi3Status::fmi3OK => Status::Ok,
+        fmi3Status::fmi3Warning => Status::Warning,
+        fmi3Status::fmi3Discard => Status::Discard,
+        fmi3Status::fmi3Error => Status::Error,
+        fmi3Status::fmi3Fatal => Status::Fatal,
     }
 }
 
@@ -130,6 +199,12 @@ pub unsafe fn with_instance<M: Model>(
 /// As [`instance_mut`]; `c` is not used afterwards.
 pub unsafe fn free_instance<M: Model>(c: fmi3Instance) {
     ffi_guard!(|_message: String| (), {
+        // SAFETY: by the caller's contract; the borrow ends before the box is taken back.
+        if let Some(instance) = unsafe { instance_mut::<M>(c) } {
+            if !instance.may_free() {
+                return;
+            }
+        }
         if !c.is_null() {
             // SAFETY: by the caller's contract, `c` came from `Box::into_raw` and is freed only here.
             let instance = unsafe { Box::from_raw(c.cast::<Instance<M>>()) };

@@ -8,11 +8,11 @@
 #![allow(clippy::missing_safety_doc, clippy::too_many_arguments)]
 
 use super::boundary::{self as b3, with_instance};
-use super::instance::{Instance, InstantiateArgs, StepOutcome};
-use super::state_table::Func;
+use super::instance::{DiscreteStatesUpdate, Instance, InstantiateArgs, StepOutcome};
 use super::types::*;
 use crate::ffi_guard;
 use crate::fmi2::boundary::{self as b, StateSlot};
+use crate::fmi2::status::Status;
 use crate::fmi2::Model;
 
 const WHY_ME: &str = "this FMU is a Co-Simulation FMU only: Model Exchange functions are not available.";
@@ -76,11 +76,11 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
     logging_on: bool,
     event_mode_used: bool,
     early_return_allowed: bool,
-    _required_intermediate: *const fmi3ValueReference,
-    _n_required_intermediate: usize,
+    required_intermediate: *const fmi3ValueReference,
+    n_required_intermediate: usize,
     env: fmi3InstanceEnvironment,
     log_message: Option<fmi3LogMessageCallback>,
-    _intermediate_update: Option<fmi3IntermediateUpdateCallback>,
+    intermediate_update: Option<fmi3IntermediateUpdateCallback>,
 ) -> fmi3Instance {
     ffi_guard!(|_message: String| std::ptr::null_mut(), {
         let args = unsafe {
@@ -93,6 +93,13 @@ pub unsafe fn instantiate_co_simulation<M: Model>(
                 logging_on,
                 event_mode_used,
                 early_return_allowed,
+                required_intermediate: b::slice(
+                    required_intermediate,
+                    n_required_intermediate,
+                    "requiredIntermediateVariables",
+                )
+                .map(<[u32]>::to_vec),
+                intermediate_update: b3::UpdateCallback::new(intermediate_update, env),
             }
         };
         match Instance::<M>::instantiate(args) {
@@ -148,13 +155,13 @@ macro_rules! simple {
 
 simple! {
     exit_initialization_mode => "fmi3ExitInitializationMode", |i| i.exit_initialization_mode();
-    enter_event_mode => "fmi3EnterEventMode", |i| i.event_mode_function(Func::EnterEventMode);
+    enter_event_mode => "fmi3EnterEventMode", |i| i.enter_event_mode();
     terminate => "fmi3Terminate", |i| i.terminate();
     reset => "fmi3Reset", |i| i.reset();
     enter_configuration_mode => "fmi3EnterConfigurationMode", |i| i.enter_configuration_mode();
     exit_configuration_mode => "fmi3ExitConfigurationMode", |i| i.exit_configuration_mode();
-    evaluate_discrete_states => "fmi3EvaluateDiscreteStates", |i| i.event_mode_function(Func::EvaluateDiscreteStates);
-    enter_step_mode => "fmi3EnterStepMode", |i| i.event_mode_function(Func::EnterStepMode);
+    evaluate_discrete_states => "fmi3EvaluateDiscreteStates", |i| i.evaluate_discrete_states();
+    enter_step_mode => "fmi3EnterStepMode", |i| i.enter_step_mode();
     enter_continuous_time_mode => "fmi3EnterContinuousTimeMode", |i| i.unavailable("fmi3EnterContinuousTimeMode", WHY_ME);
 }
 
@@ -421,6 +428,9 @@ pub unsafe fn get_output_derivatives<M: Model>(
     }
 }
 
+/// `fmi3DoStep`: begun, advanced from grid point to grid point with the importer's intermediate-update callback
+/// called between the pieces (each piece its own borrow of the instance under `catch_unwind`, none held while the
+/// importer runs and calls back into the instance), and finished. Without a callback, one piece.
 pub unsafe fn do_step<M: Model>(
     c: fmi3Instance,
     current_time: f64,
@@ -431,38 +441,81 @@ pub unsafe fn do_step<M: Model>(
     early_return: *mut fmi3BooleanByte,
     last_successful_time: *mut f64,
 ) -> fmi3Status {
-    unsafe {
-        with_instance::<M>(c, "fmi3DoStep", |i| {
-            let mut outcome = StepOutcome::default();
-            let status = i.do_step(current_time, step, &mut outcome);
-            // NULL out-parameters are skipped: the status says all an importer needs.
-            for (p, v) in [
-                (event_handling_needed, outcome.event_handling_needed),
-                (terminate_simulation, outcome.terminate_simulation),
-                (early_return, outcome.early_return),
-            ] {
-                if let Ok(out) = b::out(p, "") {
-                    *out = u8::from(v);
-                }
-            }
-            if let Ok(out) = b::out(last_successful_time, "") {
-                *out = outcome.last_successful_time;
-            }
-            status
+    const NAME: &str = "fmi3DoStep";
+    // SAFETY: (for every block below) by the FMI 3.0 contract of fmi3DoStep.
+    let outs = unsafe {
+        b::out(event_handling_needed, "eventHandlingNeeded")
+            .and(b::out(terminate_simulation, "terminateSimulation"))
+            .and(b::out(early_return, "earlyReturn"))
+            .and(b::out(last_successful_time, "lastSuccessfulTime"))
+            .map(|_| ())
+    };
+    let present = outs.is_ok();
+    let mut callback = None;
+    let mut status = unsafe {
+        with_instance::<M>(c, NAME, |i| {
+            callback = i.intermediate_update();
+            i.step_begin(current_time, step, outs)
         })
+    };
+    if status == fmi3Status::fmi3OK {
+        loop {
+            let mut point = None;
+            status = unsafe { with_instance::<M>(c, NAME, |i| i.step_advance(callback.is_some(), &mut point)) };
+            let (Some(point), Some(callback), fmi3Status::fmi3OK) = (point, callback, status) else { break };
+            // No reference to the instance is alive here: the importer calls back into it.
+            let request = callback.call(&point);
+            status = unsafe { with_instance::<M>(c, NAME, |i| i.step_resume(request)) };
+            if status != fmi3Status::fmi3OK {
+                break;
+            }
+        }
     }
+    if status == fmi3Status::fmi3Fatal || !present {
+        return status;
+    }
+    let mut outcome = StepOutcome::default();
+    let prior = status;
+    let status = unsafe { with_instance::<M>(c, NAME, |i| i.step_finish(b3::to_status(prior), &mut outcome)) };
+    unsafe {
+        *event_handling_needed = u8::from(outcome.event_handling_needed);
+        *terminate_simulation = u8::from(outcome.terminate_simulation);
+        *early_return = u8::from(outcome.early_return);
+        *last_successful_time = outcome.last_successful_time;
+    }
+    status
 }
 
 pub unsafe fn update_discrete_states<M: Model>(
     c: fmi3Instance,
-    _discrete_states_need_update: *mut fmi3BooleanByte,
-    _terminate_simulation: *mut fmi3BooleanByte,
-    _nominals_changed: *mut fmi3BooleanByte,
-    _values_changed: *mut fmi3BooleanByte,
-    _next_event_time_defined: *mut fmi3BooleanByte,
-    _next_event_time: *mut f64,
+    discrete_states_need_update: *mut fmi3BooleanByte,
+    terminate_simulation: *mut fmi3BooleanByte,
+    nominals_changed: *mut fmi3BooleanByte,
+    values_changed: *mut fmi3BooleanByte,
+    next_event_time_defined: *mut fmi3BooleanByte,
+    next_event_time: *mut f64,
 ) -> fmi3Status {
-    unsafe { with_instance::<M>(c, "fmi3UpdateDiscreteStates", |i| i.event_mode_function(Func::UpdateDiscreteStates)) }
+    unsafe {
+        with_instance::<M>(c, "fmi3UpdateDiscreteStates", |i| {
+            let outs = b::out(discrete_states_need_update, "discreteStatesNeedUpdate")
+                .and(b::out(terminate_simulation, "terminateSimulation"))
+                .and(b::out(nominals_changed, "nominalsOfContinuousStatesChanged"))
+                .and(b::out(values_changed, "valuesOfContinuousStatesChanged"))
+                .and(b::out(next_event_time_defined, "nextEventTimeDefined"))
+                .and(b::out(next_event_time, "nextEventTime"));
+            let mut update = DiscreteStatesUpdate::default();
+            let status = i.update_discrete_states(outs.map(|_| &mut update));
+            if status == Status::Ok {
+                *discrete_states_need_update = u8::from(update.discrete_states_need_update);
+                *terminate_simulation = u8::from(update.terminate_simulation);
+                *nominals_changed = u8::from(update.nominals_of_continuous_states_changed);
+                *values_changed = u8::from(update.values_of_continuous_states_changed);
+                *next_event_time_defined = u8::from(update.next_event_time.is_some());
+                *next_event_time = update.next_event_time.unwrap_or(0.0);
+            }
+            status
+        })
+    }
 }
 
 /// Functions this FMU does not provide: `fmi3Error` with the reason, whatever the arguments.

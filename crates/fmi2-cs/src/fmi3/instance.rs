@@ -7,9 +7,14 @@
 //! state moves between the faces), the logger, statuses and the directional derivative.
 //! Every public method that implements an FMI function goes through [`Instance::call`].
 
+mod event_mode;
 mod get_set;
 mod queries;
+mod stepping;
 
+pub use event_mode::DiscreteStatesUpdate;
+
+use super::boundary::UpdateCallback;
 use super::state_table::{Func, State};
 use crate::fmi2::instance::{check_settable, check_step, VarIndex};
 use crate::fmi2::logger::{LogSink, Logger, ModelLog};
@@ -27,6 +32,9 @@ pub struct InstantiateArgs<'a> {
     pub logging_on: bool,
     pub event_mode_used: bool,
     pub early_return_allowed: bool,
+    /// `requiredIntermediateVariables`: what the importer may get and set inside the callback.
+    pub required_intermediate: Arg<Vec<u32>>,
+    pub intermediate_update: Option<UpdateCallback>,
 }
 
 /// What `fmi3DoStep` reports besides its status.
@@ -54,6 +62,12 @@ pub struct Instance<M: Model> {
     /// The bytes the last `fmi3GetBinary` handed out (valid until the next call on the instance).
     binaries: Vec<Vec<u8>>,
     early_return_allowed: bool,
+    event_mode_used: bool,
+    /// The importer's `requiredIntermediateVariables` (3.0 value references), sorted.
+    required_intermediate: Vec<u32>,
+    intermediate_update: Option<UpdateCallback>,
+    /// The `fmi3DoStep` under way (between its pieces, and while the importer's callback runs).
+    step: Option<stepping::StepRun>,
 }
 
 impl<M: Model> Instance<M> {
@@ -85,6 +99,11 @@ impl<M: Model> Instance<M> {
         if args.event_mode_used && !M::info().capabilities.has_event_mode {
             return refuse("eventModeUsed is true, but this FMU has no event mode (hasEventMode is false).".into());
         }
+        let mut required_intermediate = match args.required_intermediate {
+            Ok(r) => r,
+            Err(f) => return refuse(f.message),
+        };
+        required_intermediate.sort_unstable();
         let index = match VarIndex::build(M::variables()) {
             Ok(i) => i,
             Err(message) => return refuse(message),
@@ -108,6 +127,10 @@ impl<M: Model> Instance<M> {
             strings: Vec::new(),
             binaries: Vec::new(),
             early_return_allowed: args.early_return_allowed,
+            event_mode_used: args.event_mode_used,
+            required_intermediate,
+            intermediate_update: args.intermediate_update,
+            step: None,
         });
         instance.event("fmi3InstantiateCoSimulation: instance created in state Instantiated.");
         Some(instance)
@@ -127,6 +150,25 @@ impl<M: Model> Instance<M> {
 
     pub fn early_return_allowed(&self) -> bool {
         self.early_return_allowed
+    }
+
+    /// The importer's intermediate-update callback, for the boundary to call between the pieces of a step.
+    pub fn intermediate_update(&self) -> Option<UpdateCallback> {
+        self.intermediate_update
+    }
+
+    /// Whether `fmi3FreeInstance` may free the instance now; not from inside its own intermediate-update callback
+    /// (the step under way still uses it): then `Error`, with a sentence.
+    pub fn may_free(&mut self) -> bool {
+        if Func::FreeInstance.allowed_in(self.state) {
+            return true;
+        }
+        let message = format!(
+            "fmi3FreeInstance is not allowed in state {}: the instance is kept (fmi3DoStep is still running).",
+            self.state
+        );
+        self.fail_with(Failure::error(message));
+        false
     }
 
     // -----------------------------------------------------------------------------------------------------
@@ -248,14 +290,16 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// `fmi3ExitInitializationMode`: [`Model::exit_initialization`], then `StepMode`.
+    /// `fmi3ExitInitializationMode`: [`Model::exit_initialization`], then `EventMode` for an importer that uses
+    /// event mode, else `StepMode`.
     pub fn exit_initialization_mode(&mut self) -> Status {
         self.call(Func::ExitInitializationMode, |s| {
             let experiment = s.experiment.expect("the experiment is set on entering initialization mode");
             let mut log = ModelLog::new(&s.logger);
             s.model.exit_initialization(&experiment, &mut log)?;
             let worst = log.worst;
-            s.transition(Func::ExitInitializationMode, State::StepMode);
+            let to = if s.event_mode_used { State::EventMode } else { State::StepMode };
+            s.transition(Func::ExitInitializationMode, to);
             Ok(worst)
         })
     }
@@ -274,14 +318,6 @@ impl<M: Model> Instance<M> {
         self.call(Func::ExitConfigurationMode, |s| {
             s.transition(Func::ExitConfigurationMode, s.configured_from);
             Ok(Status::Ok)
-        })
-    }
-
-    /// `fmi3EnterEventMode`, `fmi3EnterStepMode`, `fmi3UpdateDiscreteStates`, `fmi3EvaluateDiscreteStates`: the
-    /// layer's models have no event mode (`hasEventMode` is false), so these are `fmi3Error` in any state.
-    pub fn event_mode_function(&mut self, func: Func) -> Status {
-        self.call(func, |_| {
-            Err(Failure::error("this FMU has no event mode (hasEventMode is false): events end steps early instead."))
         })
     }
 
@@ -305,35 +341,6 @@ impl<M: Model> Instance<M> {
     }
 
     // -----------------------------------------------------------------------------------------------------
-    // Stepping
-    // -----------------------------------------------------------------------------------------------------
-
-    /// `fmi3DoStep`: the rules of `fmi2DoStep` (the stop time set by `fmi3EnterInitializationMode`); the model
-    /// advances from `current_time` by `step`. `out` is written on success and on a model's error alike.
-    pub fn do_step(&mut self, current_time: f64, step: f64, out: &mut StepOutcome) -> Status {
-        *out = StepOutcome { last_successful_time: self.model.time(), ..StepOutcome::default() };
-        let mut outcome = *out;
-        let status = self.call(Func::DoStep, |s| {
-            let stop = s.experiment.and_then(|e| e.stop_time);
-            check_step(current_time, step, s.model.time(), stop, "fmi3EnterInitializationMode")?;
-            // An event inside the step ends it there, when the importer allows it (the rest is the next step's).
-            let early = (s.early_return_allowed && M::info().capabilities.might_return_early_from_do_step)
-                .then(|| s.model.early_return_time(step))
-                .flatten()
-                .filter(|&t| t > current_time && t < current_time + step);
-            let mut log = ModelLog::new(&s.logger);
-            s.model.do_step(current_time, early.map_or(step, |t| t - current_time), &mut log)?;
-            outcome.early_return = early.is_some();
-            if let Some(t) = early {
-                s.event(&format!("fmi3DoStep: returned early at the event at t = {t} s."));
-            }
-            Ok(log.worst)
-        });
-        *out = StepOutcome { last_successful_time: self.model.time(), ..outcome };
-        status
-    }
-
-    // -----------------------------------------------------------------------------------------------------
     // Shared rules, in 3.0 states
     // -----------------------------------------------------------------------------------------------------
 
@@ -342,10 +349,10 @@ impl<M: Model> Instance<M> {
         match state {
             State::Instantiated => State2::Instantiated,
             State::InitializationMode => State2::InitializationMode,
-            State::StepMode | State::EventMode => State2::StepComplete,
+            State::StepMode | State::EventMode | State::IntermediateUpdateMode => State2::StepComplete,
             State::Error => State2::Error,
             State::Fatal => State2::Fatal,
-            State::Terminated | State::ConfigurationMode | State::IntermediateUpdateMode => State2::Terminated,
+            State::Terminated | State::ConfigurationMode => State2::Terminated,
         }
     }
 
@@ -368,8 +375,19 @@ impl<M: Model> Instance<M> {
             State::ConfigurationMode => {
                 Err("in configuration mode only structural parameters can be set, and this FMU has none")
             }
+            State::IntermediateUpdateMode if !self.intermediate_input(v) => Err(
+                "inside the intermediate-update callback only inputs with intermediateUpdate = true that the importer \
+                 named in requiredIntermediateVariables can be set",
+            ),
             state => check_settable(v, Self::as_fmi2(state)),
         }
+    }
+
+    /// Whether `v` is an input the importer may set inside its callback.
+    fn intermediate_input(&self, v: &crate::fmi2::Variable<M>) -> bool {
+        v.causality == crate::fmi2::Causality::Input
+            && super::intermediate_update(v)
+            && self.required_intermediate.binary_search(&crate::fmi2::fmi3_value_reference(v)).is_ok()
     }
 }
 

@@ -14,5 +14,15 @@ pub mod instance;
 pub mod state_table;
 pub mod types;
 
-pub use instance::{Instance, InstantiateArgs, StepOutcome};
+pub use instance::{DiscreteStatesUpdate, Instance, InstantiateArgs, StepOutcome};
 pub use state_table::{Func, State};
+
+use crate::fmi2::{Causality, Kind, Variability, Variable};
+
+/// Whether a variable has `intermediateUpdate = "true"` in a model that provides intermediate update: a
+/// continuous-time (Float64, `continuous`) input or output, the only kind the standard allows.
+pub fn intermediate_update<M>(v: &Variable<M>) -> bool {
+    matches!(v.kind, Kind::Real { .. })
+        && v.variability == Variability::Continuous
+        && matches!(v.causality, Causality::Input | Causality::Output)
+}

@@ -101,7 +101,8 @@ macro_rules! functions {
 
 functions! {
     SetDebugLogging = "fmi3SetDebugLogging": LIVE,
-    FreeInstance = "fmi3FreeInstance": LIVE | FATAL,
+    // Not from inside the intermediate-update callback: the step under way still uses the instance.
+    FreeInstance = "fmi3FreeInstance": (LIVE & !IU) | FATAL,
     EnterInitializationMode = "fmi3EnterInitializationMode": INST,
     ExitInitializationMode = "fmi3ExitInitializationMode": INIT,
     EnterEventMode = "fmi3EnterEventMode": STEP,
@@ -137,7 +138,7 @@ functions! {
     EvaluateDiscreteStates = "fmi3EvaluateDiscreteStates": EVENT | STEP,
     UpdateDiscreteStates = "fmi3UpdateDiscreteStates": EVENT,
     EnterStepMode = "fmi3EnterStepMode": EVENT,
-    GetOutputDerivatives = "fmi3GetOutputDerivatives": STEP | TERM | ERR,
+    GetOutputDerivatives = "fmi3GetOutputDerivatives": STEP | IU | TERM | ERR,
     DoStep = "fmi3DoStep": STEP,
     // Model Exchange, Scheduled Execution and clock functions: never available (checked after the state).
     Unavailable = "fmi3": LIVE,

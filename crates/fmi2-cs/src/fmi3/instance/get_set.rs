@@ -114,6 +114,9 @@ impl<M: Model> Instance<M> {
             for (v, &x) in targets.into_iter().zip(values) {
                 write(v, &mut s.model, x)?;
             }
+            if s.state == State::IntermediateUpdateMode && !vr.is_empty() {
+                s.inputs_set_inside_step();
+            }
             Ok(Status::Ok)
         })
     }
