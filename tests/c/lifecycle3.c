@@ -220,7 +220,7 @@ static void refused_when_stepping(fmi3Instance c, double t) {
     REFUSED(SetInt32(c, &seed, 1, &i, 1), SetFMUState(c, here));   /* likewise */
     REFUSED(SetFloat64(c, &bad, 1, &x, 1), SetFMUState(c, here));  /* unknown reference, named in the message */
     REFUSED(GetFloat64(c, &out, 1, y, 2), SetFMUState(c, here));   /* nValues is not the scalar's one value */
-    REFUSED(EnterEventMode(c), SetFMUState(c, here));              /* no event mode declared */
+    REFUSED(EnterEventMode(c), SetFMUState(c, here));              /* eventModeUsed was false */
     REFUSED(DoStep(c, t + 1.0, 0.001, fmi3True, &b, &b, &b, &last), SetFMUState(c, here)); /* not the time */
     REFUSED(DoStep(c, t, -0.001, fmi3True, &b, &b, &b, &last), SetFMUState(c, here));     /* negative step */
     EXPECT(FreeFMUState(c, &here), fmi3OK);
