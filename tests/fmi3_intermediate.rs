@@ -35,9 +35,14 @@ fn read(c: fmi3Instance, vrs: &[u32]) -> Vec<f64> {
     x
 }
 
-/// The road height the tests drive the External road with, m.
-fn height(t: f64) -> f64 {
-    0.01 * (2.0 * std::f64::consts::PI * 1.3 * t).sin() + 0.004 * (2.0 * std::f64::consts::PI * 7.1 * t).cos()
+/// The road height the tests drive the External road with, m; `bumpy`: 6 cm at 9 Hz, near wheel hop, where the
+/// tyres leave the road.
+fn height(bumpy: bool, t: f64) -> f64 {
+    use std::f64::consts::PI;
+    if bumpy {
+        return 0.06 * (2.0 * PI * 9.0 * t).sin();
+    }
+    0.01 * (2.0 * PI * 1.3 * t).sin() + 0.004 * (2.0 * PI * 7.1 * t).cos()
 }
 
 /// What the importer's callback does, and what it saw.
@@ -49,6 +54,7 @@ struct Host {
     samples: Vec<(f64, Vec<f64>, bool)>,
     /// Set road.heightInput = height(t) at each call.
     drive_height: bool,
+    bumpy: bool,
     /// Ask for an early return at the first call at or after this time.
     return_at: Option<f64>,
 }
@@ -67,8 +73,9 @@ unsafe extern "C" fn on_update(
     assert!(get_allowed && set_requested && finished);
     let values = read(host.instance, &host.outputs);
     host.samples.push((time, values, can_return_early));
-    if host.drive_height {
-        let h = height(time);
+    // At grid points only, as the run stepped at the grid sets it (not at the event an early return stops at).
+    if host.drive_height && (time / GRID - (time / GRID).round()).abs() < 1e-6 {
+        let h = height(host.bumpy, time);
         assert_eq!(unsafe { fmi3SetFloat64(host.instance, &vr("road.heightInput"), 1, &h, 1) }, fmi3OK);
     }
     let ask = host.return_at.is_some_and(|t| time >= t - 1e-12);
@@ -86,6 +93,7 @@ struct Setup {
     event_mode: bool,
     external: bool,
     class_e: bool,
+    bumpy: bool,
     stop: f64,
 }
 
@@ -125,7 +133,7 @@ fn instance(s: &Setup, host: Option<&mut Host>) -> fmi3Instance {
             assert_eq!(fmi3SetFloat64(c, &vr("vehicle.speed"), 1, &(80.0 / 3.6), 1), fmi3OK);
         }
         if s.external {
-            assert_eq!(fmi3SetFloat64(c, &vr("road.heightInput"), 1, &height(0.0), 1), fmi3OK);
+            assert_eq!(fmi3SetFloat64(c, &vr("road.heightInput"), 1, &height(s.bumpy, 0.0), 1), fmi3OK);
         }
         assert_eq!(fmi3ExitInitializationMode(c), fmi3OK);
         if s.event_mode {
@@ -164,7 +172,7 @@ fn stepped_at_the_grid(s: &Setup) -> Vec<(f64, Vec<f64>)> {
     let mut t = 0.0;
     for k in 0..steps {
         if s.external && k > 0 {
-            let h = height(t);
+            let h = height(s.bumpy, t);
             assert_eq!(unsafe { fmi3SetFloat64(c, &vr("road.heightInput"), 1, &h, 1) }, fmi3OK);
         }
         loop {
@@ -193,7 +201,8 @@ fn assert_same(what: &str, t: f64, a: &[f64], b: &[f64]) {
 
 #[test]
 fn one_40_s_step_with_the_callback_reads_the_1_ms_run_at_every_grid_point() {
-    let setup = Setup { early_return: false, event_mode: false, external: false, class_e: false, stop: 40.0 };
+    let setup =
+        Setup { early_return: false, event_mode: false, external: false, class_e: false, bumpy: false, stop: 40.0 };
     let reference = stepped_at_the_grid(&setup);
     let mut host = Host { outputs: real_outputs(), ..Host::default() };
     let c = instance(&setup, Some(&mut host));
@@ -221,14 +230,15 @@ fn one_40_s_step_with_the_callback_reads_the_1_ms_run_at_every_grid_point() {
 
 #[test]
 fn the_road_height_set_inside_the_callback_acts_as_at_a_communication_point() {
-    let setup = Setup { early_return: false, event_mode: false, external: true, class_e: false, stop: 5.0 };
+    let setup =
+        Setup { early_return: false, event_mode: false, external: true, class_e: false, bumpy: false, stop: 5.0 };
     let reference = stepped_at_the_grid(&setup);
     let mut host = Host { outputs: real_outputs(), drive_height: true, ..Host::default() };
     let c = instance(&setup, Some(&mut host));
     host.instance = c;
     // Two steps of 2.5 s: the height at the communication point between them is the importer's to set.
     step(c, 0.0, 2.5);
-    assert_eq!(unsafe { fmi3SetFloat64(c, &vr("road.heightInput"), 1, &height(2.5), 1) }, fmi3OK);
+    assert_eq!(unsafe { fmi3SetFloat64(c, &vr("road.heightInput"), 1, &height(false, 2.5), 1) }, fmi3OK);
     step(c, 2.5, 2.5);
     assert_eq!(host.samples.len(), reference.len() - 2);
     let inside = reference.iter().filter(|(t, _)| (t - 2.5).abs() > 1e-9 && (t - 5.0).abs() > 1e-9);
@@ -242,7 +252,8 @@ fn the_road_height_set_inside_the_callback_acts_as_at_a_communication_point() {
 
 #[test]
 fn an_early_return_the_callback_asks_for_stops_there_and_the_run_continues_exactly() {
-    let setup = Setup { early_return: true, event_mode: false, external: false, class_e: true, stop: 4.0 };
+    let setup =
+        Setup { early_return: true, event_mode: false, external: false, class_e: true, bumpy: false, stop: 4.0 };
     let reference = stepped_at_the_grid(&setup);
     let at = |t: f64| &reference.iter().find(|r| r.0.to_bits() == t.to_bits()).unwrap_or_else(|| panic!("{t}")).1;
     let asked = 3.2105;
@@ -288,7 +299,8 @@ fn drive(c: fmi3Instance, s: &Setup, h: f64) -> Vec<(f64, bool, bool, Vec<f64>)>
 
 #[test]
 fn events_with_and_without_the_callback_and_event_mode_give_the_same_run() {
-    let plain = Setup { early_return: true, event_mode: false, external: false, class_e: true, stop: 10.0 };
+    let plain =
+        Setup { early_return: true, event_mode: false, external: false, class_e: true, bumpy: false, stop: 10.0 };
     let c = instance(&plain, None);
     let reference = drive(c, &plain, 0.1);
     unsafe { fmi3FreeInstance(c) };
@@ -315,7 +327,8 @@ fn events_with_and_without_the_callback_and_event_mode_give_the_same_run() {
 
 #[test]
 fn without_early_return_event_mode_flags_the_steps_that_passed_an_event() {
-    let plain = Setup { early_return: false, event_mode: false, external: false, class_e: true, stop: 10.0 };
+    let plain =
+        Setup { early_return: false, event_mode: false, external: false, class_e: true, bumpy: false, stop: 10.0 };
     let c = instance(&plain, None);
     let reference = drive(c, &plain, 0.1);
     unsafe { fmi3FreeInstance(c) };
@@ -335,5 +348,35 @@ fn without_early_return_event_mode_flags_the_steps_that_passed_an_event() {
         t = p.0;
     }
     assert!(run.iter().filter(|p| p.1).count() > 5);
+    unsafe { fmi3FreeInstance(c) };
+}
+
+#[test]
+fn a_road_height_set_inside_the_callback_moves_the_events_an_early_return_stops_at() {
+    let setup = Setup { early_return: true, event_mode: false, external: true, class_e: false, bumpy: true, stop: 3.0 };
+    let reference = stepped_at_the_grid(&setup);
+    let at = |t: f64| &reference.iter().find(|r| r.0.to_bits() == t.to_bits()).unwrap_or_else(|| panic!("{t}")).1;
+    let mut host = Host { outputs: real_outputs(), drive_height: true, bumpy: true, ..Host::default() };
+    let c = instance(&setup, Some(&mut host));
+    host.instance = c;
+    // Steps of 0.5 s: the importer sets the height at each communication point too.
+    let (mut t, mut returns) = (0.0, 0);
+    while setup.stop - t > 1e-9 {
+        let next = ((t / 0.5 + 1e-9).floor() + 1.0) * 0.5;
+        let (_, early, last) = step(c, t, next - t);
+        assert_same("where the step ended", last, &read(c, &host.outputs), at(last));
+        returns += usize::from(early);
+        if !early {
+            let h = height(true, last);
+            assert_eq!(unsafe { fmi3SetFloat64(c, &vr("road.heightInput"), 1, &h, 1) }, fmi3OK);
+        }
+        t = last;
+    }
+    // Each return is where the run stepped at the grid stops (checked above): not where the step's first search,
+    // which saw the height as set at the step's start, put an event.
+    assert!(returns > 3, "the bumpy road's events: {returns} early returns");
+    for (t, values, _) in &host.samples {
+        assert_same("inside the steps", *t, values, at(*t));
+    }
     unsafe { fmi3FreeInstance(c) };
 }

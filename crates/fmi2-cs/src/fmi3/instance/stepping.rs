@@ -19,6 +19,9 @@ pub(super) struct StepRun {
     end: f64,
     /// Whether `end` is earlier than the importer's step end.
     early: bool,
+    /// `currentCommunicationPoint + communicationStepSize`, and the early return the importer asked for, if any.
+    full_end: f64,
+    requested_end: Option<f64>,
     /// Whether the step ends at an event (so an importer in event mode handles it there).
     at_event: bool,
     /// Whether the importer was called at the event the step ends at.
@@ -63,6 +66,8 @@ impl<M: Model> Instance<M> {
                 step,
                 end: event.unwrap_or(full_end),
                 early: event.is_some(),
+                full_end,
+                requested_end: None,
                 at_event: event.is_some(),
                 event_told: false,
                 events: 0,
@@ -84,6 +89,11 @@ impl<M: Model> Instance<M> {
         self.reads_prepared = false;
         let intermediate = callback && M::info().capabilities.provides_intermediate_update;
         let now = self.model.time();
+        if run.inputs_changed && run.at_event && !run.event_told {
+            // The step's first search saw the inputs as they were: its event is dropped, the cells ahead searched.
+            run.end = run.requested_end.unwrap_or(run.full_end);
+            (run.early, run.at_event) = (run.requested_end.is_some(), false);
+        }
         let mut grid = if intermediate { self.model.next_grid_point(run.end) } else { None };
         let mut target = grid.unwrap_or(run.end);
         if run.inputs_changed && self.returns_early_at_events() && target > now {
@@ -154,7 +164,7 @@ impl<M: Model> Instance<M> {
         {
             let t = t.max(self.model.time());
             if t < run.end {
-                (run.end, run.early, run.at_event) = (t, true, false);
+                (run.end, run.early, run.at_event, run.requested_end) = (t, true, false, Some(t));
             }
         }
         Status::Ok
