@@ -101,7 +101,8 @@ macro_rules! functions {
 
 functions! {
     SetDebugLogging = "fmi3SetDebugLogging": LIVE,
-    FreeInstance = "fmi3FreeInstance": LIVE | FATAL,
+    // Not from inside the intermediate-update callback: the step under way still uses the instance.
+    FreeInstance = "fmi3FreeInstance": (LIVE & !IU) | FATAL,
     EnterInitializationMode = "fmi3EnterInitializationMode": INST,
     ExitInitializationMode = "fmi3ExitInitializationMode": INIT,
     EnterEventMode = "fmi3EnterEventMode": STEP,
@@ -122,8 +123,8 @@ functions! {
     SetString = "fmi3SetString": WRITABLE,
     SetBinary = "fmi3SetBinary": WRITABLE,
     SetOther = "fmi3Set": WRITABLE,
-    GetNumberOfVariableDependencies = "fmi3GetNumberOfVariableDependencies": SETTLED,
-    GetVariableDependencies = "fmi3GetVariableDependencies": SETTLED,
+    GetNumberOfVariableDependencies = "fmi3GetNumberOfVariableDependencies": SETTLED | IU,
+    GetVariableDependencies = "fmi3GetVariableDependencies": SETTLED | IU,
     GetFMUState = "fmi3GetFMUState": SETTLED,
     SetFMUState = "fmi3SetFMUState": SETTLED,
     FreeFMUState = "fmi3FreeFMUState": SETTLED,
@@ -137,7 +138,7 @@ functions! {
     EvaluateDiscreteStates = "fmi3EvaluateDiscreteStates": EVENT | STEP,
     UpdateDiscreteStates = "fmi3UpdateDiscreteStates": EVENT,
     EnterStepMode = "fmi3EnterStepMode": EVENT,
-    GetOutputDerivatives = "fmi3GetOutputDerivatives": STEP | TERM | ERR,
+    GetOutputDerivatives = "fmi3GetOutputDerivatives": STEP | IU | TERM | ERR,
     DoStep = "fmi3DoStep": STEP,
     // Model Exchange, Scheduled Execution and clock functions: never available (checked after the state).
     Unavailable = "fmi3": LIVE,
