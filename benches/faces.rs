@@ -8,9 +8,9 @@ use std::ffi::{c_void, CString};
 use std::ptr::{null, null_mut};
 use std::time::Instant;
 
-use fmi2_cs::fmi2::types::{fmi2Status, fmi2Type};
-use fmi2_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
-use fmi2_cs::fmi3::types::fmi3Status;
+use fmi_cs::fmi2::types::{fmi2Status, fmi2Type};
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
+use fmi_cs::fmi3::types::fmi3Status;
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 

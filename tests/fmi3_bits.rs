@@ -4,9 +4,9 @@
 use std::ffi::{c_void, CString};
 use std::ptr::{null, null_mut};
 
-use fmi2_cs::fmi2::types::{fmi2Status, fmi2StatusKind, fmi2Type};
-use fmi2_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Kind, Model};
-use fmi2_cs::fmi3::types::fmi3Status;
+use fmi_cs::fmi2::types::{fmi2Status, fmi2StatusKind, fmi2Type};
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Kind, Model};
+use fmi_cs::fmi3::types::fmi3Status;
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 

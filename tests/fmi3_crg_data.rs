@@ -4,8 +4,8 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::null;
 
-use fmi2_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
-use fmi2_cs::fmi3::types::fmi3Status::{self, fmi3Error, fmi3OK};
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
+use fmi_cs::fmi3::types::fmi3Status::{self, fmi3Error, fmi3OK};
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 

@@ -6,9 +6,9 @@
 use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::null;
 
-use fmi2_cs::fmi2::types::{fmi2Status, fmi2Type};
-use fmi2_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
-use fmi2_cs::fmi3::types::fmi3Status::{self, fmi3OK};
+use fmi_cs::fmi2::types::{fmi2Status, fmi2Type};
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
+use fmi_cs::fmi3::types::fmi3Status::{self, fmi3OK};
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 
@@ -22,7 +22,7 @@ unsafe extern "C" fn capture(env: *mut c_void, _status: fmi3Status, _category: *
     log.push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
 }
 
-fn var(name: &str) -> &'static fmi2_cs::fmi2::Variable<RideModel> {
+fn var(name: &str) -> &'static fmi_cs::fmi2::Variable<RideModel> {
     RideModel::variable_named(name).unwrap()
 }
 
@@ -67,7 +67,7 @@ fn fmi2() -> *mut c_void {
     }
 }
 
-fn reals() -> Vec<&'static fmi2_cs::fmi2::Variable<RideModel>> {
+fn reals() -> Vec<&'static fmi_cs::fmi2::Variable<RideModel>> {
     RideModel::variables()
         .iter()
         .filter(|v| v.causality == Causality::Output && v.base_type() == BaseType::Real)

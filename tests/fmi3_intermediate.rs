@@ -7,9 +7,9 @@
 use std::ffi::{c_void, CString};
 use std::ptr::null;
 
-use fmi2_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
-use fmi2_cs::fmi3::types::fmi3Status::fmi3OK;
-use fmi2_cs::fmi3::types::*;
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
+use fmi_cs::fmi3::types::fmi3Status::fmi3OK;
+use fmi_cs::fmi3::types::*;
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 

@@ -1,5 +1,5 @@
 //! The vehicle's committed description is what its table generates, and its identity survives the move of
-//! the FMI layer into the fmi2-cs crate: the GUID the library checks at `fmi2Instantiate` is the one in the
+//! the FMI layer into the fmi-cs crate: the GUID the library checks at `fmi2Instantiate` is the one in the
 //! committed file, and `generationTool` still names this crate.
 
 use vehicle_ride::description::cli;

@@ -57,7 +57,7 @@ impl Model for RideModel {
         sim.check_target(target).ok()?;
         let mut probe = sim.clone();
         probe.advance_to(target);
-        let reached = fmi2_cs::fmi2::time_tolerance(now);
+        let reached = fmi_cs::fmi2::time_tolerance(now);
         probe.take_events().into_iter().map(|e| e.time).find(|&t| t > now + reached && t < target - reached)
     }
 
@@ -102,7 +102,7 @@ impl Model for RideModel {
         // warning message.
         let events = sim.take_events();
         // An event at the step's start was the previous step's (an early return stopped there).
-        let reached = fmi2_cs::fmi2::time_tolerance(start);
+        let reached = fmi_cs::fmi2::time_tolerance(start);
         self.events_in_last_step = events.iter().filter(|e| e.time > start + reached).count();
         if log.enabled("logEvents") {
             for e in &events {

@@ -9,6 +9,6 @@ dtor::declarative::dtor! {
     fn release_shared_stores_at_unload() {
         // No panic may leave an exit hook: the FMI layer's one guard, though release_shared_stores neither panics
         // nor blocks.
-        let _ = fmi2_cs::ffi_guard!(|_message: String| false, crate::ride::release_shared_stores());
+        let _ = fmi_cs::ffi_guard!(|_message: String| false, crate::ride::release_shared_stores());
     }
 }

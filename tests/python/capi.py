@@ -7,7 +7,7 @@ The logger. fmi2CallbackLogger is variadic: `void logger(env, instanceName, stat
 ctypes cannot define a variadic callback, so `LOGGER` declares the fixed part plus ONE extra `char*` parameter.
 On x86_64 System V (the only platform the FMU is built for, binaries/linux64) the first six integer/pointer
 arguments of any call, variadic or not, travel in rdi, rsi, rdx, rcx, r8, r9: the FMU calls
-`logger(env, name, status, category, "%s", message)` (crates/fmi2-cs/src/fmi2/boundary.rs, `Callbacks::log`), so the 6th
+`logger(env, name, status, category, "%s", message)` (crates/fmi-cs/src/fmi2/boundary.rs, `Callbacks::log`), so the 6th
 parameter receives the first vararg, the message. `Message.fmt` keeps the format so tests can assert it is "%s"
 (if it were anything else the 6th parameter would not be the message and the capture would be meaningless).
 """

@@ -1,5 +1,5 @@
 """The FMI 2.0 Co-Simulation calling-sequence table, written from the standard (FMI 2.0.4, section 4.2.4, table
-"State machine of calling sequence from master to slave"), deliberately NOT from crates/fmi2-cs/src/fmi2/state_table.rs: the
+"State machine of calling sequence from master to slave"), deliberately NOT from crates/fmi-cs/src/fmi2/state_table.rs: the
 tests compare the FMU's behaviour against this independent copy.
 
 Columns of the standard: start/end, instantiated, initializationMode, stepComplete, stepInProgress, stepFailed,

@@ -10,7 +10,7 @@ Every bad call must
   works; after fmi2Discard nothing changed.
 
 The number of bad calls tried is printed at the end of the session ("test_abuse: N bad calls tried").
-The expected calling-sequence table is fmi2_states.py, written from the standard, not from crates/fmi2-cs/src/fmi2/state_table.rs.
+The expected calling-sequence table is fmi2_states.py, written from the standard, not from crates/fmi-cs/src/fmi2/state_table.rs.
 """
 
 from __future__ import annotations
@@ -236,7 +236,7 @@ def test_every_function_with_a_null_instance(lib, new):
 
 
 def test_free_fmu_state_with_null_instance_frees_the_state(new, lib):
-    """Documented deviation (crates/fmi2-cs/src/fmi2/exports.rs): fmi2FreeFMUstate(NULL, &s) frees s and returns fmi2OK, so FMU
+    """Documented deviation (crates/fmi-cs/src/fmi2/exports.rs): fmi2FreeFMUstate(NULL, &s) frees s and returns fmi2OK, so FMU
     states can be freed after their instance. fmi2FreeFMUstate(NULL, NULL) is fmi2Error."""
     i = new(S.STEP_COMPLETE)
     st, s = i.get_state()
@@ -967,9 +967,9 @@ def test_crc_consistent_state_with_invalid_parameters_is_refused(so_path, md):
 
 def test_source_state_table_matches_the_standard_in_unreachable_states_too():
     """The states StepInProgress, StepFailed and StepCanceled cannot be reached from outside, so the calls above
-    cannot test them: compare the layer's table (crates/fmi2-cs/src/fmi2/state_table.rs, parsed) with fmi2_states.py for every
+    cannot test them: compare the layer's table (crates/fmi-cs/src/fmi2/state_table.rs, parsed) with fmi2_states.py for every
     state but Fatal."""
-    src = (HERE.parents[1] / "crates" / "fmi2-cs" / "src" / "fmi2" / "state_table.rs").read_text()
+    src = (HERE.parents[1] / "crates" / "fmi-cs" / "src" / "fmi2" / "state_table.rs").read_text()
     consts = {"INST": S.INSTANTIATED, "INIT": S.INIT, "DONE": S.STEP_COMPLETE, "PROG": S.IN_PROGRESS,
               "FAIL": S.FAILED, "CANC": S.CANCELED, "TERM": S.TERMINATED, "ERR": S.ERROR, "FATAL": "Fatal"}
     groups = {}

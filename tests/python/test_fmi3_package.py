@@ -10,7 +10,7 @@ from pathlib import Path
 
 from checks import ROOT
 
-SCHEMA = ROOT / "crates" / "fmi2-cs" / "schema" / "fmi-3.0" / "fmi3ModelDescription.xsd"
+SCHEMA = ROOT / "crates" / "fmi-cs" / "schema" / "fmi-3.0" / "fmi3ModelDescription.xsd"
 # FMI 2.0 platform folder -> FMI 3.0 platform tuple.
 TUPLES = {"linux64": "x86_64-linux", "win64": "x86_64-windows", "aarch64-linux": "aarch64-linux"}
 EXTENSIONS = {"linux64": "so", "win64": "dll", "aarch64-linux": "so"}

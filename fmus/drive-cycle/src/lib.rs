@@ -1,6 +1,6 @@
 //! DriveCycle: vehicle speed over time from a table (CSV `time s, speed m/s` in the FMU's `resources/`, picked by
 //! the string parameter `cycle.file`: accelerate, cruise, brake, stop), as an FMI 2.0 Co-Simulation FMU built
-//! with fmi2-cs.
+//! with fmi-cs.
 //!
 //! The speed is linear in time between rows, the first speed before the first row and the last past the last.
 //! `distance` is the exact integral of that piecewise-linear speed from the start time (trapezoids of the whole
@@ -10,7 +10,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use fmi2_cs::fmi2::{
+use fmi_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, Experiment, Initial, InstantiationContext, Kind, Log,
     Model, ModelError, ModelInfo, ModelResult, Unit, Variability, Variable,
 };
@@ -260,8 +260,8 @@ impl Model for DriveCycle {
 
     fn guid() -> &'static str {
         // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
-        static GUID: OnceLock<fmi2_cs::description::BracedGuid> = OnceLock::new();
-        GUID.get_or_init(fmi2_cs::description::braced_guid::<DriveCycle>).as_str()
+        static GUID: OnceLock<fmi_cs::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(fmi_cs::description::braced_guid::<DriveCycle>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {
@@ -295,7 +295,7 @@ impl Model for DriveCycle {
 
 /// The FMI 2.0 C API of `DriveCycle`, exported from the cdylib.
 pub mod exports {
-    fmi2_cs::export_fmi2!(crate::DriveCycle);
+    fmi_cs::export_fmi2!(crate::DriveCycle);
 }
 
 #[cfg(test)]

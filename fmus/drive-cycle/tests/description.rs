@@ -1,7 +1,7 @@
 //! The committed modelDescription.xml is the one the variable table generates.
 
 use drive_cycle::DriveCycle;
-use fmi2_cs::description::cli;
+use fmi_cs::description::cli;
 
 #[test]
 fn committed_model_description_is_current() {

@@ -1,5 +1,5 @@
 //! Oscillator: a damped mass on a spring, `m x'' + c x' + k x = F`, as an FMI 2.0 Co-Simulation FMU built
-//! with fmi2-cs. It is the example to copy: the physics ([`Oscillator::advance`]), one variable table
+//! with fmi-cs. It is the example to copy: the physics ([`Oscillator::advance`]), one variable table
 //! ([`VARIABLES`]), `impl Model`, and one macro call that exports the 34 `fmi2*` functions.
 //!
 //! Each step is the exact solution for the force held over the step (zero-order hold), so a run through any
@@ -9,7 +9,7 @@
 
 use std::sync::OnceLock;
 
-use fmi2_cs::fmi2::{
+use fmi_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, Experiment, Initial, Log, Model, ModelError, ModelInfo, ModelResult,
     Unit, Variability, Variable,
 };
@@ -199,7 +199,7 @@ pub static VARIABLES: &[Variable<Oscillator>] = &[
     real("a", 8, "Acceleration", Causality::Output, "m/s2", Oscillator::acceleration, None, &["force"]),
 ];
 
-const NO_DISPLAY: &[fmi2_cs::fmi2::DisplayUnit] = &[];
+const NO_DISPLAY: &[fmi_cs::fmi2::DisplayUnit] = &[];
 /// Exponents of kg, m, s, A, K, mol, cd, rad.
 const fn unit(name: &'static str, kg: i8, m: i8, s: i8) -> Unit {
     Unit { name, base: [kg, m, s, 0, 0, 0, 0, 0], factor: 1.0, display_units: NO_DISPLAY }
@@ -235,8 +235,8 @@ impl Model for Oscillator {
 
     fn guid() -> &'static str {
         // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
-        static GUID: OnceLock<fmi2_cs::description::BracedGuid> = OnceLock::new();
-        GUID.get_or_init(fmi2_cs::description::braced_guid::<Oscillator>).as_str()
+        static GUID: OnceLock<fmi_cs::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(fmi_cs::description::braced_guid::<Oscillator>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {
@@ -271,6 +271,6 @@ impl Model for Oscillator {
 
 /// The FMI 2.0 and FMI 3.0 C APIs of `Oscillator`, exported from the cdylib.
 pub mod exports {
-    fmi2_cs::export_fmi2!(crate::Oscillator);
-    fmi2_cs::export_fmi3!(crate::Oscillator);
+    fmi_cs::export_fmi2!(crate::Oscillator);
+    fmi_cs::export_fmi3!(crate::Oscillator);
 }

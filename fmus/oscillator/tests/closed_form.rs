@@ -1,10 +1,10 @@
-//! The Oscillator FMU against its closed form, through the fmi2-cs layer's safe `Instance`, and its
+//! The Oscillator FMU against its closed form, through the fmi-cs layer's safe `Instance`, and its
 //! committed description against its table.
 
-use fmi2_cs::description::cli;
-use fmi2_cs::fmi2::instance::InstantiateArgs;
-use fmi2_cs::fmi2::types::fmi2Type;
-use fmi2_cs::fmi2::{Instance, Model, Status};
+use fmi_cs::description::cli;
+use fmi_cs::fmi2::instance::InstantiateArgs;
+use fmi_cs::fmi2::types::fmi2Type;
+use fmi_cs::fmi2::{Instance, Model, Status};
 use oscillator::Oscillator;
 
 /// x(t) for constant force `f` from t = 0 (see the crate docs).

@@ -4,8 +4,8 @@
 use oscillator::exports::*;
 use std::ptr::{null, null_mut};
 
-use fmi2_cs::fmi2::Model;
-use fmi2_cs::fmi3::types::fmi3Status::{self, fmi3Error, fmi3OK};
+use fmi_cs::fmi2::Model;
+use fmi_cs::fmi3::types::fmi3Status::{self, fmi3Error, fmi3OK};
 use oscillator::Oscillator;
 
 fn closed_form(m: f64, k: f64, c: f64, x0: f64, v0: f64, f: f64, t: f64) -> f64 {
@@ -67,7 +67,7 @@ fn uneven_3_0_steps_follow_the_closed_form() {
         assert_eq!((event, term, early), (0, 0, 0));
         t += h;
         assert_eq!(last, t, "lastSuccessfulTime is the step's end");
-        assert_eq!(get(c, fmi2_cs::fmi2::FMI3_TIME_VALUE_REFERENCE), t, "time through its value reference");
+        assert_eq!(get(c, fmi_cs::fmi2::FMI3_TIME_VALUE_REFERENCE), t, "time through its value reference");
         worst = worst.max((get(c, 6) - closed_form(m, k, c_, x0, v0, f, t)).abs());
     }
     // As the 2.0 test: exact steps, rounding only.

@@ -1,4 +1,4 @@
-"""build/Oscillator.fmu through fmpy (0.3.32) against its closed form: the fmi2-cs layer is generic.
+"""build/Oscillator.fmu through fmpy (0.3.32) against its closed form: the fmi-cs layer is generic.
 
 The FMU is build/Oscillator.fmu as written by ./fmu-build (OSCILLATOR_FMU overrides); the test builds it when
 it is missing. Runs: fmpy's own validation, fmpy.simulate_fmu against the closed form, an FMU state saved and

@@ -11,7 +11,7 @@ from pathlib import Path
 import pytest
 
 ROOT = Path(__file__).resolve().parents[3]
-SCHEMA = ROOT / "crates" / "fmi2-cs" / "schema" / "fmi-3.0" / "fmi3ModelDescription.xsd"
+SCHEMA = ROOT / "crates" / "fmi-cs" / "schema" / "fmi-3.0" / "fmi3ModelDescription.xsd"
 
 
 @pytest.fixture(scope="module")

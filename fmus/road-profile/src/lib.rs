@@ -1,6 +1,6 @@
 //! RoadProfile: a longitudinal road profile (CSV `distance m, height m` in the FMU's `resources/`, picked by the
 //! string parameter `profile.file`) played as the road height at the distance it gets as its input, as an FMI 2.0
-//! Co-Simulation FMU built with fmi2-cs. With `profile.source = OpenCRG` it plays one wheel track of an OpenCRG
+//! Co-Simulation FMU built with fmi-cs. With `profile.source = OpenCRG` it plays one wheel track of an OpenCRG
 //! surface instead (`crg.*`, the Belgian block shipped in resources/opencrg/), as VehicleRide's OpenCRG road.
 //!
 //! The interpolation is VehicleRide's own rule for its External road (linear in distance; before the first row the
@@ -14,7 +14,7 @@
 use std::path::PathBuf;
 use std::sync::OnceLock;
 
-use fmi2_cs::fmi2::{
+use fmi_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, EnumItem, EnumType, Experiment, Initial, InstantiationContext, Kind,
     Log, Model, ModelError, ModelInfo, ModelResult, Unit, Variability, Variable,
 };
@@ -439,8 +439,8 @@ impl Model for RoadProfile {
 
     fn guid() -> &'static str {
         // Inline, not a String: nothing of it is left on the heap when the library is unloaded.
-        static GUID: OnceLock<fmi2_cs::description::BracedGuid> = OnceLock::new();
-        GUID.get_or_init(fmi2_cs::description::braced_guid::<RoadProfile>).as_str()
+        static GUID: OnceLock<fmi_cs::description::BracedGuid> = OnceLock::new();
+        GUID.get_or_init(fmi_cs::description::braced_guid::<RoadProfile>).as_str()
     }
 
     fn variables() -> &'static [Variable<Self>] {
@@ -479,5 +479,5 @@ impl Model for RoadProfile {
 
 /// The FMI 2.0 C API of `RoadProfile`, exported from the cdylib.
 pub mod exports {
-    fmi2_cs::export_fmi2!(crate::RoadProfile);
+    fmi_cs::export_fmi2!(crate::RoadProfile);
 }

@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use crg::{BorderMode, Keep, Track};
-use fmi2_cs::fmi2::{resources, ModelError, ModelResult};
+use fmi_cs::fmi2::{resources, ModelError, ModelResult};
 use serde::{Deserialize, Serialize};
 
 /// The Belgian block, in this FMU's resources/ (packed there by fmu-build from the repository's resources/).

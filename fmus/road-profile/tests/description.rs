@@ -1,6 +1,6 @@
 //! The committed modelDescription.xml is the one the variable table generates.
 
-use fmi2_cs::description::cli;
+use fmi_cs::description::cli;
 use road_profile::RoadProfile;
 
 #[test]

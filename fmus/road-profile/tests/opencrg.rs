@@ -6,7 +6,7 @@
 use std::path::{Path, PathBuf};
 
 use crg::{write_crg, BorderMode, Format, Grid, Keep};
-use fmi2_cs::fmi2::{Experiment, InstantiationContext, Kind, Model, ModelResult, NoLog};
+use fmi_cs::fmi2::{Experiment, InstantiationContext, Kind, Model, ModelResult, NoLog};
 use road_profile::RoadProfile;
 
 fn belgian_block() -> PathBuf {

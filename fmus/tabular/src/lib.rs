@@ -5,7 +5,7 @@
 
 use std::path::{Path, PathBuf};
 
-use fmi2_cs::fmi2::{ModelError, ModelResult};
+use fmi_cs::fmi2::{ModelError, ModelResult};
 
 pub mod shipped;
 

@@ -4,7 +4,7 @@
 
 use std::path::Path;
 
-use fmi2_cs::fmi2::{Model, ModelError, ModelResult};
+use fmi_cs::fmi2::{Model, ModelError, ModelResult};
 
 /// The selector's value for `file`: its 1-based position in `shipped`, 0 for a file not among them.
 pub fn index_of(shipped: &[&str], file: &str) -> i32 {

@@ -1,6 +1,6 @@
 //! `ssp-package --system DIR [--file PATH_IN_SSP=PATH]... --out PATH`: writes an SSP (System Structure and
 //! Parameterization) package: the files under DIR (SystemStructure.ssd, parameter sets) plus each `--file`
-//! (the FMUs, as `resources/<name>.fmu`), as a reproducible zip made like the FMUs (fmi2-cs's packager). A .ssd or
+//! (the FMUs, as `resources/<name>.fmu`), as a reproducible zip made like the FMUs (fmi-cs's packager). A .ssd or
 //! .ssv that some SSP master would not run with every parameter bound (see `portable`) is refused.
 
 mod portable;

@@ -1,5 +1,5 @@
 //! `drive-cycle-description [--check] [PATH]`: writes (or checks) `modelDescription/modelDescription.xml`.
 
 fn main() -> std::process::ExitCode {
-    fmi2_cs::description::cli::model_description_main::<drive_cycle::DriveCycle>()
+    fmi_cs::description::cli::model_description_main::<drive_cycle::DriveCycle>()
 }

@@ -1,5 +1,5 @@
 //! `drive-cycle-package --lib PATH --resources resources --out PATH`: writes `DriveCycle.fmu`.
 
 fn main() -> std::process::ExitCode {
-    fmi2_cs::description::cli::package_main::<drive_cycle::DriveCycle>()
+    fmi_cs::description::cli::package_main::<drive_cycle::DriveCycle>()
 }

@@ -1,5 +1,5 @@
 //! `oscillator-package --lib PATH --out PATH [--description PATH]`: writes `Oscillator.fmu`.
 
 fn main() -> std::process::ExitCode {
-    fmi2_cs::description::cli::package_main::<oscillator::Oscillator>()
+    fmi_cs::description::cli::package_main::<oscillator::Oscillator>()
 }

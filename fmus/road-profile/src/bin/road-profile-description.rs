@@ -1,5 +1,5 @@
 //! `road-profile-description [--check] [PATH]`: writes (or checks) `modelDescription/modelDescription.xml`.
 
 fn main() -> std::process::ExitCode {
-    fmi2_cs::description::cli::model_description_main::<road_profile::RoadProfile>()
+    fmi_cs::description::cli::model_description_main::<road_profile::RoadProfile>()
 }

@@ -1,5 +1,5 @@
 //! `road-profile-package --lib PATH --resources resources --out PATH`: writes `RoadProfile.fmu`.
 
 fn main() -> std::process::ExitCode {
-    fmi2_cs::description::cli::package_main::<road_profile::RoadProfile>()
+    fmi_cs::description::cli::package_main::<road_profile::RoadProfile>()
 }

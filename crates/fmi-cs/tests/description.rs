@@ -2,8 +2,8 @@
 //! (every kind of variable, an enumeration, units). The committed descriptions of the workspace's FMUs are
 //! checked by their own crates' tests.
 
-use fmi2_cs::description::{self, cli};
-use fmi2_cs::fmi2::{
+use fmi_cs::description::{self, cli};
+use fmi_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Experiment, Initial, Kind, Log, Model,
     ModelInfo, ModelResult, Unit, Variability, Variable,
 };
@@ -105,7 +105,7 @@ macro_rules! toy_model {
                 default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, step_size: 0.001 },
                 units: UNITS,
                 enum_types: ENUMS,
-                generation_tool: fmi2_cs::description::GENERATION_TOOL,
+                generation_tool: fmi_cs::description::GENERATION_TOOL,
                 log_categories: &[("logRoad", "Road generator <messages>")],
             };
 
@@ -604,7 +604,7 @@ fn header_capabilities_units_types_categories() {
     assert_eq!(md.model_name, "Toy");
     assert_eq!(md.guid, "{guid}");
     assert_eq!(md.description, "A toy <model> & its \"description\"");
-    assert_eq!(md.generation_tool, format!("fmi2-cs {}", env!("CARGO_PKG_VERSION")));
+    assert_eq!(md.generation_tool, format!("fmi-cs {}", env!("CARGO_PKG_VERSION")));
     assert_eq!(md.naming, "structured");
     assert_eq!(md.event_indicators, 0);
 

@@ -8,14 +8,14 @@
 use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
 
-use fmi2_cs::fmi2::{
+use fmi_cs::fmi2::{
     fmi3_value_reference, Capabilities, Causality, DefaultExperiment, EnumItem, EnumType, Experiment, Kind, Log, Model,
     ModelInfo, ModelResult, Variability, Variable, FMI3_TIME_VALUE_REFERENCE,
 };
-use fmi2_cs::fmi3::boundary::instance_mut;
-use fmi2_cs::fmi3::types::fmi3Status::{self, *};
-use fmi2_cs::fmi3::types::*;
-use fmi2_cs::fmi3::{Func, State};
+use fmi_cs::fmi3::boundary::instance_mut;
+use fmi_cs::fmi3::types::fmi3Status::{self, *};
+use fmi_cs::fmi3::types::*;
+use fmi_cs::fmi3::{Func, State};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -109,7 +109,7 @@ static INFO: ModelInfo = ModelInfo {
         description: "",
         items: &[EnumItem { name: "a", value: 1, description: "" }, EnumItem { name: "b", value: 2, description: "" }],
     }],
-    generation_tool: fmi2_cs::description::GENERATION_TOOL,
+    generation_tool: fmi_cs::description::GENERATION_TOOL,
     log_categories: &[],
 };
 
@@ -139,7 +139,7 @@ impl Model for Toy {
 }
 
 mod toy_fmu {
-    fmi2_cs::export_fmi3!(super::Toy, mangled);
+    fmi_cs::export_fmi3!(super::Toy, mangled);
 }
 use toy_fmu::*;
 

@@ -1,8 +1,8 @@
 //! Binary variables and FMI 3.0 value references on two toy tables: one with a Binary parameter, one without it.
 //! The FMI 2.0 description leaves Binary out (so it equals the table without it); the variable lists show it.
 
-use fmi2_cs::description;
-use fmi2_cs::fmi2::{
+use fmi_cs::description;
+use fmi_cs::fmi2::{
     fmi3_value_reference, BaseType, Capabilities, Causality, DefaultExperiment, Experiment, Kind, Log, Model,
     ModelInfo, ModelResult, Variability, Variable, FMI3_TIME_VALUE_REFERENCE, FMI3_VR_STRIDE,
 };
@@ -27,7 +27,7 @@ const INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     units: &[],
     enum_types: &[],
-    generation_tool: fmi2_cs::description::GENERATION_TOOL,
+    generation_tool: fmi_cs::description::GENERATION_TOOL,
     log_categories: &[],
 };
 

@@ -3,9 +3,9 @@
 //!
 //! Model: a value decaying as `x' = −x`, read as `y = gain·x`; it counts the calls of the hook.
 
-use fmi2_cs::fmi2::instance::InstantiateArgs;
-use fmi2_cs::fmi2::types::{fmi2Boolean, fmi2Status, fmi2StatusKind, fmi2Type};
-use fmi2_cs::fmi2::*;
+use fmi_cs::fmi2::instance::InstantiateArgs;
+use fmi_cs::fmi2::types::{fmi2Boolean, fmi2Status, fmi2StatusKind, fmi2Type};
+use fmi_cs::fmi2::*;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
@@ -84,7 +84,7 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     units: &[],
     enum_types: &[],
-    generation_tool: fmi2_cs::description::GENERATION_TOOL,
+    generation_tool: fmi_cs::description::GENERATION_TOOL,
     log_categories: &[],
 };
 

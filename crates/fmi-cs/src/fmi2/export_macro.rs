@@ -4,13 +4,13 @@
 /// Exports the FMI 2.0 Co-Simulation C API for one model type.
 ///
 /// ```ignore
-/// fmi2_cs::export_fmi2!(crate::MyModel);
+/// fmi_cs::export_fmi2!(crate::MyModel);
 /// ```
 /// defines `#[no_mangle] pub unsafe extern "C" fn fmi2GetVersion`, `fmi2Instantiate`, … `fmi2GetStringStatus`
 /// at the invocation site (invoke it once per binary: the symbols are global).
 ///
 /// ```ignore
-/// mod toy_fmu { fmi2_cs::export_fmi2!(super::Toy, mangled); }
+/// mod toy_fmu { fmi_cs::export_fmi2!(super::Toy, mangled); }
 /// ```
 /// defines the same functions without `#[no_mangle]` (ordinary Rust items with the C ABI), for tests
 /// that call them directly, beside a library that exports another model under the real names.

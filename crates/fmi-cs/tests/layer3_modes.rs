@@ -9,12 +9,12 @@
 use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
 
-use fmi2_cs::fmi2::{Capabilities, Causality, DefaultExperiment, Experiment, Log, Model, ModelInfo, ModelResult};
-use fmi2_cs::fmi2::{Variability, Variable};
-use fmi2_cs::fmi3::boundary::instance_mut;
-use fmi2_cs::fmi3::types::fmi3Status::{self, *};
-use fmi2_cs::fmi3::types::*;
-use fmi2_cs::fmi3::{Func, State};
+use fmi_cs::fmi2::{Capabilities, Causality, DefaultExperiment, Experiment, Log, Model, ModelInfo, ModelResult};
+use fmi_cs::fmi2::{Variability, Variable};
+use fmi_cs::fmi3::boundary::instance_mut;
+use fmi_cs::fmi3::types::fmi3Status::{self, *};
+use fmi_cs::fmi3::types::*;
+use fmi_cs::fmi3::{Func, State};
 use serde::{Deserialize, Serialize};
 
 const H: f64 = 0.1;
@@ -76,7 +76,7 @@ static INFO: ModelInfo = ModelInfo {
     default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
     units: &[],
     enum_types: &[],
-    generation_tool: fmi2_cs::description::GENERATION_TOOL,
+    generation_tool: fmi_cs::description::GENERATION_TOOL,
     log_categories: &[],
 };
 
@@ -110,7 +110,7 @@ impl Model for Grid {
 }
 
 mod grid_fmu {
-    fmi2_cs::export_fmi3!(super::Grid, mangled);
+    fmi_cs::export_fmi3!(super::Grid, mangled);
 }
 use grid_fmu::*;
 

@@ -1,6 +1,6 @@
 //! `fmuResourceLocation` parsing: the URI forms importers pass, percent-decoding, and the refusals.
 
-use fmi2_cs::fmi2::resources::resource_dir;
+use fmi_cs::fmi2::resources::resource_dir;
 use std::path::PathBuf;
 
 fn dir(location: &str) -> PathBuf {

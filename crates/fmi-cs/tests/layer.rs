@@ -17,10 +17,10 @@ use std::ffi::{c_char, c_void, CStr, CString};
 use std::ptr::{null, null_mut};
 use std::sync::Mutex;
 
-use fmi2_cs::fmi2::boundary::instance_mut;
-use fmi2_cs::fmi2::fmu_state::{self, Snapshot, FORMAT_VERSION};
-use fmi2_cs::fmi2::types::*;
-use fmi2_cs::fmi2::*;
+use fmi_cs::fmi2::boundary::instance_mut;
+use fmi_cs::fmi2::fmu_state::{self, Snapshot, FORMAT_VERSION};
+use fmi_cs::fmi2::types::*;
+use fmi_cs::fmi2::*;
 use serde::{Deserialize, Serialize};
 
 // -------------------------------------------------------------------------------------------------------------
@@ -326,7 +326,7 @@ static INFO: ModelInfo = ModelInfo {
             EnumItem { name: "C", value: 3, description: "" },
         ],
     }],
-    generation_tool: fmi2_cs::description::GENERATION_TOOL,
+    generation_tool: fmi_cs::description::GENERATION_TOOL,
     log_categories: &[("logToy", "the toy's messages")],
 };
 
@@ -371,7 +371,7 @@ impl Model for Toy {
 }
 
 mod toy_fmu {
-    fmi2_cs::export_fmi2!(super::Toy, mangled);
+    fmi_cs::export_fmi2!(super::Toy, mangled);
 }
 use toy_fmu::*;
 
@@ -1488,5 +1488,5 @@ fn the_state_table_matches_the_standard_for_key_functions() {
 
 #[test]
 fn the_description_writes_the_categories_the_layer_accepts() {
-    assert_eq!(fmi2_cs::description::STANDARD_LOG_CATEGORIES, fmi2_cs::fmi2::STANDARD_LOG_CATEGORIES);
+    assert_eq!(fmi_cs::description::STANDARD_LOG_CATEGORIES, fmi_cs::fmi2::STANDARD_LOG_CATEGORIES);
 }

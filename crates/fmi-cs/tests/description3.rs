@@ -2,8 +2,8 @@
 //! description of the same table (names, units, start values, structure must agree), against the standard's
 //! value-reference numbering, and against the vendored FMI 3.0 XML schema (lxml in the workspace's `.venv`).
 
-use fmi2_cs::description::{self, cli};
-use fmi2_cs::fmi2::{
+use fmi_cs::description::{self, cli};
+use fmi_cs::fmi2::{
     Capabilities, Causality, DefaultExperiment, DisplayUnit, EnumItem, EnumType, Experiment, Initial, Kind, Log, Model,
     ModelInfo, ModelResult, Unit, Variability, Variable,
 };
@@ -88,7 +88,7 @@ macro_rules! toy_model {
                 default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 60.0, step_size: 0.001 },
                 units: UNITS,
                 enum_types: ENUMS,
-                generation_tool: fmi2_cs::description::GENERATION_TOOL,
+                generation_tool: fmi_cs::description::GENERATION_TOOL,
                 log_categories: &[("logRoad", "Road generator <messages>")],
             };
 
@@ -524,7 +524,7 @@ fn schema_errors(xml: &str) -> Result<(), String> {
     let root = workspace_root();
     let python = root.join(".venv/bin/python");
     assert!(python.is_file(), "{} is missing: run ./scripts/setup-venv (lxml validates the XML)", python.display());
-    let xsd = root.join("crates/fmi2-cs/schema/fmi-3.0/fmi3ModelDescription.xsd");
+    let xsd = root.join("crates/fmi-cs/schema/fmi-3.0/fmi3ModelDescription.xsd");
     let script = "import sys, lxml.etree as E\n\
         schema = E.XMLSchema(E.parse(sys.argv[1]))\n\
         ok = schema.validate(E.fromstring(sys.stdin.buffer.read()))\n\
@@ -728,7 +728,7 @@ fn a_table_that_declares_time_is_refused() {
 
 #[test]
 fn a_stale_fmi3_file_is_explained_with_its_command() {
-    let dir = std::env::temp_dir().join(format!("fmi2-cs-md3-test-{}", std::process::id()));
+    let dir = std::env::temp_dir().join(format!("fmi-cs-md3-test-{}", std::process::id()));
     std::fs::create_dir_all(&dir).unwrap();
     let path = dir.join("modelDescription.xml");
     std::fs::write(&path, cli::generate3::<Toy>().unwrap()).unwrap();

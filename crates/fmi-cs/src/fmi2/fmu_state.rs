@@ -21,7 +21,7 @@ use serde::{de::DeserializeOwned, Deserialize, Serialize};
 use super::model::{Experiment, Model};
 use super::state_table::State;
 
-/// First four bytes of every serialized FMU state ("fmi2-cs state").
+/// First four bytes of every serialized FMU state ("fmi-cs state").
 pub const MAGIC: [u8; 4] = *b"F2CS";
 /// Version of the layout above and of [`Snapshot`]'s own fields; a model's changes are its
 /// [`Model::STATE_VERSION`]'s (4: the model's version has its own field; 1 to 3 also counted VehicleRide's

@@ -1,4 +1,4 @@
-//! fmi2-cs: export a Rust model as an FMI 2.0 and an FMI 3.0 Co-Simulation FMU from one table.
+//! fmi-cs: export a Rust model as an FMI 2.0 and an FMI 3.0 Co-Simulation FMU from one table.
 //!
 //! [`fmi2`] is the layer an importer talks to (C types, the one unsafe boundary, the state table, statuses,
 //! logging, serialized FMU states and [`export_fmi2!`]); [`description`] writes `modelDescription.xml`,

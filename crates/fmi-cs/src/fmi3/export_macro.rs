@@ -5,8 +5,8 @@
 /// answering `fmi3Error` with the reason) for one model type; beside `export_fmi2!` the two sets of names differ.
 ///
 /// ```ignore
-/// fmi2_cs::export_fmi3!(crate::MyModel);
-/// mod toy_fmu { fmi2_cs::export_fmi3!(super::Toy, mangled); } // without #[no_mangle], for tests
+/// fmi_cs::export_fmi3!(crate::MyModel);
+/// mod toy_fmu { fmi_cs::export_fmi3!(super::Toy, mangled); } // without #[no_mangle], for tests
 /// ```
 #[macro_export]
 macro_rules! export_fmi3 {
@@ -126,7 +126,7 @@ macro_rules! export_fmi3 {
         #[doc = concat!("`", stringify!($name), "`.")]
         ///
         /// # Safety
-        /// FMI 3.0 calling conventions (see `fmi2_cs::fmi3::exports`).
+        /// FMI 3.0 calling conventions (see `fmi_cs::fmi3::exports`).
         $(#[$attr])?
         #[allow(non_snake_case, clippy::too_many_arguments)]
         pub unsafe extern "C" fn $name($($arg: $t),*) -> $ret {
