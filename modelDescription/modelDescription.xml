@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{257b5514-4aa5-5c4d-9ccd-99adf726e26c}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{38251fb6-d9b2-5158-b4af-ce2e0eb7761a}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -270,7 +270,7 @@
       <Enumeration declaredType="RoadGenerator" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="tire.enveloping" valueReference="14" description="How the tyre sees the road: PointContact, the height under the wheel; TandemCam, the mean height of two cams resting on it (documentation: model/tyre.md#the-model)" causality="parameter" variability="fixed" initial="exact">
-      <Enumeration declaredType="TireEnveloping" start="1"/>
+      <Enumeration declaredType="TireEnveloping" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="road.classCode" valueReference="11" description="road.class as an Integer, for importers without Enumerations: 1 (A) to 8 (H), 9 (Custom); either of the pair set to its start value leaves a value the other chose before" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="9" start="3"/>
@@ -279,7 +279,7 @@
       <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
     <ScalarVariable name="tire.envelopingCode" valueReference="15" description="tire.enveloping as an Integer, for importers without Enumerations: 1 PointContact, 2 TandemCam" causality="parameter" variability="fixed" initial="exact">
-      <Integer min="1" max="2" start="1"/>
+      <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">
       <Integer min="0" start="1"/>

@@ -155,7 +155,7 @@ pub struct TireParams {
     /// Tyre damping per axle, N·s/m (default 0: with a white road velocity, tyre damping makes the axle
     /// acceleration variance unbounded; docs/model/verification.md#exact-answers).
     pub damping: f64,
-    /// How the tyre sees the road (docs/model/tyre.md).
+    /// How the tyre sees the road (default TandemCam, docs/model/tyre.md).
     pub enveloping: Enveloping,
     /// Sidewall height over width (default 0.65): r0 = rim diameter / 2 + aspect ratio · width.
     pub aspect_ratio: f64,
@@ -174,7 +174,7 @@ impl Default for TireParams {
             width: 0.195,
             rim_diameter: 0.381,
             damping: 0.0,
-            enveloping: Enveloping::PointContact,
+            enveloping: Enveloping::TandemCam,
             aspect_ratio: 0.65,
             cam_length_ratio: tyre::CAM_LENGTH_RATIO,
             cam_height_ratio: tyre::CAM_HEIGHT_RATIO,

@@ -8,9 +8,9 @@ use super::Cam;
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
 pub enum Enveloping {
     /// The tyre spring sees the road height under the wheel centre.
-    #[default]
     PointContact = 1,
     /// The tyre spring sees the mean height of two super-elliptical cams `l_s` apart (Schmeitz 2004).
+    #[default]
     TandemCam = 2,
 }
 
