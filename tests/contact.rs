@@ -6,9 +6,10 @@ use nalgebra::{DMatrix, DVector};
 use vehicle_ride::fmi2::fmu_state::{deserialize, serialize, Snapshot};
 use vehicle_ride::fmi2::{Experiment, Model, NoLog, State as FmiState};
 use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{
     Discrete, EventKind, Generator, Input, LimitParams, Matrices, Road, RoadClass, RoadParams, Signal, Simulation,
-    StateSpace, VehicleParams, NQ,
+    StateSpace, TireParams, VehicleParams, NQ,
 };
 
 const H: f64 = 0.001;
@@ -33,7 +34,11 @@ fn static_loads(p: &VehicleParams) -> [f64; 2] {
 /// on the grid, the road sampled per grid point. Bit for bit, on the default road for 20 s at 1 ms.
 #[test]
 fn linear_setting_steps_bit_for_bit_like_the_linear_model() {
-    let p = linear();
+    // The reference below steps the road's own heights: the point-contact tyre.
+    let p = VehicleParams {
+        tire: TireParams { enveloping: Enveloping::PointContact, ..TireParams::default() },
+        ..linear()
+    };
     let road_params = RoadParams::default();
     let v = 60.0 / 3.6;
     let mut sim = Simulation::new(&p, &road_params, H, 0.0, v, 0.0).unwrap();

@@ -11,6 +11,7 @@ use vehicle_ride::fmi2::instance::InstantiateArgs;
 use vehicle_ride::fmi2::types::fmi2Type;
 use vehicle_ride::fmi2::{Instance, Model, NoLog, Status};
 use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 fn resources() -> PathBuf {
@@ -177,8 +178,10 @@ fn a_copied_or_serialized_run_continues_bit_for_bit() {
 fn a_crg_ride_equals_the_same_heights_through_external() {
     // 10 m/s and 1 ms steps: the front wheel moves one 1 cm grid spacing per step, the wheelbase (2.6 m) is 260
     // of them, so External's records lie on the grid; the input runs linearly (its derivative set) to the next
-    // grid height, the same first-order hold in time as the CRG road.
-    let vehicle = VehicleParams::default();
+    // grid height, the same first-order hold in time as the CRG road. External's input is the height the tyre
+    // sees, unfiltered: the CRG road's tyre is the point contact here.
+    let mut vehicle = VehicleParams::default();
+    vehicle.tire.enveloping = Enveloping::PointContact;
     let (h, speed) = (0.001, 10.0);
     // Keep: behind the start the rear wheel sees z(730 m), as External's rear sees its first record
     let border = crg::BorderMode::Keep;

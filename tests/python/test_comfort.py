@@ -166,10 +166,11 @@ def test_engine_sine(unzipdir, model_description, f):
 # 2. + 7. Reference case (docs/model/verification.md#exact-answers), 600 s
 # --------------------------------------------------------------------------------------------------------------------
 
-# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off.
+# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off,
+# and the point-contact tyre (its road input is the road itself).
 REF_BASE = {"engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "road.minFrequency": 0.011,
             "road.maxFrequency": 2.83, "solver.internalStep": H, "tire.unilateralContact": False,
-            "suspension.stops": False}
+            "suspension.stops": False, "tire.enveloping": 1}
 REF_CASES = {
     "band": ({**REF_BASE, "road.generator": 1}, an.Road(kind="band", v=V, n_min=0.011, n_max=2.83)),
     "cutoff": ({**REF_BASE, "road.generator": 3, "road.cutoffFrequency": 0.011},

@@ -241,6 +241,7 @@ def test_reference_matches_fmu_engine_wheel_hop(slave, model_description):
 # --------------------------------------------------------------------------------------------------------------------
 
 ROUGH = {"road.class": 5}
+POINT_CONTACT = 1  # tire.enveloping
 ROUGH_SPEED = 80 / 3.6
 ROUGH_T = 12.0
 BOOLS = ("tire.liftOff", "tire.front.inContact", "tire.rear.inContact")
@@ -346,12 +347,20 @@ def test_rough_road_step_size_independence(rough, other):
     assert np.array_equal(B_ref[idx[shared]], B[shared]) and np.array_equal(I_ref[idx[shared]], I[shared])
 
 
-def test_rough_road_reference(rough):
-    """The first 2 s of the class E record against the reference fed with the FMU's own road samples (its road is
-    a straight line between 1 ms grid samples, read as road.front/rear.height): trajectories within 1e-7 of peak."""
-    reals, out = rough
-    t, R, B, I = out["1ms"]
+def test_rough_road_reference(unzipdir, model_description, contact_interface):
+    """The first 2 s of the class E road with the point-contact tyre (the reference's tyre) against the reference
+    fed with the FMU's own road samples (its road is a straight line between 1 ms grid samples, read as
+    road.front/rear.height): trajectories within 1e-7 of peak."""
+    from slave import Slave
+
+    reals = real_names(model_description)
     n = 2001
+    s = Slave(unzipdir, model_description, name="point-contact")
+    try:
+        s.initialize({**ROUGH, "tire.enveloping": POINT_CONTACT}, inputs={"vehicle.speed": ROUGH_SPEED})
+        t, R, _, _ = _record_all(s, [0.001] * (n - 1), reals)
+    finally:
+        s.free()
     col = {k: R[:n, j] for j, k in enumerate(reals)}
     road = pr.PiecewiseLinearRoad(t[:n], col["road.front.height"], col["road.rear.height"])
     ref = pr.PiecewiseModel(unbalance=0.00645).simulate(road, t[:n])

@@ -27,7 +27,7 @@ PARAMETERS = {
     "engine.unbalance": 0.00645, "tire.pressure": 250000, "tire.width": 0.195, "tire.rimDiameter": 0.381,
     "tire.damping": 0, "road.class": 3, "road.roughness": 256e-6, "road.waviness": 2,
     "road.minFrequency": 0.011, "road.maxFrequency": 2.83, "road.generator": 1, "road.cutoffFrequency": 0.011,
-    "road.seed": 1, "solver.internalStep": 0.001, "comfort.startTime": 0,
+    "road.seed": 1, "solver.internalStep": 0.001, "comfort.startTime": 0, "tire.enveloping": 2,  # TandemCam
 }
 INPUTS = {"vehicle.speed": 16.6667, "road.heightInput": 0.0}
 OUTPUTS = [

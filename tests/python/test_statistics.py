@@ -36,8 +36,9 @@ SPEC_BAND = {"seat.acceleration": 1.2665, "body.heaveAcceleration": 1.2726, "axl
 SPEC_CUTOFF = {"seat.acceleration": 1.2640, "body.heaveAcceleration": 1.2702, "axle.front.acceleration": 16.92,
                "suspension.front.travel": 9.866e-3, "suspension.rear.travel": 9.372e-3}
 
-# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off.
-BASE = {"tire.unilateralContact": False, "suspension.stops": False,
+# The exact answers are for the linear model (docs/model/verification.md#exact-answers): tyre contact and stops off,
+# and the point-contact tyre (its road input is the road itself).
+BASE = {"tire.unilateralContact": False, "suspension.stops": False, "tire.enveloping": 1,
         "engine.unbalance": 0.0, "vehicle.speed": V, "road.class": 3, "solver.internalStep": 0.001,
         "road.minFrequency": 0.011, "road.maxFrequency": 2.83}
 
