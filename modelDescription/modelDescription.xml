@@ -1,5 +1,5 @@
 <?xml version="1.0" encoding="UTF-8"?>
-<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{38251fb6-d9b2-5158-b4af-ce2e0eb7761a}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
+<fmiModelDescription fmiVersion="2.0" modelName="VehicleRide" guid="{5f151363-337d-5bf9-9890-63738c679f5b}" description="5-DOF half vehicle (body bounce and pitch, engine on mounts, front and rear axles) on an ISO 8608 random road with engine excitation" author="VehicleRide developers" version="0.1.0" license="MIT OR Apache-2.0" generationTool="vehicle-ride 0.1.0" variableNamingConvention="structured" numberOfEventIndicators="0">
   <CoSimulation modelIdentifier="VehicleRide" needsExecutionTool="false" canHandleVariableCommunicationStepSize="true" canInterpolateInputs="true" maxOutputDerivativeOrder="1" canBeInstantiatedOnlyOncePerProcess="false" canNotUseMemoryManagementFunctions="true" canGetAndSetFMUstate="true" canSerializeFMUstate="true" providesDirectionalDerivative="true"/>
   <UnitDefinitions>
     <Unit name="1">
@@ -278,7 +278,7 @@
     <ScalarVariable name="road.generatorCode" valueReference="12" description="road.generator as an Integer, for importers without Enumerations: 1 Spectral, 2 Harmonic, 3 Wiener, 4 External, 5 OpenCRG; either of the pair set to its start value leaves a value the other chose before" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="5" start="1"/>
     </ScalarVariable>
-    <ScalarVariable name="tire.envelopingCode" valueReference="15" description="tire.enveloping as an Integer, for importers without Enumerations: 1 PointContact, 2 TandemCam" causality="parameter" variability="fixed" initial="exact">
+    <ScalarVariable name="tire.envelopingCode" valueReference="15" description="tire.enveloping as an Integer, for importers without Enumerations: 1 PointContact, 2 TandemCam; either of the pair set to its start value leaves a value the other chose before" causality="parameter" variability="fixed" initial="exact">
       <Integer min="1" max="2" start="2"/>
     </ScalarVariable>
     <ScalarVariable name="road.seed" valueReference="4" description="Seed of the road generator: the same seed gives the same road at any speed, on every platform" causality="parameter" variability="fixed" initial="exact">

@@ -62,6 +62,7 @@ fn integer_twins_mirror_their_enumerations() {
         ("road.class", "road.classCode", 1..=9),
         ("road.generator", "road.generatorCode", 1..=5),
         ("road.crg.borderMode", "road.crg.borderModeCode", 1..=4),
+        ("tire.enveloping", "tire.envelopingCode", 1..=2),
     ] {
         let (get_e, set_e) = integer(enumeration);
         let (get_t, set_t) = integer(twin);

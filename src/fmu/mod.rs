@@ -42,8 +42,9 @@ impl Model for RideModel {
     /// 1: the first run; 2: the run carries its contact and stop mode, airborne times and event counters; 3: the
     /// damper curves and each damper's piece of its curve; 4: the run statistics of the outputs; 5: the OpenCRG
     /// parameters and track; 6: the pitch's comfort as its a_w sums alone; 7: the OpenCRG data bytes; 8: the enveloping
-    /// tyre (its parameters, the cams' spacing and the raw road heights beside the effective ones).
-    const STATE_VERSION: u32 = 8;
+    /// tyre (its parameters, the cams' spacing and the raw road heights beside the effective ones); 9: which member of
+    /// tire.enveloping's pair chose a value other than its start.
+    const STATE_VERSION: u32 = 9;
 
     fn instantiated(&mut self, context: &InstantiationContext) {
         self.resource_dir = context.resource_dir.clone();

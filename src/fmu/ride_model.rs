@@ -215,11 +215,17 @@ impl RideModel {
         self.with_sim(|sim| sim.effective_heights()[wheel], f64::NAN)
     }
 
-    /// The tyre model set through the variable `name` (the enumeration or its Integer twin).
-    pub fn set_enveloping_as(&mut self, name: &'static str, v: i32) -> ModelResult {
+    /// The tyre model set through the variable `name` (the enumeration or its Integer twin, see [`TwinChoice`]).
+    pub fn set_enveloping_as(&mut self, name: &'static str, member: TwinMember, v: i32) -> ModelResult {
         let e = Enveloping::from_i32(v)
             .ok_or_else(|| ModelError::invalid(name, v, "must be 1 (PointContact) or 2 (TandemCam)"))?;
-        self.set_vehicle(name, |p| p.tire.enveloping = e)
+        // The pair's memory changes only with a value that is applied.
+        let mut twin = self.twins.enveloping;
+        if twin.admits(member, v, Enveloping::default() as i32) {
+            self.set_vehicle(name, |p| p.tire.enveloping = e)?;
+        }
+        self.twins.enveloping = twin;
+        Ok(())
     }
 
     pub fn distance(&self) -> f64 {

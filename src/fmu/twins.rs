@@ -40,6 +40,7 @@ pub struct Twins {
     pub road_class: TwinChoice,
     pub generator: TwinChoice,
     pub crg_border: TwinChoice,
+    pub enveloping: TwinChoice,
 }
 
 #[cfg(test)]
@@ -65,6 +66,21 @@ mod tests {
         assert!(t.admits(Enumeration, 3, START));
         assert!(t.admits(Enumeration, START, START));
         assert!(t.admits(Integer, START, START));
+    }
+
+    /// tire.enveloping's start is TandemCam (2): PointContact (1) chosen through either member survives the other's
+    /// start written back after it, as Simulink and Dymola write it.
+    #[test]
+    fn the_point_contact_survives_the_tandem_cam_start_of_its_partner() {
+        let start = crate::ride::tyre::Enveloping::default() as i32;
+        let point_contact = crate::ride::tyre::Enveloping::PointContact as i32;
+        assert_ne!(point_contact, start);
+        for (chosen, other) in [(Enumeration, Integer), (Integer, Enumeration)] {
+            let mut t = TwinChoice::default();
+            assert!(t.admits(chosen, point_contact, start));
+            assert!(!t.admits(other, start, start));
+            assert!(t.admits(chosen, start, start), "the member that chose can set the start again");
+        }
     }
 
     #[test]

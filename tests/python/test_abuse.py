@@ -873,7 +873,7 @@ def test_deserialize_other_version_and_other_fmu(new, blob):
     """A blob with another layout version, another version of the model's state, or of another FMU (another
     GUID), with a consistent CRC: refused with a sentence naming the version / the GUID."""
     i = new()
-    assert struct.unpack_from("<II", blob, 4) == (4, 8)  # the layout's version; the model's (8: the enveloping tyre)
+    assert struct.unpack_from("<II", blob, 4) == (4, 9)  # the layout's version; the model's (9: tire.enveloping's twin memory)
     for v in (0, 1, 2, 3, 5, 0xFFFFFFFF):
         data = fix_crc(blob[:4] + struct.pack("<I", v) + blob[8:])
         _deserialize_bad(i, data, "deserialize other version", "format version", str(v))

@@ -132,7 +132,8 @@ def test_roughness_written_back_at_its_start_says_nothing(slave, model_descripti
 
 # Enumeration/Integer pairs: (Enumeration, Integer twin, a value other than the declared start)
 TWINS = [("road.class", "road.classCode", 5), ("road.generator", "road.generatorCode", 3),
-         ("road.crg.borderMode", "road.crg.borderModeCode", 3)]
+         ("road.crg.borderMode", "road.crg.borderModeCode", 3),
+         ("tire.enveloping", "tire.envelopingCode", 1)]  # PointContact: a choice other than the TandemCam start
 
 
 @pytest.mark.parametrize("enumeration, twin, value", TWINS)

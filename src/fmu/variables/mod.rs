@@ -188,7 +188,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
         kind: Kind::Enumeration {
             type_name: "TireEnveloping",
             get: |m: &RideModel| m.vehicle.tire.enveloping as i32,
-            set: Some(|m: &mut RideModel, v: i32| m.set_enveloping_as("tire.enveloping", v)),
+            set: Some(|m: &mut RideModel, v: i32| m.set_enveloping_as("tire.enveloping", TwinMember::Enumeration, v)),
         },
         initial_dependencies: None,
         dependencies: &[],
@@ -231,7 +231,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
     Variable {
         name: "tire.envelopingCode",
         value_reference: 15,
-        description: "tire.enveloping as an Integer, for importers without Enumerations: 1 PointContact, 2 TandemCam",
+        description: "tire.enveloping as an Integer, for importers without Enumerations: 1 PointContact, 2 TandemCam; either of the pair set to its start value leaves a value the other chose before",
         causality: Causality::Parameter,
         variability: Variability::Fixed,
         initial: Some(Initial::Exact),
@@ -239,7 +239,7 @@ pub static VARIABLES: &[Variable<RideModel>] = &[
             min: Some(1),
             max: Some(2),
             get: |m: &RideModel| m.vehicle.tire.enveloping as i32,
-            set: Some(|m: &mut RideModel, v: i32| m.set_enveloping_as("tire.envelopingCode", v)),
+            set: Some(|m: &mut RideModel, v: i32| m.set_enveloping_as("tire.envelopingCode", TwinMember::Integer, v)),
         },
         initial_dependencies: None,
         dependencies: &[],
