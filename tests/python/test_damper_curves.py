@@ -21,6 +21,7 @@ from checks import DAMPER_CURVE_VARIABLES, HERE
 H = 0.001
 AXLES = fr.AXLES
 R, VK, HS = 2.5, 0.1, 0.4  # the typical passenger-car setting of docs/model/dampers.md
+POINT_CONTACT = 1  # tire.enveloping
 CURVE = {f"suspension.{a}.{p}": v for a in AXLES for p, v in (("reboundRatio", R), ("kneeVelocity", VK),
                                                                ("highSpeedRatio", HS))}
 BUMP = pr.cosine_bump(0.05, 0.5, 2.0)
@@ -75,8 +76,9 @@ def test_reference_matches_fmu_over_speed_bump(slave, model_description):
 
 def test_reference_matches_fmu_on_rough_road(slave, model_description):
     """The same curve on the default road (class C, 60 km/h, engine on: the suspension velocity crosses 0 every
-    half engine period), 2 s, the reference fed with the FMU's own road samples: within 1e-7 of peak."""
-    s = slave(CURVE)
+    half engine period), 2 s, with the reference's point-contact tyre, the reference fed with the FMU's own road
+    samples: within 1e-7 of peak."""
+    s = slave({**CURVE, "tire.enveloping": POINT_CONTACT})
     names = real_names(model_description)
     t, y = s.run([H] * 2000, names)
     col = {n: y[:, j] for j, n in enumerate(names)}

@@ -143,10 +143,11 @@ def test_start_at_static_equilibrium_external(slave):
 
 
 def test_start_at_static_equilibrium_generated_road(slave):
-    """Spectral road: at t = 0 the vehicle sits statically on q(0) / q(−L): zero dynamic loads, zero accelerations,
-    zero deflections (a static offset of both wheels is a rigid-body motion)."""
+    """Spectral road: at t = 0 the vehicle sits statically on the heights its tyres see at 0 and −L (the enveloping
+    tyre's q_eff; the road itself with the point contact): zero dynamic loads, zero accelerations, zero deflections
+    (a static offset of both wheels is a rigid-body motion)."""
     s = slave({"engine.unbalance": 0.0})
-    qf, qr = s.get("road.front.height"), s.get("road.rear.height")
+    qf, qr = s.get("road.front.effectiveHeight"), s.get("road.rear.effectiveHeight")
     assert qf != qr
     for n in ACCELERATIONS + [d for d in DEFLECTIONS if d != "body.pitch"]:
         tol = 1e-4 if n.startswith("tire") else 1e-9
