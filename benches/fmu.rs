@@ -7,7 +7,10 @@
 //!   the two must cost the same (a run with no events must not get slower).
 //! * `step/simulation_10ms`: the same through `Simulation::advance_to` directly (no FMI layer).
 //! * `step/simulation_10ms_linear`, `step/simulation_10ms_opencrg_linear`: Spectral and OpenCRG (Belgian block,
-//!   Repeat) with contact and stops off, same speed: the CRG road's cost per step against the spectral one's.
+//!   Repeat) with contact and stops off, same speed: the CRG road's cost per step against the spectral one's;
+//!   `_linear_cam`, `_opencrg_linear_cam`: the same two with `tire.enveloping = TandemCam`, against them.
+//! * `step/envelope_generation_spectral`, `_opencrg`: a first instance making the tandem cam's w along 100 m of
+//!   each road (the shared envelope blocks emptied before each), per metre.
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
 //! * `floor/nalgebra`: the bare update `x = Φx + Γu u + Γw w` (SMatrix 26×26, 26×2, 26×2), the real Φ.
 //! * `floor/hand_loop`: the same as one hand-written 26×30 column-axpy loop on arrays (auto-vectorised).

@@ -6,6 +6,7 @@ use std::time::Instant;
 use criterion::{Criterion, Throughput};
 
 use vehicle_ride::fmu::DEFAULT_SPEED;
+use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 use super::capi::{Fmu, Setting};
@@ -80,14 +81,19 @@ pub(super) fn bench_step(c: &mut Criterion) {
         });
     }
     // Spectral against OpenCRG with contact and stops off, same speed, same process: the roads' own cost, no events.
+    // The same two with the tandem-cam tyre: its cost per step against the point contact's.
     let mut linear = VehicleParams::default();
     linear.limits.unilateral_contact = false;
     linear.limits.stops = false;
-    for (id, road) in [
-        ("step/simulation_10ms_linear", RoadParams::default()),
-        ("step/simulation_10ms_opencrg_linear", belgian_block()),
+    let mut linear_cam = linear.clone();
+    linear_cam.tire.enveloping = Enveloping::TandemCam;
+    for (id, vehicle, road) in [
+        ("step/simulation_10ms_linear", &linear, RoadParams::default()),
+        ("step/simulation_10ms_opencrg_linear", &linear, belgian_block()),
+        ("step/simulation_10ms_linear_cam", &linear_cam, RoadParams::default()),
+        ("step/simulation_10ms_opencrg_linear_cam", &linear_cam, belgian_block()),
     ] {
-        let mut sim = Simulation::new(&linear, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut sim = Simulation::new(vehicle, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
         let mut k = 0u64;
         for _ in 0..200 {
             k += 1;
@@ -104,6 +110,7 @@ pub(super) fn bench_step(c: &mut Criterion) {
             })
         });
     }
+    bench_envelope_generation(&mut g);
     g.throughput(Throughput::Elements(1));
     {
         let mut road = Road::new(&belgian_block(), VehicleParams::default().wheelbase()).unwrap();
@@ -156,6 +163,41 @@ pub(super) fn bench_step(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// Metres driven by a first instance in `step/envelope_generation_*`.
+const GENERATION_RUN: f64 = 100.0;
+
+/// `step/envelope_generation_*`: a first instance (the shared envelope blocks emptied) drives
+/// [`GENERATION_RUN`] m, its heights read every 0.5 m, so nearly all of its time makes the cam's w; per metre.
+fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    let vehicle = VehicleParams::default();
+    let cam = vehicle.tandem_cam();
+    g.throughput(Throughput::Elements(GENERATION_RUN as u64));
+    for (id, params) in [
+        ("step/envelope_generation_spectral", RoadParams::default()),
+        ("step/envelope_generation_opencrg", belgian_block()),
+    ] {
+        // The spectral segments warm (they are the point contact's cost too); only w is made afresh.
+        Road::new(&params, vehicle.wheelbase()).unwrap().heights(GENERATION_RUN, 0.0);
+        g.bench_function(&id[5..], |b| {
+            b.iter_custom(|iters| {
+                let mut total = std::time::Duration::ZERO;
+                for _ in 0..iters {
+                    let start = Instant::now();
+                    let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
+                    road.set_envelope(Some(cam));
+                    let mut x = 0.0;
+                    while x <= GENERATION_RUN {
+                        black_box(road.heights(black_box(x), 0.0));
+                        x += 0.5;
+                    }
+                    total += start.elapsed();
+                }
+                record(id, iters, GENERATION_RUN as u64, total)
+            })
+        });
+    }
 }
 
 /// The OpenCRG road on the shipped Belgian block, track v = 0, repeated end to end.

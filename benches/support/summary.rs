@@ -42,6 +42,20 @@ pub(super) fn summary(test_mode: bool) {
         lin_crg / lin,
         verdict(lin_crg <= 1.1 * lin)
     );
+    let (cam, cam_crg) = (m("step/simulation_10ms_linear_cam"), m("step/simulation_10ms_opencrg_linear_cam"));
+    println!(
+        "   tandem-cam tyre, contact and stops off: Spectral {cam:.1} ns = {:.2} × PointContact, Belgian block \
+         {cam_crg:.1} ns = {:.2} × (target ≤ 1.10 on both: {}, {})",
+        cam / lin,
+        cam_crg / lin_crg,
+        verdict(cam <= 1.1 * lin),
+        verdict(cam_crg <= 1.1 * lin_crg)
+    );
+    println!(
+        "   the cam's w made by a first instance, per metre driven: Spectral {:.0} ns/m, Belgian block {:.0} ns/m",
+        m("step/envelope_generation_spectral"),
+        m("step/envelope_generation_opencrg")
+    );
     println!("== targets, medians of the samples above; printed, never asserted ==");
     if test_mode {
         println!(
