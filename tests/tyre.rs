@@ -1,7 +1,7 @@
 //! The tandem cam against independent answers: the definition evaluated by brute force, a step, a cleat, a long
 //! sine, and the contact length from the tyre's load and pressure.
 use vehicle_ride::ride::road::{Generator, Road, RoadClass, RoadParams};
-use vehicle_ride::ride::tyre::envelope::interpolate;
+use vehicle_ride::ride::tyre::envelope::{interpolate, interpolate_near};
 use vehicle_ride::ride::tyre::{cam_envelope, unloaded_radius, Cam, EnvelopeParams, Vertex, CHORD_TOLERANCE};
 use vehicle_ride::ride::VehicleParams;
 
@@ -216,5 +216,62 @@ fn every_road_agrees_with_the_definition_within_1e_4_m() {
             }
         }
         println!("{generator:?} {class:?} {max_frequency}: largest q_eff − definition {worst:.1e} m");
+    }
+}
+
+/// A cursor changes nothing: forward in small steps, forward in leaps, back, and onto repeated breakpoints, the
+/// piece found from the last one gives the bits of a fresh search.
+#[test]
+fn the_cursor_finds_the_bits_of_a_fresh_search() {
+    let mut points: Vec<Vertex> = (0..400).map(|i| (i as f64 * 0.01, (i as f64 * 0.37).sin())).collect();
+    points.insert(200, points[200]);
+    let mut hint = 0;
+    let mut y = -0.05;
+    let mut n = 0;
+    while y < 4.1 {
+        for y in [y, y + 1.0, y - 0.5, y] {
+            let (fresh, near) = (interpolate(&points, y), interpolate_near(&points, y, &mut hint));
+            assert_eq!(fresh.to_bits(), near.to_bits(), "y = {y}");
+        }
+        y += [0.0031, 0.01, 0.2][n % 3];
+        n += 1;
+    }
+}
+
+/// The whole track's w beyond the data: flat (Keep, Zero) or mirrored (Reflect), each the definition on the road
+/// itself, from before the track's start to past its end.
+#[test]
+fn a_track_s_cam_agrees_with_the_definition_beyond_its_data_in_every_border_mode() {
+    let cam = cam();
+    let ep = EnvelopeParams { cam, radius: cam.a, contact_length: [0.11, 0.1], spacing: [0.088, 0.08] };
+    let file = concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg");
+    for border in [crg::BorderMode::Keep, crg::BorderMode::Reflect, crg::BorderMode::Zero] {
+        let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
+        p.crg.border = border;
+        p.crg.load(std::path::Path::new(file)).unwrap();
+        let mut road = Road::new(&p, 2.6).unwrap();
+        let mut reference = Road::new(&p, 2.6).unwrap();
+        road.set_envelope(Some(ep));
+        // ξ on a 0.2 mm grid and at the cross sections (every 10 mm from distance 0), where the maximum may sit
+        let mut w = |y: f64| {
+            let n = (cam.a / 2e-4) as i64;
+            let sections = ((y - cam.a) / 0.01).ceil() as i64..=((y + cam.a) / 0.01).floor() as i64;
+            let vertices = sections.map(|m| m as f64 * 0.01 - y).filter(|xi| xi.abs() < cam.a);
+            let grid = (-n..=n).map(|j| j as f64 * 2e-4);
+            grid.chain(vertices).map(|xi| reference.profile(y + xi) - rise(&cam, xi)).fold(f64::MIN, f64::max)
+        };
+        let mut worst: f64 = 0.0;
+        // The front wheel from 1 m before the data (distance 0) to 3 m past its end (10 m), the rear 2.6 m behind.
+        for i in 0..200 {
+            let x = -1.0 + i as f64 * 0.0703;
+            let got = road.heights(x, 0.0);
+            for (k, xw) in [x, x - 2.6].into_iter().enumerate() {
+                let ls = ep.spacing[k];
+                let want = 0.5 * (w(xw - ls / 2.0) + w(xw + ls / 2.0));
+                worst = worst.max((got[k] - want).abs());
+                assert!((got[k] - want).abs() < 1e-4, "{border:?} at {xw}: {} vs {want}", got[k]);
+            }
+        }
+        println!("Belgian block, {border:?}: largest |q_eff − definition| {worst:.1e} m");
     }
 }

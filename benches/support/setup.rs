@@ -5,7 +5,7 @@ use std::time::{Duration, Instant};
 
 use criterion::Criterion;
 
-use vehicle_ride::ride::road::{clear_shared_segments, shared_segments};
+use vehicle_ride::ride::road::{clear_shared_envelopes, clear_shared_segments, shared_segments};
 use vehicle_ride::ride::{clear_shared_discretizations, shared_discretizations};
 
 use super::capi::{stop_time_for, Fmu};
@@ -45,9 +45,10 @@ pub(super) fn bench_init(c: &mut Criterion) {
     g.finish();
 }
 
-/// Empties the process's shared road segments and discretisations: the next instance is a first one.
+/// Empties the process's shared road segments, tyre envelopes and discretisations: the next instance is a first one.
 fn clear_shared() {
     clear_shared_segments();
+    clear_shared_envelopes();
     clear_shared_discretizations();
 }
 

@@ -6,6 +6,7 @@ use std::time::Instant;
 use criterion::{Criterion, Throughput};
 
 use vehicle_ride::fmu::DEFAULT_SPEED;
+use vehicle_ride::ride::road::clear_shared_envelopes;
 use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
@@ -184,6 +185,7 @@ fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::me
             b.iter_custom(|iters| {
                 let mut total = std::time::Duration::ZERO;
                 for _ in 0..iters {
+                    clear_shared_envelopes();
                     let start = Instant::now();
                     let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
                     road.set_envelope(Some(cam));

@@ -1,23 +1,30 @@
 //! The effective road under each wheel with the tandem cam (docs/model/tyre.md): the cam's rest height `w` is
-//! computed once along the road, in blocks of [`BLOCK`] m, as exact breakpoints ([`cam_envelope`]), and each wheel
-//! reads `q_eff(X) = ½[w(X − l_s/2) + w(X + l_s/2)]` from them by linear interpolation.
+//! computed once along the road as exact breakpoints ([`cam_envelope`]), shared by every instance on the road
+//! ([`super::envelope_store`]), and each wheel reads `q_eff(X) = ½[w(X − l_s/2) + w(X + l_s/2)]` from them by
+//! linear interpolation, each cam from where it read last (the wheels move forward).
 //!
 //! The profile the cam rests on is piecewise linear: the road itself where it is (OpenCRG tracks between cross
 //! sections, the Wiener road between its samples), else (Spectral, Harmonic) the road sampled in each block at a
 //! spacing `d` such that `max|q''|·d²/8 ≤` [`SAMPLE_TOLERANCE`], with `max|q''|` bounded per block from the
 //! interpolating cubics (Spectral) or the sines (Harmonic). The cam's height moves by no more than the profile
-//! does, so w is within SAMPLE_TOLERANCE + [`CHORD_TOLERANCE`](crate::ride::tyre::CHORD_TOLERANCE) of the definition on the road itself.
+//! does, so w is within SAMPLE_TOLERANCE + [`CHORD_TOLERANCE`](crate::ride::tyre::CHORD_TOLERANCE) of the
+//! definition on the road itself.
 //!
-//! Blocks are a fixed partition of distance and each is computed from the road alone, so a block computed again
-//! (a restored FMU state starts without them) has the same bits. The blocks kept are those from the rear wheel's
-//! rear cam to the front wheel's front cam: memory grows with the wheelbase, not with the distance driven.
+//! Generated roads: w comes in blocks of [`BLOCK`] m, a fixed partition of distance, each computed from the road
+//! alone, so a block from the store or computed again (a restored FMU state starts without them) has the same
+//! bits. An instance holds the blocks from the rear wheel's rear cam to the front wheel's front cam: its memory
+//! grows with the wheelbase, not with the distance driven. OpenCRG: w of the whole track, once per track and cam
+//! (track_envelope.rs), held by each instance on it: memory grows with the track's length.
 use std::collections::VecDeque;
+use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::Source;
-use crate::ride::tyre::envelope::interpolate;
-use crate::ride::tyre::{cam_envelope, EnvelopeParams, Vertex};
+use super::envelope_store::{cam_bits, vertex_bytes, BlockKey, TrackEnvelope, TrackId, TrackKey, BLOCKS, TRACKS};
+use super::opencrg::{border_to_i32, OpenCrg};
+use super::track_envelope::track_envelope;
+use super::{RoadParams, Source};
+use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, Vertex};
 
 /// Length of a block of w and of the sampled profile, m.
 pub const BLOCK: f64 = 1.0;
@@ -26,57 +33,105 @@ pub const SAMPLE_TOLERANCE: f64 = 2e-5;
 /// Most samples per block of a smooth road (a spacing of 0.1 mm).
 const MAX_SAMPLES: usize = 10_000;
 
-/// The tandem cam on a road, with its blocks of w and of profile vertices.
+/// The tandem cam on a road, with the w it reads and where each cam read it last.
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub(super) struct Envelope {
     pub params: EnvelopeParams,
     /// The raw road heights [front, rear] at the last [`Envelope::heights`], m.
     pub raw: [f64; 2],
     #[serde(skip)]
+    held: Held,
+}
+
+/// What an instance holds of w: it only saves work (from the shared store or made again, w has the same bits).
+#[derive(Clone, Debug, Default)]
+struct Held {
     blocks: Blocks,
+    /// An OpenCRG track's w, whole.
+    track: Option<Arc<TrackEnvelope>>,
+    /// Where each cam [front rear cam, front front cam, rear rear cam, rear front cam] read w last.
+    cursors: [Cursor; 4],
 }
 
 #[derive(Clone, Debug, Default)]
 struct Blocks {
     /// Consecutive blocks of w's breakpoints, the first one's index.
     first: i64,
-    w: VecDeque<Vec<Vertex>>,
+    w: VecDeque<Arc<Vec<Vertex>>>,
     /// Consecutive blocks of profile vertices, the first one's index.
     first_vertices: i64,
     vertices: VecDeque<Vec<Vertex>>,
 }
 
+/// A cam's last piece of w: its block (generated roads), the piece's index, the track's period (OpenCRG).
+#[derive(Clone, Copy, Debug, Default)]
+struct Cursor {
+    block: i64,
+    index: usize,
+    period: crg::Cursor,
+}
+
 impl Envelope {
     pub fn new(params: EnvelopeParams) -> Envelope {
-        Envelope { params, raw: [f64::NAN; 2], blocks: Blocks::default() }
+        Envelope { params, raw: [f64::NAN; 2], held: Held::default() }
     }
 
-    /// Takes new parameters; the blocks stay if the cam is the same (only the spacing moved).
+    /// Takes new parameters; what is held stays if the cam is the same (only the spacing moved).
     pub fn set_params(&mut self, params: EnvelopeParams) {
         if params.cam != self.params.cam {
-            self.blocks = Blocks::default();
+            self.held = Held::default();
         }
         self.params = params;
     }
 
-    /// Effective heights [front, rear] for the wheels at `x` = [front, rear] on `source`.
-    pub fn heights(&mut self, source: &mut Source, x: [f64; 2]) -> [f64; 2] {
+    /// Effective heights [front, rear] for the wheels at `x` = [front, rear] on `source`, a road made from `road`.
+    #[inline]
+    pub fn heights(&mut self, source: &mut Source, road: &RoadParams, x: [f64; 2]) -> [f64; 2] {
         let half = self.params.spacing.map(|l| 0.5 * l);
-        let lo = block_of(x[1] - half[1]).min(block_of(x[0] - half[0]));
-        let hi = block_of(x[0] + half[0]).max(block_of(x[1] + half[1]));
-        self.ensure(source, lo, hi);
-        [0, 1].map(|k| 0.5 * (self.w(x[k] - half[k]) + self.w(x[k] + half[k])))
+        let y = [x[0] - half[0], x[0] + half[0], x[1] - half[1], x[1] + half[1]];
+        let w = match source {
+            Source::OpenCrg(c) => self.track_w(c, y),
+            _ => self.block_w(source, road, y),
+        };
+        [0.5 * (w[0] + w[1]), 0.5 * (w[2] + w[3])]
     }
 
-    /// w at `y` from its block (which [`Envelope::ensure`] made).
-    fn w(&self, y: f64) -> f64 {
-        let b = &self.blocks;
-        interpolate(&b.w[(block_of(y) - b.first) as usize], y)
+    /// w at the cams' distances `y` on an OpenCRG track, from the track's w (made or found at the first call).
+    fn track_w(&mut self, road: &OpenCrg, y: [f64; 4]) -> [f64; 4] {
+        let (track, border, u_start) = road.track();
+        let cam = self.params.cam;
+        let held = &mut self.held;
+        let w = held.track.get_or_insert_with(|| {
+            let key = TrackKey { track: TrackId(track.clone()), border: border_to_i32(border), cam: cam_bits(&cam) };
+            TRACKS.get_or_insert_with(key, || track_envelope(road, &cam), |t| vertex_bytes(&t.points))
+        });
+        let mut out = [0.0; 4];
+        for ((o, y), c) in out.iter_mut().zip(y).zip(&mut held.cursors) {
+            *o = w.at(u_start + y, &mut c.index, &mut c.period);
+        }
+        out
     }
 
-    /// Makes blocks `lo ..= hi` of w, dropping those before `lo`.
-    fn ensure(&mut self, source: &mut Source, lo: i64, hi: i64) {
-        let b = &mut self.blocks;
+    /// w at the cams' distances `y` on a generated road, from its blocks (made or found as the wheels reach them).
+    fn block_w(&mut self, source: &mut Source, road: &RoadParams, y: [f64; 4]) -> [f64; 4] {
+        let lo = block_of(y[0].min(y[2]));
+        let hi = block_of(y[1].max(y[3]));
+        self.ensure(source, road, lo, hi);
+        let b = &self.held.blocks;
+        let mut out = [0.0; 4];
+        for ((o, y), c) in out.iter_mut().zip(y).zip(&mut self.held.cursors) {
+            let k = block_of(y);
+            if c.block != k {
+                *c = Cursor { block: k, index: 1, ..*c };
+            }
+            *o = interpolate_near(&b.w[(k - b.first) as usize], y, &mut c.index);
+        }
+        out
+    }
+
+    /// Holds blocks `lo ..= hi` of w, dropping those before `lo`.
+    fn ensure(&mut self, source: &mut Source, road: &RoadParams, lo: i64, hi: i64) {
+        let b = &mut self.held.blocks;
         if b.w.is_empty() || lo < b.first || lo > b.first + b.w.len() as i64 {
             b.w.clear();
             b.first = lo;
@@ -85,48 +140,64 @@ impl Envelope {
             b.w.pop_front();
             b.first += 1;
         }
-        while self.blocks.first + (self.blocks.w.len() as i64) <= hi {
-            let k = self.blocks.first + self.blocks.w.len() as i64;
-            let block = self.block(source, k);
-            self.blocks.w.push_back(block);
+        let cam = self.params.cam;
+        while b.first + (b.w.len() as i64) <= hi {
+            let k = b.first + b.w.len() as i64;
+            let key = BlockKey { road: road_key(road), cam: cam_bits(&cam), block: k };
+            let vertices = (&mut b.first_vertices, &mut b.vertices);
+            let block = BLOCKS.get_or_insert_with(key, || block(source, vertices, &cam, k), |v| vertex_bytes(v));
+            b.w.push_back(block);
         }
-    }
-
-    /// Block `k` of w: its breakpoints over `[k B, (k + 1) B]` from the profile within a cam's length around it.
-    fn block(&mut self, source: &mut Source, k: i64) -> Vec<Vertex> {
-        let (y0, y1) = (k as f64 * BLOCK, (k + 1) as f64 * BLOCK);
-        let a = self.params.cam.a;
-        let (j0, j1) = (block_of(y0 - a - BLOCK * 1e-6), block_of(y1 + a) + 1);
-        let b = &mut self.blocks;
-        if b.vertices.is_empty() || j0 < b.first_vertices || j0 > b.first_vertices + b.vertices.len() as i64 {
-            b.vertices.clear();
-            b.first_vertices = j0;
-        }
-        while b.first_vertices < j0 {
-            b.vertices.pop_front();
-            b.first_vertices += 1;
-        }
-        while b.first_vertices + (b.vertices.len() as i64) <= j1 {
-            let j = b.first_vertices + b.vertices.len() as i64;
-            b.vertices.push_back(vertex_block(source, j));
-        }
-        let mut profile: Vec<Vertex> = Vec::new();
-        for (n, v) in b.vertices.iter().enumerate() {
-            // All of blocks j0 … j1 − 1 and the first vertex of j1, which closes the last piece.
-            if (n as i64) + b.first_vertices < j1 {
-                profile.extend_from_slice(v);
-            } else if let Some(first) = v.first() {
-                profile.push(*first);
-            }
-        }
-        cam_envelope(&profile, y0, y1, &self.params.cam)
     }
 
     /// Samples of w and profile held, as f64 (two per point).
     pub fn cached_samples(&self) -> usize {
-        let b = &self.blocks;
-        2 * (b.w.iter().map(Vec::len).sum::<usize>() + b.vertices.iter().map(Vec::len).sum::<usize>())
+        let b = &self.held.blocks;
+        let track = self.held.track.as_ref().map_or(0, |t| t.points.len());
+        2 * (b.w.iter().map(|w| w.len()).sum::<usize>() + b.vertices.iter().map(Vec::len).sum::<usize>() + track)
     }
+}
+
+/// What a generated road's w depends on (its generator, seed and spectrum: each generator reads some of these).
+fn road_key(p: &RoadParams) -> [u64; 8] {
+    let bits = [p.effective_roughness(), p.waviness, p.min_frequency, p.max_frequency, p.cutoff_frequency];
+    let [r, wv, lo, hi, cut] = bits.map(f64::to_bits);
+    [p.generator as u64, u64::from(p.seed), r, wv, lo, hi, cut, 0]
+}
+
+/// Block `k` of w: its breakpoints over `[k B, (k + 1) B]` from the profile within a cam's length around it,
+/// whose vertex blocks `(first, blocks)` holds (made here as needed, those before dropped).
+fn block(
+    source: &mut Source,
+    (first, blocks): (&mut i64, &mut VecDeque<Vec<Vertex>>),
+    cam: &Cam,
+    k: i64,
+) -> Vec<Vertex> {
+    let (y0, y1) = (k as f64 * BLOCK, (k + 1) as f64 * BLOCK);
+    let a = cam.a;
+    let (j0, j1) = (block_of(y0 - a - BLOCK * 1e-6), block_of(y1 + a) + 1);
+    if blocks.is_empty() || j0 < *first || j0 > *first + blocks.len() as i64 {
+        blocks.clear();
+        *first = j0;
+    }
+    while *first < j0 {
+        blocks.pop_front();
+        *first += 1;
+    }
+    while *first + (blocks.len() as i64) <= j1 {
+        let j = *first + blocks.len() as i64;
+        blocks.push_back(vertex_block(source, j));
+    }
+    let mut profile: Vec<Vertex> = Vec::new();
+    for (n, v) in blocks.iter().enumerate() {
+        // All of blocks j0 … j1 − 1 and the first vertex of j1, which closes the last piece.
+        if (n as i64) + *first < j1 {
+            profile.extend_from_slice(v);
+        } else if let Some(first) = v.first() {
+            profile.push(*first);
+        }
+    }
+    cam_envelope(&profile, y0, y1, cam)
 }
 
 /// The block holding distance `y`.
@@ -151,8 +222,8 @@ fn vertex_block(source: &mut Source, j: i64) -> Vec<Vertex> {
             let dx = super::WIENER_DX;
             grid_points(x0, x1, 0.0, dx).map(|x| (x, w.profile(x))).collect()
         }
-        Source::OpenCrg(c) => c.vertices(x0, x1),
-        Source::External(_) => Vec::new(),
+        // OpenCRG: the whole track at once (track_envelope.rs); External: not filtered.
+        Source::OpenCrg(_) | Source::External(_) => Vec::new(),
     }
 }
 

@@ -23,6 +23,7 @@
 //! blocks on streams (Spectral: `(sub-band << 56) | (segment mod 2^56)`; Harmonic: 0; Wiener: 0 forward,
 //! 1 backward, 2 initial value). Uniforms `(next_u64 >> 11) · 2^-53`; normals by Box–Muller
 //! `√(−2 ln(1−u1)) (cos, sin)(2π u2)`. [`seed_uniforms`] exposes the uniforms; a test pins them.
+mod envelope_store;
 mod enveloped;
 mod external;
 mod harmonic;
@@ -31,6 +32,7 @@ mod params;
 mod rng;
 mod segment_store;
 mod spectral;
+mod track_envelope;
 mod wiener;
 
 use serde::{Deserialize, Serialize};
@@ -38,6 +40,8 @@ use serde::{Deserialize, Serialize};
 use crate::ride::tyre::EnvelopeParams;
 use crate::ride::InvalidParameter;
 
+pub(crate) use envelope_store::release_shared_envelopes;
+pub use envelope_store::{clear_shared_envelopes, set_shared_envelope_limit, shared_envelopes};
 pub use enveloped::{BLOCK as ENVELOPE_BLOCK, SAMPLE_TOLERANCE};
 pub use external::MERGE_DISTANCE;
 pub use harmonic::HarmonicComponent;
@@ -126,7 +130,7 @@ impl Road {
         let x_rear = x_front - self.wheelbase;
         let envelope = self.envelope.as_mut().expect("checked by the caller");
         envelope.raw = raw;
-        envelope.heights(&mut self.source, [x_front, x_rear])
+        envelope.heights(&mut self.source, &self.params, [x_front, x_rear])
     }
 
     /// The tyres see the road through the tandem cam `params` from now on (`None`: point contact). External

@@ -175,32 +175,37 @@ impl OpenCrg {
         ]
     }
 
-    /// The vertices in `[x0, x1)` of the piecewise-linear profile this road is (m, m): a height at every cross
-    /// section, and where the border mode makes the road jump (Repeat's seams, Zero's ends) a second vertex
-    /// [`JUMP`] m from the first, so the profile climbs the jump all but vertically.
-    pub fn vertices(&self, x0: f64, x1: f64) -> Vec<(f64, f64)> {
-        let (offset, du) = (self.track.u_range().0 - self.u_start, self.track.increment());
+    /// The track and the border mode beyond its data, and the u (m) at distance 0.
+    pub fn track(&self) -> (&Arc<Track>, BorderMode, f64) {
+        (&self.track, self.border, self.u_start)
+    }
+
+    /// The vertices with u in `[u_lo, u_hi)` (m, the track's own u) of the piecewise-linear profile this track is
+    /// (m, m): a height at every cross section, and where the border mode makes the road jump (Repeat's seams,
+    /// Zero's ends) a second vertex [`JUMP`] m from the first, so the profile climbs the jump all but vertically.
+    pub fn vertices(&self, u_lo: f64, u_hi: f64) -> Vec<(f64, f64)> {
+        let (u0, du) = (self.track.u_range().0, self.track.increment());
         let last = self.track.heights().len() as i64 - 1;
         let [first_z, last_z] = [0, last as usize].map(|k| self.track.heights()[k]);
-        let mut out = Vec::with_capacity(((x1 - x0) / du) as usize + 4);
-        let i0 = ((x0 - offset) / du).ceil() as i64;
+        let mut out = Vec::with_capacity(((u_hi - u_lo) / du) as usize + 4);
+        let i0 = ((u_lo - u0) / du).ceil() as i64;
         for i in i0.. {
-            let x = offset + i as f64 * du;
-            if x < x0 {
+            let u = u0 + i as f64 * du;
+            if u < u_lo {
                 continue;
             }
-            if x >= x1 {
+            if u >= u_hi {
                 break;
             }
-            let z = self.height(x);
+            let z = self.track.height(u, self.border);
             match self.border {
                 BorderMode::Repeat if last > 0 && i.rem_euclid(last) == 0 => {
-                    out.push((x - JUMP, last_z));
-                    out.push((x, first_z));
+                    out.push((u - JUMP, last_z));
+                    out.push((u, first_z));
                 }
-                BorderMode::Zero if i == 0 => out.extend([(x - JUMP, 0.0), (x, z)]),
-                BorderMode::Zero if i == last => out.extend([(x, z), (x + JUMP, 0.0)]),
-                _ => out.push((x, z)),
+                BorderMode::Zero if i == 0 => out.extend([(u - JUMP, 0.0), (u, z)]),
+                BorderMode::Zero if i == last => out.extend([(u, z), (u + JUMP, 0.0)]),
+                _ => out.push((u, z)),
             }
         }
         out

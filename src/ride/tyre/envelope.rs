@@ -179,3 +179,35 @@ pub fn interpolate(points: &[Vertex], y: f64) -> f64 {
         w1
     }
 }
+
+/// Steps a cursor walks forward in [`interpolate_near`] before it searches instead.
+const WALK: usize = 8;
+
+/// [`interpolate`] bit for bit, its piece found from `*hint` (the index found last, which it updates): a wheel
+/// moving forward finds its piece in a step or two; one that moved back or far ahead is searched for.
+#[inline]
+pub fn interpolate_near(points: &[Vertex], y: f64, hint: &mut usize) -> f64 {
+    let n = points.len();
+    let mut k = (*hint).clamp(1, n - 1);
+    if points[k - 1].0 <= y {
+        // Every point before k is ≤ y, so the first one above y (interpolate's) is at k or after.
+        let mut walked = 0;
+        while k < n - 1 && points[k].0 <= y {
+            k += 1;
+            walked += 1;
+            if walked == WALK {
+                k = (k + points[k..].partition_point(|p| p.0 <= y)).min(n - 1);
+                break;
+            }
+        }
+    } else {
+        k = points.partition_point(|p| p.0 <= y).clamp(1, n - 1);
+    }
+    *hint = k;
+    let ((x0, w0), (x1, w1)) = (points[k - 1], points[k]);
+    if x1 > x0 {
+        w0 + (w1 - w0) * ((y - x0) / (x1 - x0))
+    } else {
+        w1
+    }
+}

@@ -10,7 +10,7 @@ pub mod envelope;
 mod params;
 
 pub use cam::Cam;
-pub use envelope::{cam_envelope, Vertex, CHORD_TOLERANCE};
+pub use envelope::{cam_envelope, interpolate_near, Vertex, CHORD_TOLERANCE};
 pub use params::{
     contact_half_length, unloaded_radius, EnvelopeParams, Enveloping, CAM_EXPONENT, CAM_HEIGHT_RATIO, CAM_LENGTH_RATIO,
     CAM_SPACING_RATIO, CONTACT_LENGTH_LINEAR, CONTACT_LENGTH_ROOT,
