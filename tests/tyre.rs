@@ -177,6 +177,18 @@ fn the_cam_touches_a_line_where_its_slope_is_the_line_s() {
     }
 }
 
+/// The tangent point in three powers is the tangency and the contour written out there.
+#[test]
+fn the_tangent_point_is_where_the_cam_touches_and_its_rise_there() {
+    let cam = cam();
+    for s in [-40.0, -2.0, -0.3, -1e-3, -1e-9, 0.0, 1e-9, 1e-3, 0.05, 0.7, 3.0, 40.0, 1e300] {
+        let (xi, lift) = cam.tangent_point(s);
+        let want = cam.tangency(s);
+        assert!((xi - want).abs() <= 1e-14 * cam.a, "{s}: {xi} vs {want}");
+        assert!((lift - rise(&cam, want)).abs() <= 1e-14 * cam.b, "{s}: {lift} vs {}", rise(&cam, want));
+    }
+}
+
 /// The road's effective heights are the definition on the road itself, on every generator that the cam filters.
 #[test]
 fn every_road_agrees_with_the_definition_within_1e_4_m() {

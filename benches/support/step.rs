@@ -11,7 +11,7 @@ use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 use super::capi::{Fmu, Setting};
-use super::{record, COMM, H, STEPS_PER_COMM};
+use super::{record, COMM, H, SAMPLES, STEPS_PER_COMM};
 
 pub(super) fn bench_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
@@ -181,6 +181,15 @@ fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::me
     ] {
         // The spectral segments warm (they are the point contact's cost too); only w is made afresh.
         Road::new(&params, vehicle.wheelbase()).unwrap().heights(GENERATION_RUN, 0.0);
+        // What one instance holds then (its share of the store's w and the profile it made), bytes.
+        let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
+        road.set_envelope(Some(cam));
+        road.heights(GENERATION_RUN, 0.0);
+        let bytes = (road.cached_samples() * 8) as f64;
+        SAMPLES
+            .lock()
+            .unwrap()
+            .insert(if id.ends_with("spectral") { "memory/spectral" } else { "memory/opencrg" }, vec![bytes]);
         g.bench_function(&id[5..], |b| {
             b.iter_custom(|iters| {
                 let mut total = std::time::Duration::ZERO;

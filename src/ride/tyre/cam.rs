@@ -41,6 +41,21 @@ impl Cam {
         (self.a * u.powf(1.0 / self.c)).copysign(s)
     }
 
+    /// [`Cam::tangency`] and the contour's rise there, `(ξ*, e(ξ*))`, in three powers instead of four: with
+    /// `t = (|s|·a/b)^(1/(c−1))` and `g = (1 + t^c)^(−1/c)`, `|ξ*| = a·t·g` and `e(ξ*) = b·(1 − g)`.
+    pub fn tangent_point(&self, s: f64) -> (f64, f64) {
+        if s == 0.0 {
+            return (0.0, 0.0);
+        }
+        let t = (s.abs() * self.a / self.b).powf(1.0 / (self.c - 1.0));
+        let g = (1.0 + t.powf(self.c)).powf(-1.0 / self.c);
+        if !(t * g).is_finite() {
+            // a vertical line: the cam's edge
+            return (self.a.copysign(s), self.b);
+        }
+        ((self.a * (t * g).min(1.0)).copysign(s), self.b * (1.0 - g))
+    }
+
     /// The largest |ξ| at which the contour has risen by at most `h` ≥ 0 (`a` for h ≥ b): the inverse of
     /// [`Cam::rise`], `a·(1 − (1 − h/b)^c)^(1/c)`.
     pub fn reach(&self, h: f64) -> f64 {

@@ -54,38 +54,47 @@ fn candidate_pieces(vertices: &[Vertex], y0: f64, y1: f64, cam: &Cam) -> Vec<Pie
     let q_min = vertices.iter().map(|v| v.1).fold(f64::INFINITY, f64::min);
     let mut pieces = Vec::with_capacity(vertices.len() * 4);
     let overlaps = |a: f64, b: f64| b >= y0 && a <= y1 && b > a;
-    let mut slope_before = f64::NAN;
+    // The piece before's slope and tangent point (ξ*, e(ξ*)).
+    let mut before = (f64::NAN, (f64::NAN, f64::NAN));
     for (i, pair) in vertices.windows(2).enumerate() {
         let ((xa, qa), (xb, qb)) = (pair[0], pair[1]);
         let s = (qb - qa) / (xb - xa);
-        let xi = cam.tangency(s);
-        let lift = cam.rise(xi);
+        let (xi, lift) = cam.tangent_point(s);
         if qa.max(qb) - lift >= q_min && overlaps(xa - xi, xb - xi) {
             pieces.push(Piece { x0: xa - xi, x1: xb - xi, v0: qa - lift, slope: s });
         }
-        if i > 0 && slope_before > s {
-            push_cap(&mut pieces, (xa, qa), [s, slope_before], q_min, (y0, y1), cam);
+        if i > 0 && before.0 > s {
+            let ends = [(s, (xi, lift)), before];
+            push_cap(&mut pieces, (xa, qa), ends, q_min, (y0, y1), cam);
         }
-        slope_before = s;
+        before = (s, (xi, lift));
     }
     pieces
 }
 
-/// The chords of the cap on the convex vertex `(x, q)` between its pieces' slopes `[after, before]`.
+/// The chords of the cap on the convex vertex `(x, q)` between its pieces' `[after, before]` slopes and tangent
+/// points `(slope, (ξ*, e(ξ*)))`.
 fn push_cap(
     pieces: &mut Vec<Piece>,
     (x, q): Vertex,
-    [after, before]: [f64; 2],
+    [(after, low), (before, high)]: [(f64, (f64, f64)); 2],
     q_min: f64,
     span: (f64, f64),
     cam: &Cam,
 ) {
     let reach = cam.reach(q - q_min).min(cam.a * (1.0 - 1e-9));
-    let lo = cam.tangency(after).max(-reach);
-    let hi = cam.tangency(before).min(reach);
+    let lo = low.0.max(-reach);
+    let hi = high.0.min(reach);
     // The cap covers Y = x − ξ: only the part inside the span is needed.
     let (lo, hi) = (lo.max(x - span.1), hi.min(x - span.0));
     if hi <= lo || hi.is_nan() || lo.is_nan() {
+        return;
+    }
+    // A cap within one chord between its two tangent points (most on a finely sampled smooth road): that chord,
+    // from the ends already known (e' is `after` and `before` there, so the chord's bound above holds).
+    let whole = lo == low.0 && hi == high.0;
+    if whole && (hi - lo) * (before - after) <= 4.0 * CHORD_TOLERANCE {
+        pieces.push(Piece::between((x - hi, q - high.1), (x - lo, q - low.1)));
         return;
     }
     let mut xi = lo;
@@ -180,26 +189,24 @@ pub fn interpolate(points: &[Vertex], y: f64) -> f64 {
     }
 }
 
-/// Steps a cursor walks forward in [`interpolate_near`] before it searches instead.
-const WALK: usize = 8;
-
 /// [`interpolate`] bit for bit, its piece found from `*hint` (the index found last, which it updates): a wheel
-/// moving forward finds its piece in a step or two; one that moved back or far ahead is searched for.
+/// moving forward finds its piece by galloping ahead from there (steps 1, 2, 4, … then a search within the last),
+/// in a few comparisons however many breakpoints it passed; one that moved back is searched for afresh.
 #[inline]
 pub fn interpolate_near(points: &[Vertex], y: f64, hint: &mut usize) -> f64 {
     let n = points.len();
     let mut k = (*hint).clamp(1, n - 1);
     if points[k - 1].0 <= y {
         // Every point before k is ≤ y, so the first one above y (interpolate's) is at k or after.
-        let mut walked = 0;
+        let mut step = 1;
+        let mut lo = k;
         while k < n - 1 && points[k].0 <= y {
-            k += 1;
-            walked += 1;
-            if walked == WALK {
-                k = (k + points[k..].partition_point(|p| p.0 <= y)).min(n - 1);
-                break;
-            }
+            lo = k + 1;
+            k = (k + step).min(n - 1);
+            step *= 2;
         }
+        // The first point above y lies in lo ..= k (or k is the last).
+        k = (lo + points[lo..k].partition_point(|p| p.0 <= y)).min(n - 1);
     } else {
         k = points.partition_point(|p| p.0 <= y).clamp(1, n - 1);
     }
