@@ -181,11 +181,15 @@ fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::me
     ] {
         // The spectral segments warm (they are the point contact's cost too); only w is made afresh.
         Road::new(&params, vehicle.wheelbase()).unwrap().heights(GENERATION_RUN, 0.0);
-        // What one instance holds then (its share of the store's w and the profile it made), bytes.
-        let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
-        road.set_envelope(Some(cam));
-        road.heights(GENERATION_RUN, 0.0);
-        let bytes = (road.cached_samples() * 8) as f64;
+        // What one instance holds for the cam then (its share of the store's w and the profile it sampled), bytes:
+        // the road's samples with the cam less those without.
+        let held = |envelope| {
+            let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
+            road.set_envelope(envelope);
+            road.heights(GENERATION_RUN, 0.0);
+            road.cached_samples()
+        };
+        let bytes = ((held(Some(cam)) - held(None)) * 8) as f64;
         SAMPLES
             .lock()
             .unwrap()

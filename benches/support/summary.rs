@@ -57,7 +57,7 @@ pub(super) fn summary(test_mode: bool) {
         m("step/envelope_generation_opencrg")
     );
     println!(
-        "   held by one instance with the cam (road samples and w, 8 bytes a value): Spectral {:.0} KiB, Belgian \
+        "   held by one instance for the cam (sampled profile and w, 8 bytes a value): Spectral {:.0} KiB, Belgian \
          block {:.0} KiB",
         m("memory/spectral") / 1024.0,
         m("memory/opencrg") / 1024.0
