@@ -82,7 +82,11 @@ fn push_cap(
     span: (f64, f64),
     cam: &Cam,
 ) {
-    let reach = cam.reach(q - q_min).min(cam.a * (1.0 - 1e-9));
+    // The cut to Cam::reach(q − q_min) only saves work; where both ends rise by less than q − q_min it cuts
+    // nothing (e rises with |ξ|), and its two powers are saved.
+    let (h, edge) = (q - q_min, cam.a * (1.0 - 1e-9));
+    let within = low.1.max(high.1) <= h && low.0.abs().max(high.0.abs()) <= edge;
+    let reach = if within { edge } else { cam.reach(h).min(edge) };
     let lo = low.0.max(-reach);
     let hi = high.0.min(reach);
     // The cap covers Y = x − ξ: only the part inside the span is needed.
