@@ -6,10 +6,12 @@ use std::time::Instant;
 use criterion::{Criterion, Throughput};
 
 use vehicle_ride::fmu::DEFAULT_SPEED;
+use vehicle_ride::ride::road::clear_shared_envelopes;
+use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, Road, RoadParams, Simulation, VehicleParams};
 
 use super::capi::{Fmu, Setting};
-use super::{record, COMM, H, STEPS_PER_COMM};
+use super::{record, COMM, H, SAMPLES, STEPS_PER_COMM};
 
 pub(super) fn bench_step(c: &mut Criterion) {
     let mut g = c.benchmark_group("step");
@@ -80,14 +82,19 @@ pub(super) fn bench_step(c: &mut Criterion) {
         });
     }
     // Spectral against OpenCRG with contact and stops off, same speed, same process: the roads' own cost, no events.
+    // The same two with the tandem-cam tyre: its cost per step against the point contact's.
     let mut linear = VehicleParams::default();
     linear.limits.unilateral_contact = false;
     linear.limits.stops = false;
-    for (id, road) in [
-        ("step/simulation_10ms_linear", RoadParams::default()),
-        ("step/simulation_10ms_opencrg_linear", belgian_block()),
+    let mut linear_cam = linear.clone();
+    linear_cam.tire.enveloping = Enveloping::TandemCam;
+    for (id, vehicle, road) in [
+        ("step/simulation_10ms_linear", &linear, RoadParams::default()),
+        ("step/simulation_10ms_opencrg_linear", &linear, belgian_block()),
+        ("step/simulation_10ms_linear_cam", &linear_cam, RoadParams::default()),
+        ("step/simulation_10ms_opencrg_linear_cam", &linear_cam, belgian_block()),
     ] {
-        let mut sim = Simulation::new(&linear, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
+        let mut sim = Simulation::new(vehicle, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
         let mut k = 0u64;
         for _ in 0..200 {
             k += 1;
@@ -104,6 +111,7 @@ pub(super) fn bench_step(c: &mut Criterion) {
             })
         });
     }
+    bench_envelope_generation(&mut g);
     g.throughput(Throughput::Elements(1));
     {
         let mut road = Road::new(&belgian_block(), VehicleParams::default().wheelbase()).unwrap();
@@ -156,6 +164,55 @@ pub(super) fn bench_step(c: &mut Criterion) {
         });
     }
     g.finish();
+}
+
+/// Metres driven by a first instance in `step/envelope_generation_*`.
+const GENERATION_RUN: f64 = 100.0;
+
+/// `step/envelope_generation_*`: a first instance (the shared envelope blocks emptied) drives
+/// [`GENERATION_RUN`] m, its heights read every 0.5 m, so nearly all of its time makes the cam's w; per metre.
+fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::measurement::WallTime>) {
+    let vehicle = VehicleParams::default();
+    let cam = vehicle.tandem_cam();
+    g.throughput(Throughput::Elements(GENERATION_RUN as u64));
+    for (id, params) in [
+        ("step/envelope_generation_spectral", RoadParams::default()),
+        ("step/envelope_generation_opencrg", belgian_block()),
+    ] {
+        // The spectral segments warm (they are the point contact's cost too); only w is made afresh.
+        Road::new(&params, vehicle.wheelbase()).unwrap().heights(GENERATION_RUN, 0.0);
+        // What one instance holds for the cam then (its share of the store's w and the profile it sampled), bytes:
+        // the road's samples with the cam less those without.
+        let held = |envelope| {
+            let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
+            road.set_envelope(envelope);
+            road.heights(GENERATION_RUN, 0.0);
+            road.cached_samples()
+        };
+        let bytes = ((held(Some(cam)) - held(None)) * 8) as f64;
+        SAMPLES
+            .lock()
+            .unwrap()
+            .insert(if id.ends_with("spectral") { "memory/spectral" } else { "memory/opencrg" }, vec![bytes]);
+        g.bench_function(&id[5..], |b| {
+            b.iter_custom(|iters| {
+                let mut total = std::time::Duration::ZERO;
+                for _ in 0..iters {
+                    clear_shared_envelopes();
+                    let start = Instant::now();
+                    let mut road = Road::new(&params, vehicle.wheelbase()).unwrap();
+                    road.set_envelope(Some(cam));
+                    let mut x = 0.0;
+                    while x <= GENERATION_RUN {
+                        black_box(road.heights(black_box(x), 0.0));
+                        x += 0.5;
+                    }
+                    total += start.elapsed();
+                }
+                record(id, iters, GENERATION_RUN as u64, total)
+            })
+        });
+    }
 }
 
 /// The OpenCRG road on the shipped Belgian block, track v = 0, repeated end to end.
