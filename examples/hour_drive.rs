@@ -10,6 +10,7 @@
 //!     --class C         ISO 8608 road class A … H (default C)
 //!     --kmh V           speed, km/h (default 60)
 //!     --only MODEL      `linear` or `contact`: run one model only (default: both, side by side)
+//!     --tyre MODEL      `point` or `cam`: tire.enveloping PointContact or TandemCam (default: the model's, TandemCam)
 //!
 //! Each drive runs twice, side by side: the linear model (tire.unilateralContact = suspension.stops = false: the
 //! model as it was before tyre contact and stops) and the default model with tyre contact and stops, which prints its events
@@ -48,8 +49,15 @@ fn main() {
             }
             "--kmh" => setting.speed = args.next().and_then(|v| v.parse::<f64>().ok()).expect("--kmh V") / 3.6,
             "--only" => only = args.next(),
+            "--tyre" => {
+                setting.enveloping = match args.next().as_deref() {
+                    Some("point") => 1,
+                    Some("cam") => 2,
+                    _ => panic!("--tyre point|cam"),
+                }
+            }
             "-h" | "--help" => {
-                println!("usage: hour_drive [--hours H] [--comm STEP] [--outputs] [--accumulate] [--class C] [--kmh V] [--only linear|contact]");
+                println!("usage: hour_drive [--hours H] [--comm STEP] [--outputs] [--accumulate] [--class C] [--kmh V] [--only linear|contact] [--tyre point|cam]");
                 return;
             }
             other => panic!("unknown argument {other} (see --help)"),

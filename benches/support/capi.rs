@@ -39,15 +39,22 @@ pub struct Setting {
     pub road_class: i32,
     pub speed: f64,
     pub linear: bool,
+    /// `tire.enveloping` (1 PointContact, 2 TandemCam), or 0 for the model's default.
+    pub enveloping: i32,
 }
 
 impl Setting {
-    pub const DEFAULT: Setting = Setting { road_class: 3, speed: DEFAULT_SPEED, linear: false };
+    pub const DEFAULT: Setting = Setting { road_class: 3, speed: DEFAULT_SPEED, linear: false, enveloping: 0 };
 
     pub fn label(&self) -> String {
         let class = ["A", "B", "C", "D", "E", "F", "G", "H"].get(self.road_class as usize - 1).copied().unwrap_or("?");
+        let tyre = match self.enveloping {
+            1 => ", point-contact tyre",
+            2 => ", enveloping tyre",
+            _ => "",
+        };
         format!(
-            "class {class}, {:.0} km/h, {}",
+            "class {class}, {:.0} km/h, {}{tyre}",
             self.speed * 3.6,
             if self.linear { "linear (contact and stops off)" } else { "contact and stops on" }
         )
@@ -101,6 +108,9 @@ impl Fmu {
         assert_eq!(unsafe { fmi2SetBoolean(self.0, flags.as_ptr(), 2, on.as_ptr()) }, OK);
         let class = setting.road_class;
         assert_eq!(unsafe { fmi2SetInteger(self.0, &vr("road.class"), 1, &class) }, OK);
+        if setting.enveloping != 0 {
+            assert_eq!(unsafe { fmi2SetInteger(self.0, &vr("tire.enveloping"), 1, &setting.enveloping) }, OK);
+        }
         self.set_real(vr("vehicle.speed"), setting.speed);
     }
 
