@@ -523,7 +523,7 @@ pub static INFO: ModelInfo = ModelInfo {
         can_get_and_set_fmu_state: true,
         can_serialize_fmu_state: true,
         provides_directional_derivative: true,
-        provides_adjoint_derivatives: false,
+        provides_adjoint_derivatives: true,
         might_return_early_from_do_step: true,
         provides_intermediate_update: true,
         can_return_early_after_intermediate_update: true,

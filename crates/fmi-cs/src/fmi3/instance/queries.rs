@@ -75,9 +75,28 @@ impl<M: Model> Instance<M> {
         })
     }
 
-    /// 3.0 Float64 value references as the table's Real ones.
+    /// 3.0 Float64 value references as the table's Real ones; a variable of another type is named.
     fn reals(&self, vrs: &[u32]) -> Result<Vec<u32>, Failure> {
-        vrs.iter().map(|&r| self.variable3(BaseType::Real, r).map(|v| v.value_reference)).collect()
+        vrs.iter()
+            .map(|&r| {
+                self.variable3(BaseType::Real, r).map(|v| v.value_reference).map_err(|unknown| {
+                    match self.any_variable3(r) {
+                        Some(v) => Failure::error(format!(
+                            "{} (value reference {r}) is not a Float64 variable: derivatives are of and with respect to continuous Float64 variables only.",
+                            v.name
+                        )),
+                        None => unknown,
+                    }
+                })
+            })
+            .collect()
+    }
+
+    /// The variable of any type with the 3.0 value reference `vr`.
+    fn any_variable3(&self, vr: u32) -> Option<&'static crate::fmi2::Variable<M>> {
+        [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String, BaseType::Binary]
+            .into_iter()
+            .find_map(|b| self.variable3(b, vr).ok())
     }
 
     fn require(on: bool, capability: &str) -> Result<(), Failure> {
@@ -166,9 +185,8 @@ impl<M: Model> Instance<M> {
     /// The 3.0 value references `vr` depends on (the table's direct dependencies of outputs on inputs; none for
     /// every other variable).
     fn dependencies_of(&self, vr: u32) -> Result<Vec<u32>, Failure> {
-        let v = [BaseType::Real, BaseType::Integer, BaseType::Boolean, BaseType::String, BaseType::Binary]
-            .into_iter()
-            .find_map(|b| self.variable3(b, vr).ok())
+        let v = self
+            .any_variable3(vr)
             .ok_or_else(|| Failure::error(format!("value reference {vr} is unknown: no variable has it.")))?;
         let variables = M::variables();
         Ok(v.dependencies
