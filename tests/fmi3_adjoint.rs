@@ -222,7 +222,7 @@ fn check_adjoint(steps: usize, rng: &mut Seeds) {
     // One adjoint against central differences of the outputs read from the instance (known j at x ± h, h the
     // unit probe step): exact for an affine dependence up to slope_error over h on each side.
     // In step mode this reads after a set without a step between, which the layer answers with the outputs at the
-    // new inputs (FMI 3.0 leaves that sequence to the FMU in step mode).
+    // new inputs; FMI 3.0 does not allow an importer that sequence in step mode, so this is a test-only check.
     let v = rng.vector(unknowns.len());
     let jtv = f.adjoint(&unknowns, &knowns, &v).unwrap();
     for (j, &k) in knowns.iter().enumerate() {
