@@ -203,6 +203,12 @@ export class Form {
     return out;
   }
 
+  // Whether a sent start value differs from the FMU's own (a field the page always sends may equal it).
+  differsFromFmu(name, value) {
+    const e = this.fields.get(name);
+    return !(e && e.f.alwaysSend && value === e.f.fmuStart);
+  }
+
   describe(name, value) {
     const e = this.fields.get(name);
     if (!e) return `${name} ${value}`;

@@ -161,7 +161,7 @@ function renderTable() {
     tr.dataset.run = String(r.id);
     if (r === state.selected) tr.className = "selected";
     const vals = r.columns ? ["comfort.seat.aw", "comfort.seat.vdv", "comfort.seat.mtvv", "comfort.seat.crestFactor"].map((n) => r.last(n).toPrecision(4)) : ["", "", "", ""];
-    const diff = Object.entries(r.startValues && r.columns ? r.startValues : r.requested || {}).map(([k, v]) => state.form.describe(k, v)).join("; ") || "none";
+    const diff = Object.entries(r.startValues && r.columns ? r.startValues : r.requested || {}).filter(([k, v]) => state.form.differsFromFmu(k, v)).map(([k, v]) => state.form.describe(k, v)).join("; ") || "none";
     tr.innerHTML = `<td><input type="checkbox" ${r.overlay ? "checked" : ""} ${r === state.selected ? "disabled" : ""} title="overlay on the selected run"></td>
       <td><span class="swatch" style="background:${r.color}"></span>#${r.id}${r.label ? ` <span class="label"></span>` : ""}</td>${vals.map((x) => `<td>${x}</td>`).join("")}
       <td>${r.columns ? reactionName(r.last("comfort.reaction")) : ""}</td><td>${r.columns ? liftOffs(r) : ""}</td>
@@ -221,7 +221,7 @@ function exportPng() {
     ctx.fillStyle = r.color;
     ctx.fillRect(pad, y - 10, 10, 10);
     ctx.fillStyle = "#1d2530";
-    const diff = Object.entries(r.startValues).map(([k, v]) => state.form.describe(k, v)).join("; ") || "none";
+    const diff = Object.entries(r.startValues).filter(([k, v]) => state.form.differsFromFmu(k, v)).map(([k, v]) => state.form.describe(k, v)).join("; ") || "none";
     const cells = [`#${r.id}`, r.last("comfort.seat.aw").toPrecision(4), r.last("comfort.seat.vdv").toPrecision(4),
       r.last("comfort.seat.mtvv").toPrecision(4), r.last("comfort.seat.crestFactor").toPrecision(3),
       reactionName(r.last("comfort.reaction")), diff];
