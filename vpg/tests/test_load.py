@@ -166,7 +166,9 @@ def test_a_client_that_stops_reading_pauses_its_drive_then_ends_it(small):
 def test_memory_of_a_drive_is_bounded_by_the_chunk(small):
     """A 120 s drive at 1 ms (120001 rows × the outputs): the server's peak growth stays within the chunk design's
     bound, a fraction of the run's size as float64 (fmpy's recorder, as tuples of Python floats, would keep several
-    times that)."""
+    times that). The drive uses the point-contact tyre: the enveloping tyre's cams' rest height is kept in the FMU's
+    process-wide store (about 5 kB per metre of new road, up to VEHICLE_RIDE_ROAD_CACHE_MIB, 32 MiB by default), a
+    cache of the library shared by every drive, not rows this drive holds."""
     before = rss(small)
     peak = [before]
     done = threading.Event()
@@ -178,7 +180,7 @@ def test_memory_of_a_drive_is_bounded_by_the_chunk(small):
 
     w = threading.Thread(target=watch, daemon=True)
     w.start()
-    r = drive(small.url, {}, 120.0, 0.001)
+    r = drive(small.url, {"tire.enveloping": 1}, 120.0, 0.001)
     done.set()
     w.join()
     assert r.end["status"] == "completed" and r.rows.shape[0] == 120001
