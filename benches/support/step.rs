@@ -86,6 +86,7 @@ pub(super) fn bench_step(c: &mut Criterion) {
     let mut linear = VehicleParams::default();
     linear.limits.unilateral_contact = false;
     linear.limits.stops = false;
+    linear.tire.enveloping = Enveloping::PointContact; // the reference, whatever the default tyre
     let mut linear_cam = linear.clone();
     linear_cam.tire.enveloping = Enveloping::TandemCam;
     for (id, vehicle, road) in [
