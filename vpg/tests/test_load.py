@@ -26,9 +26,11 @@ MAX_DRIVES = 2
 STALL_SECONDS = 3.0
 MB = 1 << 20
 # What one drive's rows may hold in the server, in chunks of FLUSH_ROWS rows × the columns as float64: the
-# QUEUE_CHUNKS handed over and not yet sent, the one being written (its frame and the frame's copy: 2), and the
-# one fmpy's recorder is filling (Python tuples of floats, about 4 × the float64 size: 4).
-CHUNKS_HELD = QUEUE_CHUNKS + 2 + 4
+# QUEUE_CHUNKS handed over and not yet sent, the one being written (3: the app's frame, the websockets library's
+# serialized copy of it — Frame.serialize writes the payload into a BytesIO — and what of it asyncio's transport
+# buffers while the socket is full), and the one fmpy's recorder is filling (Python tuples of floats, about 4 × the
+# float64 size: 4).
+CHUNKS_HELD = QUEUE_CHUNKS + 3 + 4
 # What a drive holds besides its rows (its FMU instance, thread and fmpy's objects), and the allocator's slack.
 DRIVE_FIXED = 8 * MB
 
@@ -37,9 +39,39 @@ def chunk_bytes(columns: int) -> int:
     return FLUSH_ROWS * columns * 8
 
 
-def drive_bound(columns: int) -> int:
-    """The most one drive may add to the server's memory by the chunk design, whatever its length."""
-    return CHUNKS_HELD * chunk_bytes(columns) + DRIVE_FIXED
+def drive_bound(columns: int, fixed: int = DRIVE_FIXED) -> int:
+    """The most one drive may add to the server's memory by the chunk design, whatever its length: its chunks and
+    `fixed`, what it holds besides its rows."""
+    return CHUNKS_HELD * chunk_bytes(columns) + fixed
+
+
+def peak_growth(server, start_values: dict, stop_time: float) -> tuple[int, DriveResult]:
+    """The server's peak resident growth over one drive at 1 ms, and the drive."""
+    before = rss(server)
+    peak = [before]
+    done = threading.Event()
+
+    def watch():
+        while not done.is_set():
+            peak[0] = max(peak[0], rss(server))
+            time.sleep(0.01)
+
+    w = threading.Thread(target=watch, daemon=True)
+    w.start()
+    r = drive(server.url, start_values, stop_time, 0.001)
+    done.set()
+    w.join()
+    return peak[0] - before, r
+
+
+@pytest.fixture(scope="module")
+def drive_fixed(small) -> int:
+    """What a drive holds besides its rows, measured rather than guessed: the largest peak growth of three 0.1 s
+    drives (101 rows, a fraction of one chunk): its FMU instance, thread, fmpy's objects and the allocator's slack;
+    at least DRIVE_FIXED."""
+    measured = max(peak_growth(small, {"tire.enveloping": 1}, 0.1)[0] for _ in range(3))
+    print(f"\na drive's memory besides its rows: {measured / MB:.1f} MB measured (at least {DRIVE_FIXED / MB:.0f} MB)")
+    return max(DRIVE_FIXED, measured)
 
 
 @pytest.fixture(scope="module")
@@ -134,14 +166,16 @@ def test_a_new_drive_on_the_same_socket_takes_the_place_of_its_own(small):
     other.stop()
 
 
-def test_a_client_that_stops_reading_pauses_its_drive_then_ends_it(small):
+def test_a_client_that_stops_reading_pauses_its_drive_then_ends_it(small, drive_fixed):
     """While paused, the server holds the drive's chunks in flight and no more: its memory is bounded by
-    FLUSH_ROWS × QUEUE_CHUNKS, not by the hour the drive asked for."""
+    FLUSH_ROWS × QUEUE_CHUNKS, not by the hour the drive asked for. Point-contact tyre, as in the next test: the
+    enveloping tyre's process-wide store is the library's cache, not the drive's."""
     before = rss(small)
     paused_peak = [0]
     # max_queue=1: the client's own reader stops taking frames off the socket once one waits unread
     with connect(ws_url(small.url), max_size=None, max_queue=1) as ws:
-        ws.send(json.dumps({"type": "drive", "startValues": {}, "stopTime": 3600, "outputInterval": 0.001}))
+        ws.send(json.dumps({"type": "drive", "startValues": {"tire.enveloping": 1}, "stopTime": 3600,
+                            "outputInterval": 0.001}))
         wait_for(lambda: get_json(small.url + "/api/health")["paused"] == 1, 60, "the unread drive pauses")
 
         def ended():
@@ -159,36 +193,22 @@ def test_a_client_that_stops_reading_pauses_its_drive_then_ends_it(small):
     growth = paused_peak[0] - before
     print(f"\nunread 1 ms drive paused after {r.rows.shape[0]} rows; server {before / MB:.0f} MB before, "
           f"{paused_peak[0] / MB:.0f} MB at most while paused (+{growth / MB:.1f} MB; the design's bound "
-          f"{drive_bound(columns) / MB:.1f} MB, the hour's rows {3600001 * columns * 8 / MB:.0f} MB)")
-    assert growth < drive_bound(columns)
+          f"{drive_bound(columns, drive_fixed) / MB:.1f} MB, the hour's rows {3600001 * columns * 8 / MB:.0f} MB)")
+    assert growth < drive_bound(columns, drive_fixed)
 
 
-def test_memory_of_a_drive_is_bounded_by_the_chunk(small):
+def test_memory_of_a_drive_is_bounded_by_the_chunk(small, drive_fixed):
     """A 120 s drive at 1 ms (120001 rows × the outputs): the server's peak growth stays within the chunk design's
     bound, a fraction of the run's size as float64 (fmpy's recorder, as tuples of Python floats, would keep several
     times that). The drive uses the point-contact tyre: the enveloping tyre's cams' rest height is kept in the FMU's
     process-wide store (about 5 kB per metre of new road, up to VEHICLE_RIDE_ROAD_CACHE_MIB, 32 MiB by default), a
     cache of the library shared by every drive, not rows this drive holds."""
-    before = rss(small)
-    peak = [before]
-    done = threading.Event()
-
-    def watch():
-        while not done.is_set():
-            peak[0] = max(peak[0], rss(small))
-            time.sleep(0.01)
-
-    w = threading.Thread(target=watch, daemon=True)
-    w.start()
-    r = drive(small.url, {"tire.enveloping": 1}, 120.0, 0.001)
-    done.set()
-    w.join()
+    growth, r = peak_growth(small, {"tire.enveloping": 1}, 120.0)
     assert r.end["status"] == "completed" and r.rows.shape[0] == 120001
     run_bytes = r.rows.nbytes
-    growth = peak[0] - before
-    bound = drive_bound(len(r.columns))
+    bound = drive_bound(len(r.columns), drive_fixed)
     print(f"\n120 s drive at 1 ms: {run_bytes / MB:.1f} MB of rows as float64; server grew by {growth / MB:.1f} MB "
-          f"at its peak ({before / MB:.0f} → {peak[0] / MB:.0f} MB; the design's bound {bound / MB:.1f} MB)")
+          f"at its peak (the design's bound {bound / MB:.1f} MB)")
     assert bound < run_bytes / 3  # the premise: the run is far larger than what the design lets a drive hold
     assert growth < bound
 
