@@ -14,6 +14,7 @@ use std::sync::{Arc, LazyLock};
 use crg::Track;
 
 use super::segment_store::{DEFAULT_LIMIT_MIB, LIMIT_VARIABLE};
+use super::w_block::WBlock;
 use crate::ride::shared_lru::{SharedLru, StoreStats};
 use crate::ride::tyre::{Cam, Vertex};
 
@@ -71,7 +72,7 @@ fn limit() -> usize {
     mib.unwrap_or(DEFAULT_LIMIT_MIB).saturating_mul(1 << 20)
 }
 
-pub(super) static BLOCKS: LazyLock<SharedLru<BlockKey, Vec<Vertex>>> = LazyLock::new(|| SharedLru::new(limit()));
+pub(super) static BLOCKS: LazyLock<SharedLru<BlockKey, WBlock>> = LazyLock::new(|| SharedLru::new(limit()));
 pub(super) static TRACKS: LazyLock<SharedLru<TrackKey, TrackEnvelope>> = LazyLock::new(|| SharedLru::new(limit()));
 
 /// Bytes of a list of vertices.

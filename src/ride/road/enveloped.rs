@@ -22,16 +22,18 @@ use serde::{Deserialize, Serialize};
 
 use super::envelope_store::{cam_bits, vertex_bytes, BlockKey, TrackEnvelope, TrackId, TrackKey, BLOCKS, TRACKS};
 use super::opencrg::{border_to_i32, OpenCrg};
+use super::smooth_block::smooth_block;
 use super::track_envelope::track_envelope;
+use super::w_block::WBlock;
 use super::{RoadParams, Source};
-use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, Vertex};
+use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, LinearPiece, TangentTable, Vertex};
 
 /// Length of a block of w and of the sampled profile, m.
-pub const BLOCK: f64 = 1.0;
+pub const BLOCK: f64 = 8.0;
 /// Largest distance (m) of a sampled smooth road's chords from the road.
 pub const SAMPLE_TOLERANCE: f64 = 2e-5;
 /// Most samples per block of a smooth road (a spacing of 0.1 mm).
-const MAX_SAMPLES: usize = 10_000;
+const MAX_SAMPLES: usize = 10_000 * BLOCK as usize;
 
 /// The tandem cam on a road, with the w it reads and where each cam read it last.
 #[derive(Clone, Debug, Serialize, Deserialize)]
@@ -49,24 +51,27 @@ struct Held {
     blocks: Blocks,
     /// An OpenCRG track's w, whole.
     track: Option<Arc<TrackEnvelope>>,
-    /// Where each cam [front rear cam, front front cam, rear rear cam, rear front cam] read w last.
+    /// Where each cam [front rear cam, front front cam, rear rear cam, rear front cam] read a track's w last.
     cursors: [Cursor; 4],
+    /// Each cam's block and piece of w on a generated road (a read from them is a read from its block).
+    readers: [BlockReader; 4],
+    /// The cam's tangent points for smooth roads, once looked up (`Some(None)`: the cam has no table).
+    tangents: Option<Option<Arc<TangentTable>>>,
 }
 
 #[derive(Clone, Debug, Default)]
 struct Blocks {
     /// Consecutive blocks of w's breakpoints, the first one's index.
     first: i64,
-    w: VecDeque<Arc<Vec<Vertex>>>,
+    w: VecDeque<Arc<WBlock>>,
     /// Consecutive blocks of profile vertices, the first one's index.
     first_vertices: i64,
     vertices: VecDeque<Vec<Vertex>>,
 }
 
-/// A cam's last piece of w: its block (generated roads), the piece's index, the track's period (OpenCRG).
+/// A cam's last piece of an OpenCRG track's w: the piece's index and the track's period.
 #[derive(Clone, Copy, Debug, Default)]
 struct Cursor {
-    block: i64,
     index: usize,
     period: crg::Cursor,
 }
@@ -113,25 +118,38 @@ impl Envelope {
     }
 
     /// w at the cams' distances `y` on a generated road, from its blocks (made or found as the wheels reach them).
+    #[inline]
     fn block_w(&mut self, source: &mut Source, road: &RoadParams, y: [f64; 4]) -> [f64; 4] {
+        let r = &mut self.held.readers;
+        match [r[0].read(y[0]), r[1].read(y[1]), r[2].read(y[2]), r[3].read(y[3])] {
+            [Some(a), Some(b), Some(c), Some(d)] => [a, b, c, d],
+            _ => self.block_w_found(source, road, y),
+        }
+    }
+
+    /// [`Envelope::block_w`] when a cam has left its block (or run far within it): each cam's block and piece,
+    /// the blocks the cams need held or made (and those behind dropped).
+    #[inline(never)]
+    fn block_w_found(&mut self, source: &mut Source, road: &RoadParams, y: [f64; 4]) -> [f64; 4] {
         let lo = block_of(y[0].min(y[2]));
         let hi = block_of(y[1].max(y[3]));
         self.ensure(source, road, lo, hi);
-        let b = &self.held.blocks;
+        let held = &mut self.held;
+        let b = &held.blocks;
         let mut out = [0.0; 4];
-        for ((o, y), c) in out.iter_mut().zip(y).zip(&mut self.held.cursors) {
-            let k = block_of(y);
-            if c.block != k {
-                *c = Cursor { block: k, index: 1, ..*c };
-            }
-            *o = interpolate_near(&b.w[(k - b.first) as usize], y, &mut c.index);
+        for (i, y) in y.into_iter().enumerate() {
+            let r = &mut held.readers[i];
+            out[i] = match r.read(y) {
+                Some(w) => w,
+                None => r.find(b.first, &b.w, y),
+            };
         }
         out
     }
 
     /// Holds blocks `lo ..= hi` of w, dropping those before `lo`.
     fn ensure(&mut self, source: &mut Source, road: &RoadParams, lo: i64, hi: i64) {
-        let b = &mut self.held.blocks;
+        let (b, tangents) = (&mut self.held.blocks, &mut self.held.tangents);
         if b.w.is_empty() || lo < b.first || lo > b.first + b.w.len() as i64 {
             b.w.clear();
             b.first = lo;
@@ -145,7 +163,11 @@ impl Envelope {
             let k = b.first + b.w.len() as i64;
             let key = BlockKey { road: road_key(road), cam: cam_bits(&cam), block: k };
             let vertices = (&mut b.first_vertices, &mut b.vertices);
-            let block = BLOCKS.get_or_insert_with(key, || block(source, vertices, &cam, k), |v| vertex_bytes(v));
+            let make = || {
+                let table = tangents.get_or_insert_with(|| TangentTable::shared(&cam));
+                block(source, vertices, table.as_deref(), &cam, k)
+            };
+            let block = BLOCKS.get_or_insert_with(key, make, WBlock::bytes);
             b.w.push_back(block);
         }
     }
@@ -154,7 +176,8 @@ impl Envelope {
     pub fn cached_samples(&self) -> usize {
         let b = &self.held.blocks;
         let track = self.held.track.as_ref().map_or(0, |t| t.points.len());
-        2 * (b.w.iter().map(|w| w.len()).sum::<usize>() + b.vertices.iter().map(Vec::len).sum::<usize>() + track)
+        let vertices = 2 * (b.vertices.iter().map(Vec::len).sum::<usize>() + track);
+        b.w.iter().map(|w| w.samples()).sum::<usize>() + vertices
     }
 }
 
@@ -165,15 +188,21 @@ fn road_key(p: &RoadParams) -> [u64; 8] {
     [p.generator as u64, u64::from(p.seed), r, wv, lo, hi, cut, 0]
 }
 
-/// Block `k` of w: its breakpoints over `[k B, (k + 1) B]` from the profile within a cam's length around it,
-/// whose vertex blocks `(first, blocks)` holds (made here as needed, those before dropped).
+/// Block `k` of w: its breakpoints over `[k B, (k + 1) B]`, by the tangent map on a smooth road where it holds
+/// (smooth_block.rs), else from the profile within a cam's length around it, whose vertex blocks
+/// `(first, blocks)` holds (made here as needed, those before dropped).
+#[inline(never)]
 fn block(
     source: &mut Source,
     (first, blocks): (&mut i64, &mut VecDeque<Vec<Vertex>>),
+    table: Option<&TangentTable>,
     cam: &Cam,
     k: i64,
-) -> Vec<Vertex> {
+) -> WBlock {
     let (y0, y1) = (k as f64 * BLOCK, (k + 1) as f64 * BLOCK);
+    if let Some(grid) = table.and_then(|t| smooth_block(source, cam, t, y0, y1)) {
+        return WBlock::Grid(grid);
+    }
     let a = cam.a;
     let (j0, j1) = (block_of(y0 - a - BLOCK * 1e-6), block_of(y1 + a) + 1);
     if blocks.is_empty() || j0 < *first || j0 > *first + blocks.len() as i64 {
@@ -197,7 +226,65 @@ fn block(
             profile.push(*first);
         }
     }
-    cam_envelope(&profile, y0, y1, cam)
+    WBlock::Breakpoints(cam_envelope(&profile, y0, y1, cam))
+}
+
+/// One cam's block of w and its piece there: a read on a grid block is an index and a multiply-add; on a
+/// breakpoint block, on the piece a multiply-add, a few pieces on a short forward scan; elsewhere
+/// [`BlockReader::find`] looks the piece up in its block. Either way the same bits.
+#[derive(Clone, Debug, Default)]
+struct BlockReader {
+    block: i64,
+    data: Option<Arc<WBlock>>,
+    piece: LinearPiece,
+    /// The piece's index in a breakpoint block, as [`LinearPiece::before`] takes it.
+    index: usize,
+}
+
+impl BlockReader {
+    /// w at `y` if it lies in its grid block, or on its piece or within a few pieces ahead in its breakpoint
+    /// block.
+    #[inline(always)]
+    fn read(&mut self, y: f64) -> Option<f64> {
+        match self.data.as_deref()? {
+            WBlock::Grid(g) => (y >= g.y0 && y < g.y1).then(|| g.at(y)),
+            WBlock::Breakpoints(points) => {
+                if self.piece.contains(y) {
+                    return Some(self.piece.at(y));
+                }
+                if y < self.piece.hi || y.is_nan() {
+                    return None;
+                }
+                let mut k = self.index;
+                for _ in 0..8 {
+                    k += 1;
+                    if points.get(k)?.0 > y {
+                        self.index = k;
+                        self.piece = LinearPiece::before(points, k);
+                        return Some(self.piece.at(y));
+                    }
+                }
+                None
+            }
+        }
+    }
+
+    /// w at `y` from its block among `blocks` (the first one's index `first`), which must hold it.
+    fn find(&mut self, first: i64, blocks: &VecDeque<Arc<WBlock>>, y: f64) -> f64 {
+        let k = block_of(y);
+        if self.block != k || self.data.is_none() {
+            let data = blocks[(k - first) as usize].clone();
+            *self = BlockReader { block: k, data: Some(data), index: 1, ..BlockReader::default() };
+        }
+        match self.data.as_deref().expect("set above") {
+            WBlock::Grid(g) => g.at(y),
+            WBlock::Breakpoints(points) => {
+                interpolate_near(points, y, &mut self.index);
+                self.piece = LinearPiece::before(points, self.index);
+                self.piece.at(y)
+            }
+        }
+    }
 }
 
 /// The block holding distance `y`.

@@ -49,6 +49,23 @@ impl Harmonic {
         Harmonic { components }
     }
 
+    /// `(q(x), q'(x))`.
+    pub fn value_and_slope(&self, x: f64) -> (f64, f64) {
+        self.components.iter().fold((0.0, 0.0), |(q, s), c| {
+            let k = std::f64::consts::TAU * c.frequency;
+            let (sin, cos) = (k * x + c.phase).sin_cos();
+            (q + c.amplitude * sin, s + c.amplitude * k * cos)
+        })
+    }
+
+    /// Upper bounds of |q'| and |q''|: `Σ a_k·2πn_k` and `Σ a_k·(2πn_k)²`.
+    pub fn slope_and_curvature_bounds(&self) -> (f64, f64) {
+        self.components.iter().fold((0.0, 0.0), |(s, m), c| {
+            let k = std::f64::consts::TAU * c.frequency;
+            (s + c.amplitude * k, m + c.amplitude * k * k)
+        })
+    }
+
     pub fn profile(&self, x: f64) -> f64 {
         self.components.iter().map(|c| c.amplitude * (std::f64::consts::TAU * c.frequency * x + c.phase).sin()).sum()
     }

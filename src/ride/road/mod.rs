@@ -31,8 +31,10 @@ mod opencrg;
 mod params;
 mod rng;
 mod segment_store;
+mod smooth_block;
 mod spectral;
 mod track_envelope;
+mod w_block;
 mod wiener;
 
 use serde::{Deserialize, Serialize};

@@ -56,6 +56,22 @@ impl Cam {
         ((self.a * (t * g).min(1.0)).copysign(s), self.b * (1.0 - g))
     }
 
+    /// The least curvature of the contour, `min e''(ξ)` over |ξ| < a (1/m): with
+    /// `e''(ξ) = (b/a²)(c − 1)·u^(c−2)·(1 − u^c)^(1/c − 2)`, u = |ξ|/a, it is where `u^c = (2 − c)/(c + 1)` for
+    /// 1 < c < 2, `b/a²` (at ξ = 0) for c = 2, and 0 (at ξ = 0) for c > 2.
+    pub fn min_curvature(&self) -> f64 {
+        let c = self.c;
+        if c > 2.0 {
+            return 0.0;
+        }
+        let uc = (2.0 - c) / (c + 1.0);
+        let scale = self.b / (self.a * self.a) * (c - 1.0);
+        if uc == 0.0 {
+            return scale;
+        }
+        scale * uc.powf((c - 2.0) / c) * (1.0 - uc).powf(1.0 / c - 2.0)
+    }
+
     /// The largest |ξ| at which the contour has risen by at most `h` ≥ 0 (`a` for h ≥ b): the inverse of
     /// [`Cam::rise`], `a·(1 − (1 − h/b)^c)^(1/c)`.
     pub fn reach(&self, h: f64) -> f64 {

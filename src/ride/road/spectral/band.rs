@@ -101,6 +101,22 @@ impl Band {
         }
     }
 
+    /// Blended values at grid indices `i0 ..= i1`, half by half.
+    pub(super) fn grid_range(&mut self, i0: i64, i1: i64) -> Vec<f64> {
+        let h = self.half_len();
+        let mut out = Vec::with_capacity((i1 - i0 + 1).max(0) as usize);
+        let mut i = i0;
+        while i <= i1 {
+            let j = i.div_euclid(h);
+            let end = i1.min(j * h + h - 1);
+            let start = self.half(j) * h as usize;
+            let (a, b) = ((i - j * h) as usize, (end - j * h) as usize);
+            out.extend_from_slice(&self.cache.blended[start + a..=start + b]);
+            i = end + 1;
+        }
+        out
+    }
+
     /// Blended value at grid index `i` (x = i dx).
     pub(super) fn grid(&mut self, i: i64) -> f64 {
         let h = self.half_len();

@@ -37,6 +37,52 @@ pub(super) fn cubic([a, b, c, d]: [f64; 4], t: f64) -> f64 {
     0.5 * (a + t * (b + t * (c + t * d)))
 }
 
+/// The Catmull-Rom cubics of consecutive cells of one sub-band: cell `first + n` spans
+/// `[(first + n)·dx, (first + n + 1)·dx]`, its profile `cubic(cubics[n], t)` at `t = x/dx − (first + n)`.
+pub struct Cells {
+    pub dx: f64,
+    pub first: i64,
+    pub cubics: Vec<[f64; 4]>,
+}
+
+impl Cells {
+    /// An upper bound of |q''| (1/m) over the cells: q'' = (c + 3 d t)/dx² is linear in each.
+    pub fn curvature_bound(&self) -> f64 {
+        let m = self.cubics.iter().fold(0.0f64, |m, &[_, _, c, d]| m.max(c.abs()).max((c + 3.0 * d).abs()));
+        m / (self.dx * self.dx)
+    }
+
+    /// An upper bound of |q'| (1): q' = ½ (b + 2 c t + 3 d t²)/dx.
+    pub fn slope_bound(&self) -> f64 {
+        let m = self.cubics.iter().fold(0.0f64, |m, &[_, b, c, d]| m.max(b.abs() + 2.0 * c.abs() + 3.0 * d.abs()));
+        0.5 * m / self.dx
+    }
+
+    /// Feeds `(x, q(x), q'(x))` at `k` evenly spaced points per cell, `x = (i + j/k)·dx`, over the cells `i`
+    /// holding `lo … hi` (which must lie within them), to `sink` until it returns true; `k = points(m)` for the
+    /// cell's bound m of |q''| (1/m).
+    #[inline]
+    pub fn feed(&self, lo: f64, hi: f64, points: impl Fn(f64) -> usize, mut sink: impl FnMut(f64, f64, f64) -> bool) {
+        let (i0, _) = grid_split(lo / self.dx);
+        let (i1, _) = grid_split(hi / self.dx);
+        let (n0, n1) = ((i0 - self.first) as usize, (i1 - self.first) as usize);
+        let (dx, inv_dx, inv_dx2) = (self.dx, 1.0 / self.dx, 1.0 / (self.dx * self.dx));
+        for (n, &p) in self.cubics[n0..=n1].iter().enumerate() {
+            let i = (self.first + (n0 + n) as i64) as f64;
+            let [_, b, c, d] = p;
+            let k = points(c.abs().max((c + 3.0 * d).abs()) * inv_dx2);
+            let inv_k = 1.0 / k as f64;
+            for j in 0..k {
+                let t = j as f64 * inv_k;
+                let slope = 0.5 * (b + t * (2.0 * c + 3.0 * d * t)) * inv_dx;
+                if sink((i + t) * dx, cubic(p, t), slope) {
+                    return;
+                }
+            }
+        }
+    }
+}
+
 #[cfg(test)]
 mod tests {
     use super::grid_split;

@@ -292,6 +292,24 @@ impl Spectral {
         bound
     }
 
+    /// The grid spacing of a road of one sub-band (m); `None` with several.
+    pub fn single_band_dx(&self) -> Option<f64> {
+        match &self.bands[..] {
+            [b] => Some(b.dx),
+            _ => None,
+        }
+    }
+
+    /// The cubics of the cells holding `[x0, x1]` on a road of one sub-band; `None` with several.
+    pub fn cells(&mut self, x0: f64, x1: f64) -> Option<interpolation::Cells> {
+        let [b] = &mut self.bands[..] else { return None };
+        let (i0, _) = interpolation::grid_split(x0 / b.dx);
+        let (i1, _) = interpolation::grid_split(x1 / b.dx);
+        let grid = b.grid_range(i0 - 1, i1 + 2);
+        let cubics = grid.windows(4).map(|p| interpolation::cubic_coefficients([p[0], p[1], p[2], p[3]])).collect();
+        Some(interpolation::Cells { dx: b.dx, first: i0, cubics })
+    }
+
     pub fn cached_samples(&self) -> usize {
         let band = |b: &Band| {
             let c = &b.cache;

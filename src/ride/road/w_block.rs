@@ -1,0 +1,49 @@
+//! One block of a generated road's w, as its reader reads it: on a uniform grid (smooth roads, by the tangent
+//! map) or as breakpoints (the general envelope).
+use crate::ride::tyre::Vertex;
+
+#[derive(Debug)]
+pub(super) enum WBlock {
+    Grid(Grid),
+    Breakpoints(Vec<Vertex>),
+}
+
+/// w at `y0 + i·(y1 − y0)/n`, i = 0 … n, read linearly.
+#[derive(Debug)]
+pub(super) struct Grid {
+    pub y0: f64,
+    pub y1: f64,
+    inv_h: f64,
+    w: Vec<f64>,
+}
+
+impl Grid {
+    /// The grid of the heights `w` (n + 1 ≥ 2 of them) over `[y0, y1]`.
+    pub fn new(y0: f64, y1: f64, w: Vec<f64>) -> Grid {
+        Grid { y0, y1, inv_h: (w.len() - 1) as f64 / (y1 - y0), w }
+    }
+
+    /// w at `y` in `[y0, y1]`: a function of y alone, so every reader gets the same bits.
+    #[inline(always)]
+    pub fn at(&self, y: f64) -> f64 {
+        let u = (y - self.y0) * self.inv_h;
+        // `as` saturates (and takes NaN to 0): the last interval for y1 itself.
+        let i = (u as usize).min(self.w.len() - 2);
+        let (w0, w1) = (self.w[i], self.w[i + 1]);
+        w0 + (u - i as f64) * (w1 - w0)
+    }
+}
+
+impl WBlock {
+    /// Values held (f64), for the memory bound.
+    pub fn samples(&self) -> usize {
+        match self {
+            WBlock::Grid(g) => g.w.len(),
+            WBlock::Breakpoints(p) => 2 * p.len(),
+        }
+    }
+
+    pub fn bytes(&self) -> usize {
+        8 * self.samples()
+    }
+}
