@@ -14,23 +14,25 @@ pub(super) struct Grid {
     pub y0: f64,
     pub y1: f64,
     inv_h: f64,
-    w: Vec<f64>,
+    /// Interval i: `[w_i, w_{i+1} − w_i]` (one load and one bounds check per read).
+    intervals: Vec<[f64; 2]>,
 }
 
 impl Grid {
     /// The grid of the heights `w` (n + 1 ≥ 2 of them) over `[y0, y1]`.
     pub fn new(y0: f64, y1: f64, w: Vec<f64>) -> Grid {
-        Grid { y0, y1, inv_h: (w.len() - 1) as f64 / (y1 - y0), w }
+        let intervals = w.windows(2).map(|p| [p[0], p[1] - p[0]]).collect();
+        Grid { y0, y1, inv_h: (w.len() - 1) as f64 / (y1 - y0), intervals }
     }
 
     /// w at `y` in `[y0, y1]`: a function of y alone, so every reader gets the same bits.
     #[inline(always)]
     pub fn at(&self, y: f64) -> f64 {
         let u = (y - self.y0) * self.inv_h;
-        // `as` saturates (and takes NaN to 0): the last interval for y1 itself.
-        let i = (u as usize).min(self.w.len() - 2);
-        let (w0, w1) = (self.w[i], self.w[i + 1]);
-        w0 + (u - i as f64) * (w1 - w0)
+        // `as i64` saturates (NaN to 0), the clamp takes y1 itself into the last interval.
+        let i = (u as i64).clamp(0, self.intervals.len() as i64 - 1) as usize;
+        let [w0, dw] = self.intervals[i];
+        w0 + (u - i as f64) * dw
     }
 }
 
@@ -38,7 +40,7 @@ impl WBlock {
     /// Values held (f64), for the memory bound.
     pub fn samples(&self) -> usize {
         match self {
-            WBlock::Grid(g) => g.w.len(),
+            WBlock::Grid(g) => 2 * g.intervals.len(),
             WBlock::Breakpoints(p) => 2 * p.len(),
         }
     }

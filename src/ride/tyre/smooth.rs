@@ -47,7 +47,7 @@ fn w_curvature_bound(curvature: f64, kappa: f64) -> Option<f64> {
     Some(curvature * kappa / (kappa - curvature))
 }
 
-/// w at the `n + 1` nodes `y0 + (y1 − y0)·i/n` from contact points `(x, q(x), q'(x))` in increasing x whose
+/// w at the `n + 1` nodes `y0 + i·(y1 − y0)/n` from contact points `(x, q(x), q'(x))` in increasing x whose
 /// images `Y = x − ξ*` start at or below y0 and reach y1; `None` if they do not, or if the images do not
 /// increase (the caller then uses the general envelope).
 pub fn tangent_map(
@@ -70,7 +70,8 @@ pub fn tangent_map(
 pub struct TangentMap<'a> {
     table: &'a TangentTable,
     y0: f64,
-    span: f64,
+    /// The nodes' spacing, (y1 − y0)/n.
+    step: f64,
     n: usize,
     /// The next node's distance.
     next: f64,
@@ -83,7 +84,8 @@ impl<'a> TangentMap<'a> {
     /// A map onto the `n + 1` nodes over `[y0, y1]`.
     pub fn new(table: &'a TangentTable, y0: f64, y1: f64, n: usize) -> TangentMap<'a> {
         let out = Vec::with_capacity(n + 1);
-        TangentMap { table, y0, span: y1 - y0, n, next: y0, prev: (f64::NAN, f64::NAN), out, failed: false }
+        let step = (y1 - y0) / n as f64;
+        TangentMap { table, y0, step, n, next: y0, prev: (f64::NAN, f64::NAN), out, failed: false }
     }
 
     /// Takes the contact point `(x, q(x), q'(x))`; `true` once no more are needed (or the map failed).
@@ -101,12 +103,16 @@ impl<'a> TangentMap<'a> {
             self.failed = true;
             return true;
         }
+        if self.next > p.0 {
+            return false;
+        }
+        let slope = (p.1 - a.1) / (p.0 - a.0);
         while self.next <= p.0 {
-            self.out.push(a.1 + (p.1 - a.1) * ((self.next - a.0) / (p.0 - a.0)));
+            self.out.push(a.1 + slope * (self.next - a.0));
             if self.out.len() > self.n {
                 return true;
             }
-            self.next = self.y0 + self.span * (self.out.len() as f64 / self.n as f64);
+            self.next = self.y0 + self.step * self.out.len() as f64;
         }
         false
     }
