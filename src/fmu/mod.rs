@@ -6,6 +6,7 @@ mod ride_model;
 mod run;
 mod start_advisories;
 mod start_probe;
+mod term_sizes;
 mod twins;
 mod unload;
 pub mod variables;
@@ -17,7 +18,7 @@ use start_probe::StartProbe;
 /// Gets of at least this many values evaluate every output at once (callgrind: all 25 signals and the comfort
 /// figures cost about as much as four outputs read one by one).
 const BATCH_READS_FROM: usize = 4;
-use run::Run;
+use run::{Reads, Run};
 
 use std::sync::OnceLock;
 
@@ -168,22 +169,16 @@ impl Model for RideModel {
             None => self.start(self.start_time).ok()?.rate_view(),
         };
         // Everything but the run is small; the run's view leaves out the road and the comfort buffers.
-        Some(Self {
-            vehicle: self.vehicle.clone(),
-            road: self.road.clone(),
-            internal_step: self.internal_step,
-            speed: self.speed,
-            height_input: self.height_input,
-            comfort_start: self.comfort_start,
-            speed_rate: self.speed_rate,
-            height_rate: self.height_rate,
-            start_time: self.start_time,
-            twins: self.twins,
-            sim: Run::started(view),
-            probe: StartProbe::default(),
-            resource_dir: self.resource_dir.clone(),
-            events_in_last_step: 0,
-        })
+        Some(self.with_run(Run::started(view)))
+    }
+
+    fn term_size_view(&self) -> Option<Self> {
+        let sim = match self.sim.get() {
+            Some(sim) => sim.clone(),
+            None => self.start(self.start_time).ok()?,
+        };
+        let reads = Reads { signals: term_sizes::signal_term_sizes(&sim), comfort: sim.comfort() };
+        Some(self.with_run(Run::with_reads(sim, reads)))
     }
 
     fn prepare_reads(&mut self, values: usize) {

@@ -112,6 +112,27 @@ pub(super) fn model_error(e: InvalidParameter) -> ModelError {
 }
 
 impl RideModel {
+    /// This model's parameters and inputs around another run (the views of [`crate::fmi2::Model`]: everything but
+    /// the run is small), without a start probe.
+    pub(super) fn with_run(&self, sim: Run) -> Self {
+        Self {
+            vehicle: self.vehicle.clone(),
+            road: self.road.clone(),
+            internal_step: self.internal_step,
+            speed: self.speed,
+            height_input: self.height_input,
+            comfort_start: self.comfort_start,
+            speed_rate: self.speed_rate,
+            height_rate: self.height_rate,
+            start_time: self.start_time,
+            twins: self.twins,
+            sim,
+            probe: StartProbe::default(),
+            resource_dir: self.resource_dir.clone(),
+            events_in_last_step: 0,
+        }
+    }
+
     /// Apply a change to the vehicle parameters if the changed one (`name`) keeps its rule; during a run the
     /// discretisation is rebuilt at once.
     pub fn set_vehicle(&mut self, name: &str, apply: impl FnOnce(&mut VehicleParams)) -> ModelResult {

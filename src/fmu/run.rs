@@ -36,6 +36,11 @@ impl Run {
         Self { sim: Some(sim), reads: None }
     }
 
+    /// A started run whose getters read `reads` (a view: [`crate::fmi2::Model::term_size_view`]).
+    pub fn with_reads(sim: Simulation, reads: Reads) -> Self {
+        Self { sim: Some(sim), reads: Some(reads) }
+    }
+
     /// Replaces the run (and drops what was stored).
     pub fn start(&mut self, sim: Simulation) {
         *self = Self::started(sim);

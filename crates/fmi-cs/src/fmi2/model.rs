@@ -459,4 +459,12 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     fn rate_view(&self) -> Option<Self> {
         None
     }
+
+    /// For the affinity test of the directional derivative: a model whose Real outputs read, through the table's
+    /// getters, as the size of what each is computed from now: the sum of the absolute values of the terms it
+    /// adds up (in its unit, at least its own magnitude). An output's rounding error is a few dozen ulps of that
+    /// size, however near 0 the terms cancel to. `None` (the default): each output's own magnitude.
+    fn term_size_view(&self) -> Option<Self> {
+        None
+    }
 }

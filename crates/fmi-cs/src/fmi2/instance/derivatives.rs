@@ -87,8 +87,10 @@ impl<M: Model> Instance<M> {
     /// Computed exactly where the dependence is affine, which holds for every output of a linear model with
     /// respect to its inputs: the model is probed at two points along the seed (`k + t·seed`, `k + 2t·seed`)
     /// on clones; an affine map gives `y(2t) − y(0) = 2 (y(t) − y(0))` to rounding, and then
-    /// `(y(t) − y(0))/t` is its exact directional derivative. A dependence that is not affine is refused
-    /// with an error rather than approximated.
+    /// `(y(t) − y(0))/t` is its exact directional derivative. "To rounding" is `1e-9` of the three values'
+    /// magnitudes plus 64 ulps of the size of the terms each value is computed from ([`Model::term_size_view`]):
+    /// an output whose terms cancel to about 0 (a pitch at a symmetric start) reads as rounding noise of its
+    /// terms, not of itself. A dependence that is not affine is refused with an error rather than approximated.
     pub fn get_directional_derivative(
         &mut self,
         unknowns: Arg<&[u32]>,
@@ -168,23 +170,34 @@ pub(crate) fn directional_derivative<M: Model>(
         .filter(|w| w.3 != 0.0)
         .map(|(_, get, _, d)| 1e-3 * get(model).abs().max(1.0) / d.abs())
         .fold(f64::INFINITY, f64::min);
-    let probe = |k: f64| -> Result<Vec<f64>, Failure> {
+    let probe = |k: f64| -> Result<M, Failure> {
         let mut m = model.clone();
         for (name, get, set, d) in &writers {
             let x = get(model) + k * t * d;
             set(&mut m, x).map_err(|e| Failure::error(format!("probing {name} = {x}: {e}")))?;
         }
-        Ok(readers.iter().map(|get| get(&m)).collect())
+        Ok(m)
     };
-    let y0: Vec<f64> = readers.iter().map(|get| get(model)).collect();
-    let (y1, y2) = (probe(1.0)?, probe(2.0)?);
-    for (i, ((a, b), c)) in y0.iter().zip(&y1).zip(&y2).enumerate() {
+    let (m1, m2) = (probe(1.0)?, probe(2.0)?);
+    let models = [model, &m1, &m2];
+    // The term sizes only where the values alone do not show the map affine (a view can cost a copy of the run).
+    let mut views: Option<[Option<M>; 3]> = None;
+    for (i, get) in readers.iter().enumerate() {
+        let [a, b, c] = models.map(get);
         let residual = (c - a - 2.0 * (b - a)).abs();
-        if residual > 1e-9 * (a.abs() + b.abs() + c.abs()) {
-            let name = M::variables()[index.find(BaseType::Real, unknowns[i]).expect("checked")].name;
-            return Err(Failure::error(format!(
-                "{name} does not depend affinely on the knowns here, so no exact directional derivative is provided."
-            )));
+        let relative = 1e-9 * (a.abs() + b.abs() + c.abs());
+        if residual > relative {
+            let views = views.get_or_insert_with(|| models.map(|m| m.term_size_view()));
+            let size = |k: usize, y: f64| views[k].as_ref().map_or(y.abs(), |v| get(v).abs().max(y.abs()));
+            // γ_n ≤ 64 ε for sums of up to 128 terms (Higham), on each value as the residual weighs it (1, −2, 1).
+            let rounding = 64.0 * f64::EPSILON * (size(0, a) + 2.0 * size(1, b) + size(2, c));
+            if residual > relative + rounding {
+                let name = M::variables()[index.find(BaseType::Real, unknowns[i]).expect("checked")].name;
+                return Err(Failure::error(format!(
+                    "{name} does not depend affinely on the knowns here, so no exact directional derivative is \
+                     provided."
+                )));
+            }
         }
         out[i] = (b - a) / t;
     }

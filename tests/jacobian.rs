@@ -1,0 +1,393 @@
+//! The whole Jacobian of the outputs with respect to the inputs, as a linearising importer asks for it (every output,
+//! every input, in initialization and in step mode), through both faces (fmi2GetDirectionalDerivative and
+//! fmi3GetDirectionalDerivative): answered for every seed, also where outputs are rounding noise about 0 (a car at
+//! rest on a raised road), equal to central differences of the outputs where the model is linear, and still refused
+//! for a dependence that is not affine.
+
+use std::ffi::{c_char, c_void, CStr};
+use std::ptr::null;
+
+use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Kind, Model, Variable};
+use fmi_cs::fmi3::types::{fmi3Instance, fmi3Status};
+use vehicle_ride::exports::*;
+use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
+use vehicle_ride::fmu::RideModel;
+use vehicle_ride::ride::Generator;
+
+/// How the instance starts: the nonlinear defaults (unilateral contact and stops) or the linear model, on the
+/// External road at `height` with the engine on or off.
+#[derive(Clone, Copy, Debug)]
+struct Setup {
+    linear: bool,
+    height: f64,
+    engine: bool,
+    /// 0: initialization mode; else step mode after this many steps of 0.25 s.
+    steps: usize,
+}
+
+/// The setups: each model in both modes, at rest on a raised road (every acceleration and the pitch cancel to about
+/// 0, the terms they add up do not) and with the engine shaking on the level road.
+fn setups() -> Vec<Setup> {
+    let mut all = Vec::new();
+    for linear in [false, true] {
+        for steps in [0, 3] {
+            all.push(Setup { linear, height: 0.05, engine: false, steps });
+            all.push(Setup { linear, height: 0.0, engine: true, steps });
+        }
+    }
+    all
+}
+
+/// An FMI face of the FMU: instances set up by name, values got and set, `J · seed` by value references of its own.
+trait Face: Sized {
+    fn vr(v: &Variable<RideModel>) -> u32;
+    fn new(setup: Setup) -> Self;
+    fn get(&self, vrs: &[u32]) -> Vec<f64>;
+    fn set(&self, vr: u32, x: f64);
+    /// `J · seed`, or the failed call's status with the sentence it logged (where the face captures it).
+    fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, String>;
+}
+
+fn named(name: &str) -> &'static Variable<RideModel> {
+    RideModel::variable_named(name).unwrap_or_else(|| panic!("no variable {name}"))
+}
+
+struct Fmi2(fmi2Component);
+
+impl Face for Fmi2 {
+    fn vr(v: &Variable<RideModel>) -> u32 {
+        v.value_reference
+    }
+    fn new(s: Setup) -> Self {
+        use vehicle_ride::fmi2::types::fmi2Status::fmi2OK as OK;
+        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
+        let c =
+            unsafe { fmi2Instantiate(c"j".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
+        assert!(!c.is_null());
+        let f = Fmi2(c);
+        assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
+        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, OK);
+        let vr = |n| named(n).value_reference;
+        assert_eq!(unsafe { fmi2SetInteger(c, &vr("road.generator"), 1, &(Generator::External as i32)) }, OK);
+        for n in ["tire.unilateralContact", "suspension.stops"].iter().filter(|_| s.linear) {
+            assert_eq!(unsafe { fmi2SetBoolean(c, &vr(n), 1, &0) }, OK);
+        }
+        f.set(vr("road.heightInput"), s.height);
+        if !s.engine {
+            f.set(vr("engine.unbalance"), 0.0);
+        }
+        if s.steps > 0 {
+            assert_eq!(unsafe { fmi2ExitInitializationMode(c) }, OK);
+        }
+        for k in 0..s.steps {
+            let status = unsafe { fmi2DoStep(c, 0.25 * k as f64, 0.25, 1) };
+            assert!(status == OK || status == fmi2Status::fmi2Warning, "{status:?}");
+        }
+        f
+    }
+    fn get(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut y = vec![f64::NAN; vrs.len()];
+        assert_eq!(unsafe { fmi2GetReal(self.0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr()) }, fmi2Status::fmi2OK);
+        y
+    }
+    fn set(&self, vr: u32, x: f64) {
+        assert_eq!(unsafe { fmi2SetReal(self.0, &vr, 1, &x) }, fmi2Status::fmi2OK, "set {vr} = {x}");
+    }
+    fn directional(&self, u: &[u32], k: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
+        let mut out = vec![f64::NAN; u.len()];
+        let s = unsafe {
+            fmi2GetDirectionalDerivative(
+                self.0,
+                u.as_ptr(),
+                u.len(),
+                k.as_ptr(),
+                k.len(),
+                seed.as_ptr(),
+                out.as_mut_ptr(),
+            )
+        };
+        if s == fmi2Status::fmi2OK {
+            Ok(out)
+        } else {
+            Err(format!("{s:?}"))
+        }
+    }
+}
+
+impl Drop for Fmi2 {
+    fn drop(&mut self) {
+        unsafe { fmi2FreeInstance(self.0) };
+    }
+}
+
+/// An FMI 3.0 instance and the messages it logged (the Vec boxed: the instance holds the address of the Vec itself).
+#[allow(clippy::box_collection)]
+struct Fmi3(fmi3Instance, Box<Vec<String>>);
+
+unsafe extern "C" fn capture(env: *mut c_void, _status: fmi3Status, _category: *const c_char, message: *const c_char) {
+    let log = unsafe { &mut *(env as *mut Vec<String>) };
+    log.push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
+}
+
+impl Face for Fmi3 {
+    fn vr(v: &Variable<RideModel>) -> u32 {
+        fmi3_value_reference(v)
+    }
+    fn new(s: Setup) -> Self {
+        const OK: fmi3Status = fmi3Status::fmi3OK;
+        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
+        let mut log = Box::new(Vec::new());
+        let env = (&mut *log as *mut Vec<String>).cast::<c_void>();
+        let c = unsafe {
+            fmi3InstantiateCoSimulation(
+                c"j".as_ptr(),
+                guid.as_ptr(),
+                null(),
+                false,
+                true,
+                false,
+                false,
+                null(),
+                0,
+                env,
+                Some(capture),
+                None,
+            )
+        };
+        assert!(!c.is_null());
+        let f = Fmi3(c, log);
+        assert_eq!(unsafe { fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) }, OK);
+        let vr = |n| fmi3_value_reference(named(n));
+        assert_eq!(unsafe { fmi3SetInt64(c, &vr("road.generator"), 1, &(Generator::External as i64), 1) }, OK);
+        for n in ["tire.unilateralContact", "suspension.stops"].iter().filter(|_| s.linear) {
+            assert_eq!(unsafe { fmi3SetBoolean(c, &vr(n), 1, &0, 1) }, OK);
+        }
+        f.set(vr("road.heightInput"), s.height);
+        if !s.engine {
+            f.set(vr("engine.unbalance"), 0.0);
+        }
+        if s.steps > 0 {
+            assert_eq!(unsafe { fmi3ExitInitializationMode(c) }, OK);
+        }
+        for k in 0..s.steps {
+            let (mut a, mut b, mut e, mut last) = (0u8, 0u8, 0u8, 0.0);
+            let status = unsafe { fmi3DoStep(c, 0.25 * k as f64, 0.25, true, &mut a, &mut b, &mut e, &mut last) };
+            assert!(status == OK || status == fmi3Status::fmi3Warning, "{status:?}");
+        }
+        f
+    }
+    fn get(&self, vrs: &[u32]) -> Vec<f64> {
+        let mut y = vec![f64::NAN; vrs.len()];
+        let s = unsafe { fmi3GetFloat64(self.0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr(), y.len()) };
+        assert_eq!(s, fmi3Status::fmi3OK);
+        y
+    }
+    fn set(&self, vr: u32, x: f64) {
+        assert_eq!(unsafe { fmi3SetFloat64(self.0, &vr, 1, &x, 1) }, fmi3Status::fmi3OK, "set {vr} = {x}");
+    }
+    fn directional(&self, u: &[u32], k: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
+        let mut out = vec![f64::NAN; u.len()];
+        let (n, ptr) = (out.len(), out.as_mut_ptr());
+        let s = unsafe {
+            fmi3GetDirectionalDerivative(
+                self.0,
+                u.as_ptr(),
+                u.len(),
+                k.as_ptr(),
+                k.len(),
+                seed.as_ptr(),
+                k.len(),
+                ptr,
+                n,
+            )
+        };
+        if s == fmi3Status::fmi3OK {
+            Ok(out)
+        } else {
+            Err(format!("{s:?}: {}", self.1.last().map_or("", String::as_str)))
+        }
+    }
+}
+
+impl Drop for Fmi3 {
+    fn drop(&mut self) {
+        unsafe { fmi3FreeInstance(self.0) };
+    }
+}
+
+fn real(v: &Variable<RideModel>) -> bool {
+    v.base_type() == BaseType::Real
+}
+
+/// The Real inputs (what a linearisation perturbs).
+fn inputs() -> Vec<&'static Variable<RideModel>> {
+    RideModel::variables().iter().filter(|v| real(v) && v.causality == Causality::Input).collect()
+}
+
+/// The Jacobian's unknowns: the Real outputs, and in initialization mode also the calculated parameters.
+fn unknowns(init: bool) -> Vec<&'static Variable<RideModel>> {
+    let unknown = |v: &Variable<RideModel>| {
+        v.causality == Causality::Output || (init && v.causality == Causality::CalculatedParameter)
+    };
+    RideModel::variables().iter().filter(|v| real(v) && unknown(v)).collect()
+}
+
+fn vrs<F: Face>(vars: &[&Variable<RideModel>]) -> Vec<u32> {
+    vars.iter().map(|v| F::vr(v)).collect()
+}
+
+/// Deterministic seeds in [−1, 1] (xorshift64*), so a failure replays.
+struct Seeds(u64);
+
+impl Seeds {
+    fn next(&mut self) -> f64 {
+        self.0 ^= self.0 >> 12;
+        self.0 ^= self.0 << 25;
+        self.0 ^= self.0 >> 27;
+        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
+        2.0 * (bits as f64 / (1u64 << 53) as f64) - 1.0
+    }
+    fn vector(&mut self, n: usize) -> Vec<f64> {
+        (0..n).map(|_| self.next()).collect()
+    }
+}
+
+/// Every output with respect to every input along `n` random seeds in each setup, on a fresh instance each (a
+/// refusal is an error, which ends its instance): the refusals, with the setup and the sentence.
+fn refusals<F: Face>(n: usize, rng: &mut Seeds) -> Vec<String> {
+    let knowns = vrs::<F>(&inputs());
+    let mut refused = Vec::new();
+    for setup in setups() {
+        let unknowns = vrs::<F>(&unknowns(setup.steps == 0));
+        for _ in 0..n {
+            let seed = rng.vector(knowns.len());
+            if let Err(e) = F::new(setup).directional(&unknowns, &knowns, &seed) {
+                refused.push(format!("{setup:?}, seed {seed:?}: {e}"));
+            }
+        }
+    }
+    refused
+}
+
+#[test]
+fn the_whole_jacobian_is_answered_for_every_seed_through_fmi2() {
+    let refused = refusals::<Fmi2>(25, &mut Seeds(0x9e37_79b9_7f4a_7c15));
+    assert!(refused.is_empty(), "{} refusals: {refused:#?}", refused.len());
+}
+
+#[test]
+fn the_whole_jacobian_is_answered_for_every_seed_through_fmi3() {
+    let refused = refusals::<Fmi3>(25, &mut Seeds(0x2545_f491_4f6c_dd1d));
+    assert!(refused.is_empty(), "{} refusals: {refused:#?}", refused.len());
+}
+
+/// The unit of a Real variable ("" without one), an angle counted as a length (the pitch moves the body's ends by
+/// its angle times lever arms of about a metre).
+fn unit(v: &Variable<RideModel>) -> String {
+    match v.kind {
+        Kind::Real { unit, .. } => unit.unwrap_or("").replace("rad", "m"),
+        _ => unreachable!("a Real"),
+    }
+}
+
+/// In the linear model, `J · seed` against central differences of the outputs read from the instance (each input at
+/// x ± h along the seed, h = 1 mm of road and 1 mm/s of speed over the seed's largest entry), in each linear setup
+/// along 10 seeds. Both are exact for an affine map up to the rounding of the terms an output adds up, over h: each
+/// entry within 1e-9 of the largest derivative of its unit in these setups (at rest every acceleration is about 0,
+/// and so are its derivatives; the terms are as large as with the car moving).
+/// In step mode this reads after a set without a step between, which the layer answers with the outputs at the new
+/// inputs (a test-only sequence: FMI 3.0 does not allow it to an importer in step mode).
+fn matches_central_differences<F: Face>(rng: &mut Seeds) {
+    let knowns = vrs::<F>(&inputs());
+    // (setup, output, J·seed, central difference)
+    let mut pairs = Vec::new();
+    for setup in setups().into_iter().filter(|s| s.linear) {
+        let outputs = unknowns(setup.steps == 0);
+        let unknowns = vrs::<F>(&outputs);
+        let f = F::new(setup);
+        let x = f.get(&knowns);
+        for _ in 0..10 {
+            let seed = rng.vector(knowns.len());
+            let jv = f.directional(&unknowns, &knowns, &seed).unwrap_or_else(|e| panic!("{setup:?}: {e}"));
+            let h = 1e-3 / seed.iter().fold(0.0, |m: f64, d| m.max(d.abs()));
+            let at = |sign: f64| {
+                knowns.iter().zip(&x).zip(&seed).for_each(|((&k, x), d)| f.set(k, x + sign * h * d));
+                f.get(&unknowns)
+            };
+            let (up, down) = (at(1.0), at(-1.0));
+            knowns.iter().zip(&x).for_each(|(&k, &x)| f.set(k, x));
+            let fd = up.iter().zip(&down).map(|(p, m)| (p - m) / (2.0 * h));
+            pairs.extend(outputs.iter().zip(jv).zip(fd).map(|((v, j), d)| (setup, *v, j, d)));
+        }
+    }
+    let largest = |u: &str| {
+        let same = pairs.iter().filter(|(_, v, _, _)| unit(v) == u);
+        same.fold(0.0, |m: f64, (_, _, j, d)| m.max(j.abs()).max(d.abs()))
+    };
+    assert!(largest("m/s2") > 1e3, "the axles' accelerations feel the road: {}", largest("m/s2"));
+    for (setup, v, j, d) in &pairs {
+        let tol = 1e-9 * largest(&unit(v));
+        assert!((j - d).abs() <= tol, "{setup:?} {}: J·seed {j} vs central difference {d} (±{tol})", v.name);
+    }
+}
+
+#[test]
+fn the_jacobian_is_the_central_difference_in_the_linear_model_through_fmi2() {
+    matches_central_differences::<Fmi2>(&mut Seeds(0x0123_4567_89ab_cdef));
+}
+
+#[test]
+fn the_jacobian_is_the_central_difference_in_the_linear_model_through_fmi3() {
+    matches_central_differences::<Fmi3>(&mut Seeds(0xfedc_ba98_7654_3210));
+}
+
+/// At the start with the engine shaking, the engine's periodic response and the body's heave (a few µm: as small as
+/// the rounding noise the floor admits elsewhere is not) curve with the mount stiffness and the body mass: refused,
+/// with the one sentence, through both faces.
+#[test]
+fn a_dependence_that_is_not_affine_is_still_refused() {
+    let setup = Setup { linear: false, height: 0.0, engine: true, steps: 0 };
+    for (output, parameter) in [("engine.mountTravel", "engine.mountStiffness"), ("body.heave", "body.mass")] {
+        let f = Fmi3::new(setup);
+        let y = f.get(&[Fmi3::vr(named(output))])[0];
+        assert!(y.abs() < 1e-4, "{output} = {y} is small");
+        let r = f.directional(&[Fmi3::vr(named(output))], &[Fmi3::vr(named(parameter))], &[1.0]);
+        let says = format!("{output} does not depend affinely on the knowns here");
+        assert!(r.as_ref().is_err_and(|e| e.starts_with("fmi3Error") && e.contains(&says)), "{output}: {r:?}");
+        let f = Fmi2::new(setup);
+        let r = f.directional(&[Fmi2::vr(named(output))], &[Fmi2::vr(named(parameter))], &[1.0]);
+        assert_eq!(r, Err("fmi2Error".to_owned()), "{output}");
+    }
+}
+
+/// The value of the Real variable `name` of `m`.
+fn value(m: &RideModel, name: &str) -> f64 {
+    match named(name).kind {
+        Kind::Real { get, .. } => get(m),
+        _ => unreachable!("a Real"),
+    }
+}
+
+/// At rest on a road 5 cm up, the pitch and the front axle's acceleration cancel to about 0, but the view reads the
+/// size of their terms: the pitch is solved together with the heave, which is the road's 5 cm; the axle's
+/// acceleration adds the tyres' 2 k_t h / m_axle from the road height to the opposite pull of their compression.
+#[test]
+fn the_term_sizes_are_those_of_the_terms_not_of_their_sum() {
+    let mut m = RideModel::default();
+    let Kind::Enumeration { set: Some(generator), .. } = named("road.generator").kind else { unreachable!() };
+    generator(&mut m, Generator::External as i32).unwrap();
+    for (name, x) in [("road.heightInput", 0.05), ("engine.unbalance", 0.0)] {
+        let Kind::Real { set: Some(set), .. } = named(name).kind else { unreachable!("{name} is settable") };
+        set(&mut m, x).unwrap();
+    }
+    let view = m.term_size_view().expect("the model sizes its terms");
+    let p = vehicle_ride::ride::VehicleParams::default();
+    let tyres = 2.0 * p.tire.stiffness() * 0.05 / p.front_axle_mass;
+    let (pitch, accel) = ("body.pitch", "axle.front.acceleration");
+    assert!(value(&m, pitch).abs() < 1e-15 && value(&m, accel).abs() < 1e-9, "at rest");
+    assert!(value(&view, pitch) >= 0.05 && value(&view, pitch) < 0.1, "{}", value(&view, pitch));
+    assert!(value(&view, accel) >= tyres && value(&view, accel) < 10.0 * tyres, "{} vs {tyres}", value(&view, accel));
+    for v in unknowns(false) {
+        assert!(value(&view, v.name) >= value(&m, v.name).abs(), "{}: a size is at least the value", v.name);
+    }
+}
