@@ -1,5 +1,6 @@
 //! The FMU's run together with the values its getters read from it: the run can only be changed through
 //! [`Run::get_mut`] or [`Run::start`], and both drop the stored values, so a store can never be older than the run.
+//! A view ([`Run::with_reads`]) stores other values than the run's own on purpose: its getters read those.
 
 use serde::{Deserialize, Serialize};
 
@@ -36,7 +37,8 @@ impl Run {
         Self { sim: Some(sim), reads: None }
     }
 
-    /// A started run whose getters read `reads` (a view: [`crate::fmi2::Model::term_size_view`]).
+    /// A started run whose getters read `reads` instead of its own values, until it changes (the term-size view of
+    /// [`crate::fmi2::Model::term_size_view`]).
     pub fn with_reads(sim: Simulation, reads: Reads) -> Self {
         Self { sim: Some(sim), reads: Some(reads) }
     }
