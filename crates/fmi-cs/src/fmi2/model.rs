@@ -412,9 +412,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     /// its outputs at once and answer its getters from what it stored. Default: nothing.
     ///
     /// The layer calls nothing on the model between this hook and the getters, but it is called on the instance's
-    /// own model only, never on a [`Model::rate_view`], a probe or a snapshot, and a direct Rust caller may never
-    /// call it: a model that stores values must make every `&mut` path that changes what the getters read drop
-    /// them, so that its getters answer the same with and without the store.
+    /// own model and on the directional derivative's probes only (after their knowns are set), never on a
+    /// [`Model::rate_view`], a term-size view or a snapshot, and a direct Rust caller may never call it: a model
+    /// that stores values must make every `&mut` path that changes what the getters read drop them, so that its
+    /// getters answer the same with and without the store.
     ///
     /// `values` is how many values the first of those gets asks for (0 if its array is NULL): a host reading one
     /// or two outputs per step gains nothing from evaluating all of them, and a model may skip the work then.

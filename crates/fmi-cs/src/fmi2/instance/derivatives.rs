@@ -176,6 +176,8 @@ pub(crate) fn directional_derivative<M: Model>(
             let x = get(model) + k * t * d;
             set(&mut m, x).map_err(|e| Failure::error(format!("probing {name} = {x}: {e}")))?;
         }
+        // All the unknowns are read next, as by a get of that many values.
+        m.prepare_reads(readers.len());
         Ok(m)
     };
     let (m1, m2) = (probe(1.0)?, probe(2.0)?);
