@@ -88,9 +88,10 @@ impl<M: Model> Instance<M> {
     /// respect to its inputs: the model is probed at two points along the seed (`k + t·seed`, `k + 2t·seed`)
     /// on clones; an affine map gives `y(2t) − y(0) = 2 (y(t) − y(0))` to rounding, and then
     /// `(y(t) − y(0))/t` is its exact directional derivative. "To rounding" is `1e-9` of the three values'
-    /// magnitudes plus 64 ulps of the size of the terms each value is computed from ([`Model::term_size_view`]):
-    /// an output whose terms cancel to about 0 (a pitch at a symmetric start) reads as rounding noise of its
-    /// terms, not of itself. A dependence that is not affine is refused with an error rather than approximated.
+    /// magnitudes plus 64 ε times the size of the terms each value adds up ([`Model::term_size_view`], read only
+    /// where the values alone fail): an output whose terms cancel to about 0 (a pitch at a symmetric start) reads
+    /// as rounding noise of its terms, not of itself. A dependence that is not affine is refused with an error
+    /// rather than approximated.
     pub fn get_directional_derivative(
         &mut self,
         unknowns: Arg<&[u32]>,
