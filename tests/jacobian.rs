@@ -360,6 +360,40 @@ fn a_dependence_that_is_not_affine_is_still_refused() {
     }
 }
 
+/// In step mode at rest, the road dropped 0.5 mm less than the front tyres' static compression: the tyres touch
+/// it with 0.5 mm to spare, and the probes 1 and 2 mm further down lift them off. Through the unilateral contact
+/// the front tyre load is not affine there: refused, through both faces. The linear tyre pulls as it pushes: the
+/// load's derivative is the tyres' stiffness 2 k_t.
+#[test]
+fn the_tyre_load_across_the_contact_is_refused_and_the_linear_tyre_answered() {
+    let p = vehicle_ride::ride::VehicleParams::default();
+    let kt = 2.0 * p.tire.stiffness();
+    let static_load = p.static_axle_loads()[0];
+    let drop = -(static_load / kt - 0.5e-3);
+    let (load, height) = (named("tire.front.load"), named("road.heightInput"));
+    for linear in [false, true] {
+        let setup = Setup { linear, height: 0.0, engine: false, steps: 3 };
+        let (f3, f2) = (Fmi3::new(setup), Fmi2::new(setup));
+        f3.set(Fmi3::vr(height), drop);
+        f2.set(Fmi2::vr(height), drop);
+        let touching = f3.get(&[Fmi3::vr(load)])[0];
+        let want = kt * 0.5e-3 - static_load;
+        assert!((touching - want).abs() < 1e-6 * static_load, "{touching} vs {want}: on the road, 0.5 mm to spare");
+        let r3 = f3.directional(&[Fmi3::vr(load)], &[Fmi3::vr(height)], &[-1.0]);
+        let r2 = f2.directional(&[Fmi2::vr(load)], &[Fmi2::vr(height)], &[-1.0]);
+        if linear {
+            for r in [r3, r2] {
+                let d = r.expect("the linear tyre is affine")[0];
+                assert!((d + kt).abs() <= 1e-9 * kt, "{d} vs -2 k_t = {}", -kt);
+            }
+        } else {
+            let says = "tire.front.load does not depend affinely on the knowns here";
+            assert!(r3.as_ref().is_err_and(|e| e.starts_with("fmi3Error") && e.contains(says)), "{r3:?}");
+            assert_eq!(r2, Err("fmi2Error".to_owned()));
+        }
+    }
+}
+
 /// The value of the Real variable `name` of `m`.
 fn value(m: &RideModel, name: &str) -> f64 {
     match named(name).kind {
