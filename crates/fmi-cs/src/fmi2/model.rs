@@ -412,9 +412,10 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     /// its outputs at once and answer its getters from what it stored. Default: nothing.
     ///
     /// The layer calls nothing on the model between this hook and the getters, but it is called on the instance's
-    /// own model only, never on a [`Model::rate_view`], a probe or a snapshot, and a direct Rust caller may never
-    /// call it: a model that stores values must make every `&mut` path that changes what the getters read drop
-    /// them, so that its getters answer the same with and without the store.
+    /// own model and on the directional derivative's probes only (after their knowns are set), never on a
+    /// [`Model::rate_view`], a term-size view or a snapshot, and a direct Rust caller may never call it: a model
+    /// that stores values must make every `&mut` path that changes what the getters read drop them, so that its
+    /// getters answer the same with and without the store.
     ///
     /// `values` is how many values the first of those gets asks for (0 if its array is NULL): a host reading one
     /// or two outputs per step gains nothing from evaluating all of them, and a model may skip the work then.
@@ -457,6 +458,14 @@ pub trait Model: Default + Clone + Serialize + DeserializeOwned + Send + 'static
     /// `fmi2GetRealOutputDerivatives` (first order): a model whose Real outputs read, through the table's
     /// getters, as the time derivatives of this model's outputs now. `None`: not provided.
     fn rate_view(&self) -> Option<Self> {
+        None
+    }
+
+    /// For the affinity test of the directional derivative: a model whose Real outputs read, through the table's
+    /// getters, as the size of what each is computed from now: the sum of the absolute values of the terms it
+    /// adds up (in its unit, at least its own magnitude). An output's rounding error is a few dozen ulps of that
+    /// size, however near 0 the terms cancel to. `None` (the default): each output's own magnitude.
+    fn term_size_view(&self) -> Option<Self> {
         None
     }
 }
