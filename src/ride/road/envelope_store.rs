@@ -4,8 +4,8 @@
 //! Generated roads (Spectral, Harmonic, Wiener) are endless: their w is kept in blocks of
 //! [`BLOCK`](super::enveloped::BLOCK) m of distance, each a pure function of its [`BlockKey`] (the road's
 //! parameters, the cam, the block's index), so a block from the store has the bits its instance would compute. An
-//! OpenCRG track is finite: its w is made for the whole track at once ([`TrackEnvelope`]) and kept beside the
-//! track (the key holds the track itself, so it lives while its w does). Both stores hold at most
+//! OpenCRG track is finite: its w is made for the whole track at once, and from it each axle's q_eff
+//! ([`TrackProfile`]), kept beside the track (the key holds the track itself, so it lives while they do). Both stores hold at most
 //! [`DEFAULT_LIMIT_MIB`](super::DEFAULT_LIMIT_MIB) MiB each, or what [`LIMIT_VARIABLE`] says, and evict the least
 //! recently used entry.
 use std::hash::{Hash, Hasher};
@@ -14,6 +14,7 @@ use std::sync::{Arc, LazyLock};
 use crg::Track;
 
 use super::segment_store::{DEFAULT_LIMIT_MIB, LIMIT_VARIABLE};
+use super::track_effective::TrackProfile;
 use crate::ride::shared_lru::{SharedLru, StoreStats};
 use crate::ride::tyre::{Cam, Vertex};
 
@@ -31,7 +32,7 @@ pub(super) struct BlockKey {
     pub block: i64,
 }
 
-/// The track a [`TrackEnvelope`] belongs to, by identity: every instance on one read of a CRG file shares its
+/// The track a [`TrackProfile`] belongs to, by identity: every instance on one read of a CRG file shares its
 /// `Arc<Track>`; holding it keeps its address from being reused while the entry lives.
 #[derive(Clone, Debug)]
 pub(super) struct TrackId(pub Arc<Track>);
@@ -48,22 +49,14 @@ impl Hash for TrackId {
     }
 }
 
-/// Everything a track's w depends on: the track, the border mode (its FMI value) and the cam.
+/// Everything a track's w depends on: the track, the border mode (its FMI value) and the cam; and an axle's q_eff
+/// besides on its cams' spacing (`spacing`: its bits, those of 0.0 for w itself).
 #[derive(Clone, Debug, PartialEq, Eq, Hash)]
 pub(super) struct TrackKey {
     pub track: TrackId,
     pub border: i32,
     pub cam: [u64; 3],
-}
-
-/// A track's w in the track's own u (m): breakpoints over `[lo, hi]`; beyond them w is `period`-periodic
-/// (Repeat, Reflect) or constant, `outside` = [below lo, above hi] (Keep, Zero: the road is flat there).
-#[derive(Debug)]
-pub(super) struct TrackEnvelope {
-    pub points: Vec<Vertex>,
-    pub lo: f64,
-    pub period: Option<f64>,
-    pub outside: [f64; 2],
+    pub spacing: u64,
 }
 
 fn limit() -> usize {
@@ -72,7 +65,7 @@ fn limit() -> usize {
 }
 
 pub(super) static BLOCKS: LazyLock<SharedLru<BlockKey, Vec<Vertex>>> = LazyLock::new(|| SharedLru::new(limit()));
-pub(super) static TRACKS: LazyLock<SharedLru<TrackKey, TrackEnvelope>> = LazyLock::new(|| SharedLru::new(limit()));
+pub(super) static TRACKS: LazyLock<SharedLru<TrackKey, TrackProfile>> = LazyLock::new(|| SharedLru::new(limit()));
 
 /// Bytes of a list of vertices.
 pub(super) fn vertex_bytes(v: &[Vertex]) -> usize {

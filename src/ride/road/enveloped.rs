@@ -14,14 +14,16 @@
 //! alone, so a block from the store or computed again (a restored FMU state starts without them) has the same
 //! bits. An instance holds the blocks from the rear wheel's rear cam to the front wheel's front cam: its memory
 //! grows with the wheelbase, not with the distance driven. OpenCRG: w of the whole track, once per track and cam
-//! (track_envelope.rs), held by each instance on it: memory grows with the track's length.
+//! (track_envelope.rs), and from it each axle's q_eff, once per track, cam and spacing (track_effective.rs), which
+//! each instance on it holds and reads with one lookup per wheel: memory grows with the track's length.
 use std::collections::VecDeque;
 use std::sync::Arc;
 
 use serde::{Deserialize, Serialize};
 
-use super::envelope_store::{cam_bits, vertex_bytes, BlockKey, TrackEnvelope, TrackId, TrackKey, BLOCKS, TRACKS};
+use super::envelope_store::{cam_bits, vertex_bytes, BlockKey, TrackId, TrackKey, BLOCKS, TRACKS};
 use super::opencrg::{border_to_i32, OpenCrg};
+use super::track_effective::TrackProfile;
 use super::track_envelope::track_envelope;
 use super::{RoadParams, Source};
 use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, Vertex};
@@ -47,10 +49,19 @@ pub(super) struct Envelope {
 #[derive(Clone, Debug, Default)]
 struct Held {
     blocks: Blocks,
-    /// An OpenCRG track's w, whole.
-    track: Option<Arc<TrackEnvelope>>,
-    /// Where each cam [front rear cam, front front cam, rear rear cam, rear front cam] read w last.
+    /// An OpenCRG track's q_eff per axle, whole.
+    track: Option<HeldTrack>,
+    /// Where each cam [front rear cam, front front cam, rear rear cam, rear front cam] read w last (generated roads).
     cursors: [Cursor; 4],
+}
+
+/// Each axle's q_eff on an OpenCRG track [front, rear], the spacings they were made for (bits), and where each
+/// read its period last.
+#[derive(Clone, Debug)]
+struct HeldTrack {
+    effective: [Arc<TrackProfile>; 2],
+    spacing: [u64; 2],
+    periods: [crg::Cursor; 2],
 }
 
 #[derive(Clone, Debug, Default)]
@@ -63,12 +74,11 @@ struct Blocks {
     vertices: VecDeque<Vec<Vertex>>,
 }
 
-/// A cam's last piece of w: its block (generated roads), the piece's index, the track's period (OpenCRG).
+/// A cam's last piece of w on a generated road: its block, the piece's index.
 #[derive(Clone, Copy, Debug, Default)]
 struct Cursor {
     block: i64,
     index: usize,
-    period: crg::Cursor,
 }
 
 impl Envelope {
@@ -87,29 +97,56 @@ impl Envelope {
     /// Effective heights [front, rear] for the wheels at `x` = [front, rear] on `source`, a road made from `road`.
     #[inline]
     pub fn heights(&mut self, source: &mut Source, road: &RoadParams, x: [f64; 2]) -> [f64; 2] {
+        if let Source::OpenCrg(c) = source {
+            return self.track_heights(c, x);
+        }
         let half = self.params.spacing.map(|l| 0.5 * l);
         let y = [x[0] - half[0], x[0] + half[0], x[1] - half[1], x[1] + half[1]];
-        let w = match source {
-            Source::OpenCrg(c) => self.track_w(c, y),
-            _ => self.block_w(source, road, y),
-        };
+        let w = self.block_w(source, road, y);
         [0.5 * (w[0] + w[1]), 0.5 * (w[2] + w[3])]
     }
 
-    /// w at the cams' distances `y` on an OpenCRG track, from the track's w (made or found at the first call).
-    fn track_w(&mut self, road: &OpenCrg, y: [f64; 4]) -> [f64; 4] {
-        let (track, border, u_start) = road.track();
-        let cam = self.params.cam;
-        let held = &mut self.held;
-        let w = held.track.get_or_insert_with(|| {
-            let key = TrackKey { track: TrackId(track.clone()), border: border_to_i32(border), cam: cam_bits(&cam) };
-            TRACKS.get_or_insert_with(key, || track_envelope(road, &cam), |t| vertex_bytes(&t.points))
-        });
-        let mut out = [0.0; 4];
-        for ((o, y), c) in out.iter_mut().zip(y).zip(&mut held.cursors) {
-            *o = w.at(u_start + y, &mut c.index, &mut c.period);
+    /// Effective heights at the wheels' distances `x` on an OpenCRG track, from each axle's q_eff along the whole
+    /// track (made or found at the first call, and again if the spacing moved).
+    #[inline]
+    fn track_heights(&mut self, road: &OpenCrg, x: [f64; 2]) -> [f64; 2] {
+        let spacing = self.params.spacing.map(f64::to_bits);
+        if self.held.track.as_ref().is_none_or(|t| t.spacing != spacing) {
+            self.held.track = Some(self.track_effective(road, spacing));
+        }
+        let u_start = road.track().2;
+        let held = self.held.track.as_mut().expect("set above");
+        let mut out = [0.0; 2];
+        for ((o, x), (q, period)) in out.iter_mut().zip(x).zip(held.effective.iter().zip(&mut held.periods)) {
+            *o = q.at(u_start + x, period);
         }
         out
+    }
+
+    /// Each axle's q_eff on the track of `road` for the cams' `spacing` (bits), from the shared store (made there
+    /// from the track's w, itself made or found there).
+    #[cold]
+    fn track_effective(&self, road: &OpenCrg, spacing: [u64; 2]) -> HeldTrack {
+        let (track, border, _) = road.track();
+        let cam = self.params.cam;
+        let key = |spacing: f64| TrackKey {
+            track: TrackId(track.clone()),
+            border: border_to_i32(border),
+            cam: cam_bits(&cam),
+            spacing: spacing.to_bits(),
+        };
+        let effective = spacing.map(|bits| {
+            let spacing = f64::from_bits(bits);
+            TRACKS.get_or_insert_with(
+                key(spacing),
+                || {
+                    let w = TRACKS.get_or_insert_with(key(0.0), || track_envelope(road, &cam), TrackProfile::bytes);
+                    w.effective(spacing)
+                },
+                TrackProfile::bytes,
+            )
+        });
+        HeldTrack { effective, spacing, periods: [crg::Cursor::default(); 2] }
     }
 
     /// w at the cams' distances `y` on a generated road, from its blocks (made or found as the wheels reach them).
@@ -122,7 +159,7 @@ impl Envelope {
         for ((o, y), c) in out.iter_mut().zip(y).zip(&mut self.held.cursors) {
             let k = block_of(y);
             if c.block != k {
-                *c = Cursor { block: k, index: 1, ..*c };
+                *c = Cursor { block: k, index: 1 };
             }
             *o = interpolate_near(&b.w[(k - b.first) as usize], y, &mut c.index);
         }
@@ -150,11 +187,11 @@ impl Envelope {
         }
     }
 
-    /// Samples of w and profile held, as f64 (two per point).
+    /// Samples of w and profile held, as f64 (two per point; an OpenCRG track's q_eff by its bytes).
     pub fn cached_samples(&self) -> usize {
         let b = &self.held.blocks;
-        let track = self.held.track.as_ref().map_or(0, |t| t.points.len());
-        2 * (b.w.iter().map(|w| w.len()).sum::<usize>() + b.vertices.iter().map(Vec::len).sum::<usize>() + track)
+        let track = self.held.track.as_ref().map_or(0, |t| t.effective.iter().map(|q| q.bytes()).sum::<usize>());
+        2 * (b.w.iter().map(|w| w.len()).sum::<usize>() + b.vertices.iter().map(Vec::len).sum::<usize>()) + track / 8
     }
 }
 

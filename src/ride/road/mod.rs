@@ -32,6 +32,7 @@ mod params;
 mod rng;
 mod segment_store;
 mod spectral;
+mod track_effective;
 mod track_envelope;
 mod wiener;
 

@@ -4,16 +4,17 @@
 //! Beyond the data the border mode makes the road periodic (Repeat: the data's length, Reflect: twice it), so w
 //! is too and one period of it is all there is; or flat (Keep, Zero), so w is the flat height from two cam lengths
 //! beyond the data on (the cam then rests on the flat road alone). Made in blocks of
-//! [`BLOCK`](super::enveloped::BLOCK) m, each from the profile within a cam's length around it.
-use crg::{BorderMode, Cursor};
+//! [`BLOCK`](super::enveloped::BLOCK) m, each from the profile within a cam's length around it. Each axle's q_eff
+//! is then made from it ([`TrackProfile::effective`]).
+use crg::BorderMode;
 
-use super::envelope_store::TrackEnvelope;
 use super::enveloped::BLOCK;
 use super::opencrg::OpenCrg;
-use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, Vertex};
+use super::track_effective::TrackProfile;
+use crate::ride::tyre::{cam_envelope, Cam, Vertex};
 
 /// w of the cam on the track of `road`, over one period or over the data and two cam lengths either side.
-pub(super) fn track_envelope(road: &OpenCrg, cam: &Cam) -> TrackEnvelope {
+pub(super) fn track_envelope(road: &OpenCrg, cam: &Cam) -> TrackProfile {
     let (track, border, _) = road.track();
     let (u0, u1) = track.u_range();
     let length = u1 - u0;
@@ -38,20 +39,6 @@ pub(super) fn track_envelope(road: &OpenCrg, cam: &Cam) -> TrackEnvelope {
         let skip = usize::from(points.last().zip(w.first()).is_some_and(|(p, q)| p.0 == q.0));
         points.extend_from_slice(&w[skip..]);
     }
-    TrackEnvelope { points, lo, period, outside }
-}
-
-impl TrackEnvelope {
-    /// w at the track's `u` (m), the piece found from `hint` and the period from `cursor` (see
-    /// [`interpolate_near`] and [`crg::remainder_near`]).
-    #[inline]
-    pub fn at(&self, u: f64, hint: &mut usize, cursor: &mut Cursor) -> f64 {
-        let u = match self.period {
-            Some(p) => self.lo + crg::remainder_near(u - self.lo, p, cursor),
-            None if u < self.lo => return self.outside[0],
-            None if u > self.points[self.points.len() - 1].0 => return self.outside[1],
-            None => u,
-        };
-        interpolate_near(&self.points, u, hint)
-    }
+    debug_assert_eq!(points.first().map(|p| p.0), Some(lo));
+    TrackProfile::new(&points, period, outside)
 }
