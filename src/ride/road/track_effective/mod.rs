@@ -4,8 +4,9 @@
 //!
 //! q_eff is linear between w's breakpoints shifted by ±l_s/2, so its breakpoints are their union and its values
 //! there w's (exact to rounding). Each breakpoint carries its piece's slope (no division per read), and a uniform
-//! bucket index gives the first piece of each bucket, so a read is the period's reduction, a bucket, a scan over the
-//! few breakpoints within the bucket and one multiply-add: the piece a binary search would find, bit for bit.
+//! bucket index gives the first piece of each bucket, so a read is the period's reduction, a bucket, a comparison
+//! with the next few breakpoints (without branches: most buckets hold no more) and one multiply-add: the piece a
+//! binary search would find, bit for bit.
 use crg::Cursor;
 
 use crate::ride::tyre::Vertex;
@@ -18,13 +19,15 @@ pub(super) struct Knot {
     pub slope: f64,
 }
 
-/// A piecewise-linear function of the track's u (m): breakpoints over `[lo, last]`; beyond them `period`-periodic
-/// (Repeat, Reflect: `last = lo + period`) or constant, `outside` = [below lo, above last] (Keep, Zero: the road is
+/// A piecewise-linear function of the track's u (m): breakpoints over `[lo, hi]`; beyond them `period`-periodic
+/// (Repeat, Reflect: `hi = lo + period`) or constant, `outside` = [below lo, above hi] (Keep, Zero: the road is
 /// flat there).
 #[derive(Debug)]
 pub(super) struct TrackProfile {
+    /// The breakpoints, then [`PAST`] ones at u = +∞ (a scan stops on them).
     knots: Vec<Knot>,
     pub lo: f64,
+    hi: f64,
     pub period: Option<f64>,
     pub outside: [f64; 2],
     /// The first piece of bucket b, which covers u from `lo + b / per_unit` on.
@@ -32,36 +35,38 @@ pub(super) struct TrackProfile {
     per_unit: f64,
 }
 
+/// Breakpoints a read compares without a branch beyond its bucket's first.
+const PAST: usize = 3;
+/// Buckets per piece: most then hold at most [`PAST`] breakpoints.
+const BUCKETS_PER_PIECE: usize = 2;
+
 impl TrackProfile {
-    /// The function through `points` (u increasing, at least two), periodic or flat outside as [`TrackProfile`] says.
+    /// The function through `points` (u increasing, at least two), periodic or flat outside as [`TrackProfile`]
+    /// says. The piece at u is the last breakpoint's at or before it (the last breakpoint's is flat).
     pub fn new(points: &[Vertex], period: Option<f64>, outside: [f64; 2]) -> TrackProfile {
-        assert!(points.len() >= 2, "a profile needs two breakpoints");
-        let mut knots: Vec<Knot> = points
-            .windows(2)
-            .map(|p| {
-                let ((u0, h0), (u1, h1)) = (p[0], p[1]);
-                Knot { u: u0, height: h0, slope: if u1 > u0 { (h1 - h0) / (u1 - u0) } else { 0.0 } }
-            })
-            .collect();
-        let (u_last, h_last) = points[points.len() - 1];
-        knots.push(Knot { u: u_last, height: h_last, slope: 0.0 });
-        let lo = knots[0].u;
-        let span = u_last - lo;
-        // About one breakpoint per bucket.
-        let count = knots.len() - 1;
+        assert!(points.len() >= 2 && points.len() < u32::MAX as usize, "a profile needs two breakpoints");
+        let slope = |(u0, h0): Vertex, (u1, h1): Vertex| if u1 > u0 { (h1 - h0) / (u1 - u0) } else { 0.0 };
+        let mut knots: Vec<Knot> = Vec::with_capacity(points.len() + PAST);
+        knots.extend(points.windows(2).map(|p| Knot { u: p[0].0, height: p[0].1, slope: slope(p[0], p[1]) }));
+        let (hi, h_last) = points[points.len() - 1];
+        knots.push(Knot { u: hi, height: h_last, slope: 0.0 });
+        knots.extend([Knot { u: f64::INFINITY, height: f64::NAN, slope: 0.0 }; PAST]);
+        let lo = points[0].0;
+        let span = hi - lo;
+        let count = BUCKETS_PER_PIECE * (points.len() - 1);
         let per_unit = if span > 0.0 { count as f64 / span } else { 0.0 };
         // A u whose computed bucket is b lies above b's edge but for rounding: start a little below it.
         let guard = 1e-12 * (span + lo.abs());
-        let mut buckets = Vec::with_capacity(count);
+        let mut buckets = Vec::with_capacity(count + 1);
         let mut k = 0;
-        for b in 0..count {
+        for b in 0..=count {
             let edge = lo + b as f64 / per_unit - guard;
-            while k + 1 < knots.len() - 1 && knots[k + 1].u <= edge {
+            while knots[k + 1].u <= edge {
                 k += 1;
             }
             buckets.push(k as u32);
         }
-        TrackProfile { knots, lo, period, outside, buckets, per_unit }
+        TrackProfile { knots, lo, hi, period, outside, buckets, per_unit }
     }
 
     /// The effective height of cams `spacing` apart on the w `self` is: a function of the same kind, its breakpoints
@@ -69,19 +74,20 @@ impl TrackProfile {
     pub fn effective(&self, spacing: f64) -> TrackProfile {
         let half = 0.5 * spacing;
         let w = |u: f64, cursor: &mut Cursor| self.at(u, cursor);
-        let mut u: Vec<f64> = Vec::with_capacity(2 * self.knots.len() + 2);
+        let knots = self.breakpoints();
+        let mut u: Vec<f64> = Vec::with_capacity(2 * knots.len() + 2);
         match self.period {
             Some(p) => {
                 let mut cursor = Cursor::default();
                 let wrap = |u: f64, cursor: &mut Cursor| self.lo + crg::remainder_near(u - self.lo, p, cursor);
-                u.extend(self.knots.iter().map(|k| wrap(k.u - half, &mut cursor)));
-                u.extend(self.knots.iter().map(|k| wrap(k.u + half, &mut cursor)));
+                u.extend(knots.iter().map(|k| wrap(k.u - half, &mut cursor)));
+                u.extend(knots.iter().map(|k| wrap(k.u + half, &mut cursor)));
                 u.extend([self.lo, self.lo + p]);
                 u.retain(|&x| x <= self.lo + p);
             }
             None => {
-                u.extend(self.knots.iter().map(|k| k.u - half));
-                u.extend(self.knots.iter().map(|k| k.u + half));
+                u.extend(knots.iter().map(|k| k.u - half));
+                u.extend(knots.iter().map(|k| k.u + half));
             }
         }
         u.sort_unstable_by(f64::total_cmp);
@@ -95,22 +101,32 @@ impl TrackProfile {
     /// The function at `u` (m), the period reduced from `cursor` (see [`crg::remainder_near`]).
     #[inline]
     pub fn at(&self, u: f64, cursor: &mut Cursor) -> f64 {
-        let u = match self.period {
-            Some(p) => self.lo + crg::remainder_near(u - self.lo, p, cursor),
+        let (u, from_lo) = match self.period {
+            Some(p) => {
+                let r = crg::remainder_near(u - self.lo, p, cursor);
+                (self.lo + r, r)
+            }
             None if u < self.lo => return self.outside[0],
-            None if u > self.knots[self.knots.len() - 1].u => return self.outside[1],
-            None => u,
+            None if u > self.hi => return self.outside[1],
+            None => (u, u - self.lo),
         };
-        let last = self.buckets.len() - 1;
-        // u ≥ lo here, so the cast floors (a NaN gives bucket 0)
-        let bucket = (((u - self.lo) * self.per_unit) as usize).min(last);
-        let mut k = self.buckets[bucket] as usize;
-        let end = self.knots.len() - 2;
-        while k < end && self.knots[k + 1].u <= u {
+        // from_lo ≥ 0, so the cast floors (a NaN gives bucket 0)
+        let bucket = ((from_lo * self.per_unit) as usize).min(self.buckets.len() - 1);
+        let first = self.buckets[bucket] as usize;
+        // The breakpoints are sorted: those at or before u among the next PAST are the first few.
+        let next = &self.knots[first + 1..=first + PAST];
+        let mut k = first + next.iter().map(|n| usize::from(n.u <= u)).sum::<usize>();
+        // A bucket holding more (where breakpoints crowd): on, one by one.
+        while self.knots[k + 1].u <= u {
             k += 1;
         }
         let knot = self.knots[k];
         knot.height + knot.slope * (u - knot.u)
+    }
+
+    /// The breakpoints, without those past the end.
+    fn breakpoints(&self) -> &[Knot] {
+        &self.knots[..self.knots.len() - PAST]
     }
 
     /// Bytes held.

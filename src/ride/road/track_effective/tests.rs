@@ -22,10 +22,11 @@ fn at_searched(f: &TrackProfile, u: f64) -> f64 {
     let u = match f.period {
         Some(p) => f.lo + crg::remainder(u - f.lo, p),
         None if u < f.lo => return f.outside[0],
-        None if u > f.knots[f.knots.len() - 1].u => return f.outside[1],
+        None if u > f.hi => return f.outside[1],
         None => u,
     };
-    let k = f.knots.partition_point(|k| k.u <= u).clamp(1, f.knots.len() - 1) - 1;
+    let real = &f.knots[..f.knots.len() - super::PAST];
+    let k = real.partition_point(|k| k.u <= u).max(1) - 1;
     let knot = f.knots[k];
     knot.height + knot.slope * (u - knot.u)
 }
@@ -50,7 +51,7 @@ fn the_axle_s_list_is_the_mean_of_the_two_cams_w_every_0_1_mm() {
     let cams = vehicle.tandem_cam();
     for border in [BorderMode::Repeat, BorderMode::Reflect, BorderMode::Keep, BorderMode::Zero] {
         let w = track_envelope(&belgian_block(border), &cams.cam);
-        let points: Vec<Vertex> = w.knots.iter().map(|k| (k.u, k.height)).collect();
+        let points: Vec<Vertex> = w.knots.iter().take_while(|k| k.u.is_finite()).map(|k| (k.u, k.height)).collect();
         let (lo, hi) = (points[0].0, points[points.len() - 1].0);
         for spacing in cams.spacing {
             let q = w.effective(spacing);
@@ -75,7 +76,10 @@ fn the_axle_s_list_is_the_mean_of_the_two_cams_w_every_0_1_mm() {
                     assert_eq!(got, flat, "{border:?} at {x}: the flat road's height");
                 }
             }
-            println!("{border:?}, l_s = {spacing} m: {} breakpoints, largest difference {worst:.1e} m", q.knots.len());
+            println!(
+                "{border:?}, l_s = {spacing} m: {} breakpoints, largest difference {worst:.1e} m",
+                q.knots.len() - super::PAST
+            );
         }
     }
 }
@@ -106,7 +110,7 @@ fn the_bucket_read_gives_the_bits_of_a_binary_search() {
             let step = 1e-4 + 4e-2 * (0.5 + 0.5 * (n as f64 * 1e-3).sin());
             x += if n % 5000 == 0 { -7.3 } else { step };
         }
-        for u in f.knots.iter().map(|k| k.u) {
+        for u in f.knots.iter().map(|k| k.u).filter(|u| u.is_finite()) {
             assert_eq!(f.at(u, &mut cursor).to_bits(), at_searched(f, u).to_bits(), "at a breakpoint {u}");
         }
     }
