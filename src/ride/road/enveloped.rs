@@ -135,16 +135,17 @@ impl Envelope {
             cam: cam_bits(&cam),
             spacing: spacing.to_bits(),
         };
+        // w made or found once for both axles (with sharing off the store keeps nothing)
+        let w = std::cell::OnceCell::new();
         let effective = spacing.map(|bits| {
             let spacing = f64::from_bits(bits);
-            TRACKS.get_or_insert_with(
-                key(spacing),
-                || {
-                    let w = TRACKS.get_or_insert_with(key(0.0), || track_envelope(road, &cam), TrackProfile::bytes);
-                    w.effective(spacing)
-                },
-                TrackProfile::bytes,
-            )
+            let make = || {
+                let w = w.get_or_init(|| {
+                    TRACKS.get_or_insert_with(key(0.0), || track_envelope(road, &cam), TrackProfile::bytes)
+                });
+                w.effective(spacing)
+            };
+            TRACKS.get_or_insert_with(key(spacing), make, TrackProfile::bytes)
         });
         HeldTrack { effective, spacing, periods: [crg::Cursor::default(); 2] }
     }

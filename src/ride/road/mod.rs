@@ -130,8 +130,10 @@ impl Road {
         let raw = self.road_heights(x_front, external_front);
         let x_rear = x_front - self.wheelbase;
         let envelope = self.envelope.as_mut().expect("checked by the caller");
+        let heights = envelope.heights(&mut self.source, &self.params, [x_front, x_rear]);
+        // Stored after the reads, so that the raw heights' stores have left before they are copied.
         envelope.raw = raw;
-        envelope.heights(&mut self.source, &self.params, [x_front, x_rear])
+        heights
     }
 
     /// The tyres see the road through the tandem cam `params` from now on (`None`: point contact). External

@@ -90,7 +90,8 @@ impl TrackProfile {
                 u.extend(knots.iter().map(|k| k.u + half));
             }
         }
-        u.sort_unstable_by(f64::total_cmp);
+        // A few sorted runs (each shifted list, rotated where it wraps): the stable sort merges them in O(n).
+        u.sort_by(f64::total_cmp);
         u.dedup();
         let (mut back, mut ahead) = (Cursor::default(), Cursor::default());
         let points: Vec<Vertex> =
