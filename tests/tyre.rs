@@ -287,3 +287,36 @@ fn a_track_s_cam_agrees_with_the_definition_beyond_its_data_in_every_border_mode
         println!("Belgian block, {border:?}: largest |q_eff − definition| {worst:.1e} m");
     }
 }
+
+/// On an OpenCRG track a new spacing (a new load) mid-drive is read as such: from then on the heights are those of
+/// a road that had the new spacing from the start, bit for bit, and not the old spacing's.
+#[test]
+fn a_track_read_with_a_new_spacing_gives_the_new_spacing_s_heights() {
+    let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
+    p.crg.border = crg::BorderMode::Repeat;
+    p.crg
+        .load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg")))
+        .unwrap();
+    let vehicle = VehicleParams::default();
+    let old = vehicle.tandem_cam();
+    let new = EnvelopeParams { spacing: old.spacing.map(|l| 1.3 * l), ..old };
+    let [mut changed, mut fresh, mut kept] = [old, new, old].map(|ep| {
+        let mut road = Road::new(&p, vehicle.wheelbase()).unwrap();
+        road.set_envelope(Some(ep));
+        road
+    });
+    let mut differs = 0;
+    for i in 0..3000 {
+        let x = i as f64 * 0.0167;
+        if i == 1000 {
+            changed.set_envelope(Some(new));
+        }
+        let (a, b, c) = (changed.heights(x, 0.0), fresh.heights(x, 0.0), kept.heights(x, 0.0));
+        if i >= 1000 {
+            assert_eq!(a.map(f64::to_bits), b.map(f64::to_bits), "x = {x}");
+            differs += usize::from(a != c);
+        }
+    }
+    // The premise: the two spacings give different heights on the pavé.
+    assert!(differs > 1000, "{differs}");
+}
