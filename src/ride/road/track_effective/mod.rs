@@ -57,10 +57,11 @@ impl TrackProfile {
         let per_unit = if span > 0.0 { count as f64 / span } else { 0.0 };
         // A u whose computed bucket is b lies above b's edge but for rounding: start a little below it.
         let guard = 1e-12 * (span + lo.abs());
+        let width = span / count as f64;
         let mut buckets = Vec::with_capacity(count + 1);
         let mut k = 0;
         for b in 0..=count {
-            let edge = lo + b as f64 / per_unit - guard;
+            let edge = lo + b as f64 * width - guard;
             while knots[k + 1].u <= edge {
                 k += 1;
             }
