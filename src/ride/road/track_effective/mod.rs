@@ -13,10 +13,10 @@ use crate::ride::tyre::Vertex;
 
 /// One breakpoint: u (m), height (m), slope (1) of the piece that starts here.
 #[derive(Clone, Copy, Debug)]
-pub(super) struct Knot {
-    pub u: f64,
-    pub height: f64,
-    pub slope: f64,
+struct Knot {
+    u: f64,
+    height: f64,
+    slope: f64,
 }
 
 /// A piecewise-linear function of the track's u (m): breakpoints over `[lo, hi]`; beyond them `period`-periodic
@@ -44,7 +44,10 @@ impl TrackProfile {
     /// The function through `points` (u increasing, at least two), periodic or flat outside as [`TrackProfile`]
     /// says. The piece at u is the last breakpoint's at or before it (the last breakpoint's is flat).
     pub fn new(points: &[Vertex], period: Option<f64>, outside: [f64; 2]) -> TrackProfile {
-        assert!(points.len() >= 2 && points.len() < u32::MAX as usize, "a profile needs two breakpoints");
+        assert!(
+            points.len() >= 2 && points.len() < u32::MAX as usize,
+            "a profile needs from two to u32::MAX breakpoints"
+        );
         let slope = |(u0, h0): Vertex, (u1, h1): Vertex| if u1 > u0 { (h1 - h0) / (u1 - u0) } else { 0.0 };
         let mut knots: Vec<Knot> = Vec::with_capacity(points.len() + PAST);
         knots.extend(points.windows(2).map(|p| Knot { u: p[0].0, height: p[0].1, slope: slope(p[0], p[1]) }));
