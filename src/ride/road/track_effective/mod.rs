@@ -39,6 +39,8 @@ pub(super) struct TrackProfile {
 const PAST: usize = 3;
 /// Buckets per piece: most then hold at most [`PAST`] breakpoints.
 const BUCKETS_PER_PIECE: usize = 2;
+/// More than the rounding of `(u − lo)·per_unit`, in buckets.
+const DRIFT: f64 = 1e-6;
 
 impl TrackProfile {
     /// The function through `points` (u increasing, at least two), periodic or flat outside as [`TrackProfile`]
@@ -58,17 +60,18 @@ impl TrackProfile {
         let span = hi - lo;
         let count = BUCKETS_PER_PIECE * (points.len() - 1);
         let per_unit = if span > 0.0 { count as f64 / span } else { 0.0 };
-        // A u whose computed bucket is b lies above b's edge but for rounding: start a little below it.
-        let guard = 1e-12 * (span + lo.abs());
-        let width = span / count as f64;
-        let mut buckets = Vec::with_capacity(count + 1);
-        let mut k = 0;
-        for b in 0..=count {
-            let edge = lo + b as f64 * width - guard;
-            while knots[k + 1].u <= edge {
-                k += 1;
-            }
-            buckets.push(k as u32);
+        // Bucket b starts at the last breakpoint whose own bucket, reckoned a little high (DRIFT covers the
+        // rounding), is before b: below any u whose computed bucket is b. Counted then summed, without branches.
+        // (bucket `count` holds u = hi alone; the one after it only the count of every breakpoint)
+        let mut buckets = vec![0_u32; count + 2];
+        for k in &knots[1..points.len()] {
+            let own = ((k.u - lo) * per_unit + DRIFT) as usize;
+            buckets[(own + 1).min(count + 1)] += 1;
+        }
+        let mut before = 0;
+        for b in buckets.iter_mut() {
+            before += *b;
+            *b = before;
         }
         TrackProfile { knots, lo, hi, period, outside, buckets, per_unit }
     }

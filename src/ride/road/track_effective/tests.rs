@@ -86,7 +86,7 @@ fn the_axle_s_list_is_the_mean_of_the_two_cams_w_every_0_1_mm() {
 
 /// The bucket read finds the piece a binary search finds, to the bit: along a long drive at a speed that varies
 /// (steps of 0.1 to 40 mm), across the periods, after backward jumps (as after a restored state), and on a list
-/// with repeated and clustered breakpoints (many in one bucket).
+/// with repeated and clustered breakpoints (many in one bucket); and at every breakpoint and an ulp either side.
 #[test]
 fn the_bucket_read_gives_the_bits_of_a_binary_search() {
     let cams = VehicleParams::default().tandem_cam();
@@ -111,7 +111,9 @@ fn the_bucket_read_gives_the_bits_of_a_binary_search() {
             x += if n % 5000 == 0 { -7.3 } else { step };
         }
         for u in f.knots.iter().map(|k| k.u).filter(|u| u.is_finite()) {
-            assert_eq!(f.at(u, &mut cursor).to_bits(), at_searched(f, u).to_bits(), "at a breakpoint {u}");
+            for u in [u.next_down(), u, u.next_up()] {
+                assert_eq!(f.at(u, &mut cursor).to_bits(), at_searched(f, u).to_bits(), "at a breakpoint {u}");
+            }
         }
     }
 }
