@@ -33,6 +33,7 @@ mod rng;
 mod segment_store;
 mod smooth_block;
 mod spectral;
+mod track_effective;
 mod track_envelope;
 mod w_block;
 mod wiener;
@@ -131,8 +132,10 @@ impl Road {
         let raw = self.road_heights(x_front, external_front);
         let x_rear = x_front - self.wheelbase;
         let envelope = self.envelope.as_mut().expect("checked by the caller");
+        let heights = envelope.heights(&mut self.source, &self.params, [x_front, x_rear]);
+        // Stored after the reads, so that the raw heights' stores have left before they are copied.
         envelope.raw = raw;
-        envelope.heights(&mut self.source, &self.params, [x_front, x_rear])
+        heights
     }
 
     /// The tyres see the road through the tandem cam `params` from now on (`None`: point contact). External
