@@ -201,7 +201,7 @@ def test_memory_of_a_drive_is_bounded_by_the_chunk(small, drive_fixed):
     """A 120 s drive at 1 ms (120001 rows × the outputs): the server's peak growth stays within the chunk design's
     bound, a fraction of the run's size as float64 (fmpy's recorder, as tuples of Python floats, would keep several
     times that). The drive uses the point-contact tyre: the enveloping tyre's cams' rest height is kept in the FMU's
-    process-wide store along the road driven (up to VEHICLE_RIDE_ROAD_CACHE_MIB, 32 MiB by default), a cache of the
+    process-wide store along the road driven (up to a quarter of VEHICLE_RIDE_ROAD_CACHE_MIB, 8 MiB by default), a cache of the
     library shared by every drive, not rows this drive holds."""
     growth, r = peak_growth(small, {"tire.enveloping": 1}, 120.0)
     assert r.end["status"] == "completed" and r.rows.shape[0] == 120001

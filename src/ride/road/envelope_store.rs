@@ -5,9 +5,10 @@
 //! [`BLOCK`](super::enveloped::BLOCK) m of distance, each a pure function of its [`BlockKey`] (the road's
 //! parameters, the cam, the block's index), so a block from the store has the bits its instance would compute. An
 //! OpenCRG track is finite: its w is made for the whole track at once, and from it each axle's q_eff
-//! ([`TrackProfile`]), kept beside the track (the key holds the track itself, so it lives while they do). Both stores hold at most
-//! [`DEFAULT_LIMIT_MIB`](super::DEFAULT_LIMIT_MIB) MiB each, or what [`LIMIT_VARIABLE`] says, and evict the least
-//! recently used entry.
+//! ([`TrackProfile`]), kept beside the track (the key holds the track itself, so it lives while they do). Both stores hold at most a
+//! quarter of [`DEFAULT_LIMIT_MIB`](super::DEFAULT_LIMIT_MIB) MiB each (8 MiB), or of what [`LIMIT_VARIABLE`]
+//! says, and evict the least recently used entry: a quarter, because one drive fills them with the road it drove
+//! (about 850 bytes a metre of the default road), which only another instance on that road reads again.
 use std::hash::{Hash, Hasher};
 use std::sync::{Arc, LazyLock};
 
@@ -62,7 +63,7 @@ pub(super) struct TrackKey {
 
 fn limit() -> usize {
     let mib = std::env::var(LIMIT_VARIABLE).ok().and_then(|v| v.trim().parse::<usize>().ok());
-    mib.unwrap_or(DEFAULT_LIMIT_MIB).saturating_mul(1 << 20)
+    mib.unwrap_or(DEFAULT_LIMIT_MIB).saturating_mul(1 << 20) / 4
 }
 
 pub(super) static BLOCKS: LazyLock<SharedLru<BlockKey, WBlock>> = LazyLock::new(|| SharedLru::new(limit()));
