@@ -31,14 +31,16 @@ mod simulation;
 pub mod tyre;
 pub use shared_lru::StoreStats;
 
-/// Gives the memory of the process-wide stores (road segments, tyre envelopes, discretisations) back, entries and maps, for the
-/// library's unload, when nothing will read them again; an instance still holding a value keeps it. Never blocks
-/// and never panics; `false` if a store was held by another thread and left as it was.
+/// Gives the memory of the process-wide stores (road segments, tyre envelopes and tangent tables,
+/// discretisations) back, entries and maps, for the library's unload, when nothing will read them again; an instance
+/// still holding a value keeps it. Never blocks and never panics; `false` if a store was held by another thread and
+/// left as it was.
 pub fn release_shared_stores() -> bool {
     let segments = road::release_shared_segments();
     let envelopes = road::release_shared_envelopes();
+    let tables = tyre::release_shared_tables();
     let discretizations = discretize::release_shared_discretizations();
-    segments && envelopes && discretizations
+    segments && envelopes && tables && discretizations
 }
 
 pub use road::{border_from_i32, border_to_i32, CrgParams, DEFAULT_CRG_FILE, DEFAULT_FIRST_U};

@@ -5,10 +5,11 @@
 //! [`BLOCK`](super::enveloped::BLOCK) m of distance, each a pure function of its [`BlockKey`] (the road's
 //! parameters, the cam, the block's index), so a block from the store has the bits its instance would compute. An
 //! OpenCRG track is finite: its w is made for the whole track at once, and from it each axle's q_eff
-//! ([`TrackProfile`]), kept beside the track (the key holds the track itself, so it lives while they do). Both stores hold at most a
-//! quarter of [`DEFAULT_LIMIT_MIB`](super::DEFAULT_LIMIT_MIB) MiB each (8 MiB), or of what [`LIMIT_VARIABLE`]
-//! says, and evict the least recently used entry: a quarter, because one drive fills them with the road it drove
-//! (about 850 bytes a metre of the default road), which only another instance on that road reads again.
+//! ([`TrackProfile`]), kept beside the track (the key holds the track itself, so it lives while they do). Both
+//! stores hold at most a quarter of [`DEFAULT_LIMIT_MIB`](super::DEFAULT_LIMIT_MIB) MiB each (8 MiB), or of what
+//! [`LIMIT_VARIABLE`] says, and evict the least recently used entry: a quarter, because one drive fills them with
+//! the road it drove (about 850 bytes a metre of the default road), which only another instance on that road reads
+//! again.
 use std::hash::{Hash, Hasher};
 use std::sync::{Arc, LazyLock};
 

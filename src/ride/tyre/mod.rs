@@ -21,4 +21,5 @@ pub use params::{
 };
 pub use piece::LinearPiece;
 pub use smooth::{contact_spacing, grid_spacing, tangent_map, CONTACT_TOLERANCE, GRID_TOLERANCE};
+pub(crate) use tangent_table::release_shared_tables;
 pub use tangent_table::{TangentTable, SLOPE_RANGE, TABLE_TOLERANCE};

@@ -8,7 +8,7 @@
 //! κ·|ξ̂ − ξ*|²` (w' = s at Y; κ bounds |w''| where the map is used). That sum is checked at construction at four
 //! points inside every interval, and h halved until it stays within [`TABLE_TOLERANCE`]; a cam for which even
 //! the finest table does not ([`TangentTable::new`] gives `None`) is left to the general envelope.
-use std::sync::{Arc, Mutex};
+use std::sync::{Arc, Mutex, TryLockError};
 
 use super::Cam;
 
@@ -21,6 +21,20 @@ const INTERVALS: [usize; 2] = [1000, 64_000];
 
 /// A cam's bits and its table (`None`: no table meets the tolerance).
 type Shared = ([u64; 3], Option<Arc<TangentTable>>);
+
+/// The tables made so far in the process (the last eight cams).
+static TABLES: Mutex<Vec<Shared>> = Mutex::new(Vec::new());
+
+/// Gives the shared tables' memory back, for the library's unload (an instance still holding one keeps it). Never
+/// blocks and never panics; `false` if another thread held them.
+pub(crate) fn release_shared_tables() -> bool {
+    match TABLES.try_lock() {
+        Ok(mut tables) => *tables = Vec::new(),
+        Err(TryLockError::Poisoned(p)) => *p.into_inner() = Vec::new(),
+        Err(TryLockError::WouldBlock) => return false,
+    }
+    true
+}
 
 /// `(ξ*, e(ξ*))` at `|s| = j·h` for one cam.
 #[derive(Debug)]
@@ -51,7 +65,6 @@ impl TangentTable {
 
     /// The table for `cam`, made once per process (a few cams at most: the store keeps the last eight).
     pub fn shared(cam: &Cam) -> Option<Arc<TangentTable>> {
-        static TABLES: Mutex<Vec<Shared>> = Mutex::new(Vec::new());
         let key = [cam.a.to_bits(), cam.b.to_bits(), cam.c.to_bits()];
         let mut tables = TABLES.lock().unwrap_or_else(|p| p.into_inner());
         if let Some((_, t)) = tables.iter().find(|(k, _)| *k == key) {
