@@ -1,10 +1,11 @@
 //! The effective road under each wheel with the tandem cam (docs/model/tyre.md): the cam's rest height `w` is
-//! computed once along the road as exact breakpoints ([`cam_envelope`]), shared by every instance on the road
-//! ([`super::envelope_store`]), and each wheel reads `q_eff(X) = ½[w(X − l_s/2) + w(X + l_s/2)]` from them by
-//! linear interpolation, each cam from where it read last (the wheels move forward).
+//! computed once along the road, shared by every instance on the road ([`super::envelope_store`]), and each wheel
+//! reads `q_eff(X) = ½[w(X − l_s/2) + w(X + l_s/2)]` from it by linear interpolation.
 //!
-//! The profile the cam rests on is piecewise linear: the road itself where it is (OpenCRG tracks between cross
-//! sections, the Wiener road between its samples), else (Spectral, Harmonic) the road sampled in each block at a
+//! Smooth generated roads (Spectral of one sub-band, Harmonic), where a block bends less than half the cam's least
+//! curvature: w on a uniform grid by the tangent map (smooth_block.rs, [`crate::ride::tyre::smooth`]). Elsewhere
+//! w is exact breakpoints ([`cam_envelope`]) on a piecewise-linear profile: the road itself where it is (OpenCRG
+//! tracks between cross sections, the Wiener road between its samples), else the road sampled in each block at a
 //! spacing `d` such that `max|q''|·d²/8 ≤` [`SAMPLE_TOLERANCE`], with `max|q''|` bounded per block from the
 //! interpolating cubics (Spectral) or the sines (Harmonic). The cam's height moves by no more than the profile
 //! does, so w is within SAMPLE_TOLERANCE + [`CHORD_TOLERANCE`](crate::ride::tyre::CHORD_TOLERANCE) of the
