@@ -30,12 +30,6 @@ impl LinearPiece {
         }
     }
 
-    /// The piece holding `y` (points' x increasing, y inside their span: the last piece beyond), found by binary
-    /// search.
-    pub fn holding(points: &[Vertex], y: f64) -> LinearPiece {
-        LinearPiece::before(points, points.partition_point(|p| p.0 <= y).clamp(1, points.len() - 1))
-    }
-
     #[inline]
     pub fn contains(&self, y: f64) -> bool {
         y >= self.lo && y < self.hi
