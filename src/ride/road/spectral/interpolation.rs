@@ -37,6 +37,13 @@ pub(super) fn cubic([a, b, c, d]: [f64; 4], t: f64) -> f64 {
     0.5 * (a + t * (b + t * (c + t * d)))
 }
 
+/// `max |c + 3 d t|` over t ∈ [0, 1] for the coefficients of [`cubic_coefficients`]: the cell's |q''|·dx² (q'' is
+/// `(c + 3 d t)/dx²`, linear in the cell).
+#[inline]
+pub(super) fn cell_bend([_, _, c, d]: [f64; 4]) -> f64 {
+    c.abs().max((c + 3.0 * d).abs())
+}
+
 /// The Catmull-Rom cubics of consecutive cells of one sub-band: cell `first + n` spans
 /// `[(first + n)·dx, (first + n + 1)·dx]`, its profile `cubic(cubics[n], t)` at `t = x/dx − (first + n)`.
 pub struct Cells {
@@ -48,7 +55,7 @@ pub struct Cells {
 impl Cells {
     /// An upper bound of |q''| (1/m) over the cells: q'' = (c + 3 d t)/dx² is linear in each.
     pub fn curvature_bound(&self) -> f64 {
-        let m = self.cubics.iter().fold(0.0f64, |m, &[_, _, c, d]| m.max(c.abs()).max((c + 3.0 * d).abs()));
+        let m = self.cubics.iter().fold(0.0f64, |m, &p| m.max(cell_bend(p)));
         m / (self.dx * self.dx)
     }
 
@@ -70,7 +77,7 @@ impl Cells {
         for (n, &p) in self.cubics[n0..=n1].iter().enumerate() {
             let i = (self.first + (n0 + n) as i64) as f64;
             let [_, b, c, d] = p;
-            let k = points(c.abs().max((c + 3.0 * d).abs()) * inv_dx2);
+            let k = points(cell_bend(p) * inv_dx2);
             let inv_k = 1.0 / k as f64;
             for j in 0..k {
                 let t = j as f64 * inv_k;

@@ -284,8 +284,7 @@ impl Spectral {
             let (i1, _) = interpolation::grid_split(x1 / b.dx);
             let mut m: f64 = 0.0;
             for i in i0..=i1 {
-                let [_, _, c, d] = interpolation::cubic_coefficients(b.stencil(i, None));
-                m = m.max(c.abs()).max((c + 3.0 * d).abs());
+                m = m.max(interpolation::cell_bend(interpolation::cubic_coefficients(b.stencil(i, None))));
             }
             bound += m / (b.dx * b.dx);
         }
