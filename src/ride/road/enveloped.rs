@@ -27,7 +27,7 @@ use super::opencrg::{border_to_i32, OpenCrg};
 use super::smooth_block::smooth_block;
 use super::track_effective::TrackProfile;
 use super::track_envelope::track_envelope;
-use super::w_block::WBlock;
+use super::w_block::{Grid, WBlock};
 use super::{RoadParams, Source};
 use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, LinearPiece, TangentTable, Vertex};
 
@@ -60,11 +60,11 @@ struct Held {
     tangents: Option<Option<Arc<TangentTable>>>,
 }
 
-/// Each axle's q_eff on an OpenCRG track [front, rear], the spacings they were made for (bits), and where each
-/// read its period last.
+/// Each axle's q_eff on an OpenCRG track [front, rear] (its own copy of the store's, sharing the breakpoints),
+/// the spacings they were made for (bits), and where each read its period last.
 #[derive(Clone, Debug)]
 struct HeldTrack {
-    effective: [Arc<TrackProfile>; 2],
+    effective: [TrackProfile; 2],
     spacing: [u64; 2],
     periods: [crg::Cursor; 2],
 }
@@ -143,7 +143,7 @@ impl Envelope {
                 });
                 w.effective(spacing)
             };
-            TRACKS.get_or_insert_with(key(spacing), make, TrackProfile::bytes)
+            TrackProfile::clone(&TRACKS.get_or_insert_with(key(spacing), make, TrackProfile::bytes))
         });
         HeldTrack { effective, spacing, periods: [crg::Cursor::default(); 2] }
     }
@@ -267,6 +267,8 @@ fn block(
 struct BlockReader {
     block: i64,
     data: Option<Arc<WBlock>>,
+    /// The block's grid, held here so that a read needs no load before its interval's (none on a breakpoint block).
+    grid: Grid,
     piece: LinearPiece,
     /// The piece's index in a breakpoint block, as [`LinearPiece::before`] takes it.
     index: usize,
@@ -277,8 +279,11 @@ impl BlockReader {
     /// block.
     #[inline(always)]
     fn read(&mut self, y: f64) -> Option<f64> {
+        if self.grid.holds(y) {
+            return Some(self.grid.at(y));
+        }
         match self.data.as_deref()? {
-            WBlock::Grid(g) => (y >= g.y0 && y < g.y1).then(|| g.at(y)),
+            WBlock::Grid(_) => None,
             WBlock::Breakpoints(points) => {
                 if self.piece.contains(y) {
                     return Some(self.piece.at(y));
@@ -305,7 +310,11 @@ impl BlockReader {
         let k = block_of(y);
         if self.block != k || self.data.is_none() {
             let data = blocks[(k - first) as usize].clone();
-            *self = BlockReader { block: k, data: Some(data), index: 1, ..BlockReader::default() };
+            let grid = match &*data {
+                WBlock::Grid(g) => g.clone(),
+                WBlock::Breakpoints(_) => Grid::default(),
+            };
+            *self = BlockReader { block: k, data: Some(data), grid, piece: LinearPiece::default(), index: 1 };
         }
         match self.data.as_deref().expect("set above") {
             WBlock::Grid(g) => g.at(y),
