@@ -7,6 +7,8 @@
 //! bucket index gives the first piece of each bucket, so a read is the period's reduction, a bucket, a comparison
 //! with the next few breakpoints (without branches: most buckets hold no more) and one multiply-add: the piece a
 //! binary search would find, bit for bit.
+use std::sync::Arc;
+
 use crg::Cursor;
 
 use crate::ride::tyre::Vertex;
@@ -21,17 +23,17 @@ struct Knot {
 
 /// A piecewise-linear function of the track's u (m): breakpoints over `[lo, hi]`; beyond them `period`-periodic
 /// (Repeat, Reflect: `hi = lo + period`) or constant, `outside` = [below lo, above hi] (Keep, Zero: the road is
-/// flat there).
-#[derive(Debug)]
+/// flat there). A clone shares the breakpoints: a reader holds its own, so that a read starts from its own fields.
+#[derive(Clone, Debug)]
 pub(super) struct TrackProfile {
     /// The breakpoints, then [`PAST`] ones at u = +∞ (a scan stops on them).
-    knots: Vec<Knot>,
+    knots: Arc<[Knot]>,
     pub lo: f64,
     hi: f64,
     pub period: Option<f64>,
     pub outside: [f64; 2],
     /// The first piece of bucket b, which covers u from `lo + b / per_unit` on.
-    buckets: Vec<u32>,
+    buckets: Arc<[u32]>,
     per_unit: f64,
 }
 
@@ -73,7 +75,7 @@ impl TrackProfile {
             before += *b;
             *b = before;
         }
-        TrackProfile { knots, lo, hi, period, outside, buckets, per_unit }
+        TrackProfile { knots: knots.into(), lo, hi, period, outside, buckets: buckets.into(), per_unit }
     }
 
     /// The effective height of cams `spacing` apart on the w `self` is: a function of the same kind, its breakpoints
@@ -118,8 +120,8 @@ impl TrackProfile {
             None if u > self.hi => return self.outside[1],
             None => (u, u - self.lo),
         };
-        // from_lo ≥ 0, so the cast floors (a NaN gives bucket 0)
-        let bucket = ((from_lo * self.per_unit) as usize).min(self.buckets.len() - 1);
+        // from_lo ≥ 0, so the cast floors (a NaN gives bucket 0); to i64, which x86 converts in one instruction
+        let bucket = ((from_lo * self.per_unit) as i64).clamp(0, self.buckets.len() as i64 - 1) as usize;
         let first = self.buckets[bucket] as usize;
         // The breakpoints are sorted: those at or before u among the next PAST are the first few.
         let next = &self.knots[first + 1..=first + PAST];
@@ -139,7 +141,7 @@ impl TrackProfile {
 
     /// Bytes held.
     pub fn bytes(&self) -> usize {
-        std::mem::size_of_val(self.knots.as_slice()) + std::mem::size_of_val(self.buckets.as_slice())
+        std::mem::size_of_val(&*self.knots) + std::mem::size_of_val(&*self.buckets)
     }
 }
 
