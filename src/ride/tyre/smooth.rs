@@ -89,7 +89,7 @@ impl<'a> TangentMap<'a> {
     }
 
     /// Takes the contact point `(x, q(x), q'(x))`; `true` once no more are needed (or the map failed).
-    #[inline]
+    #[inline(always)]
     pub fn push(&mut self, x: f64, q: f64, s: f64) -> bool {
         let (xi, lift) = self.table.at(s);
         let p = (x - xi, q - lift);

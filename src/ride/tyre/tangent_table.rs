@@ -83,7 +83,8 @@ impl TangentTable {
     pub fn at(&self, s: f64) -> (f64, f64) {
         let f = s.abs() * self.inv_step;
         // `as` saturates: a slope beyond the table (or NaN, which gives interval 0 and a NaN result) falls out.
-        let j = f as usize;
+        // (f ≥ 0, so the signed cast, one x86 instruction where the unsigned one takes a dozen, gives the same j.)
+        let j = f as i64 as usize;
         match self.intervals.get(j) {
             Some(&[x0, dx, e0, de]) => {
                 let u = f - j as f64;
