@@ -5,27 +5,22 @@
 mod common;
 use common::vr;
 
-use std::ptr::{null, null_mut};
+use std::ptr::null_mut;
+
+#[path = "common/fmi2_instance.rs"]
+mod fmi2_instance;
 
 use vehicle_ride::exports::*;
-use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
-use vehicle_ride::fmi2::Model;
-use vehicle_ride::fmu::RideModel;
+use vehicle_ride::fmi2::types::fmi2Status;
 use vehicle_ride::ride::{Generator, VehicleParams};
 
 const OK: fmi2Status = fmi2Status::fmi2OK;
 
-struct Fmu(fmi2Component);
+type Fmu = fmi2_instance::Instance;
 
 impl Fmu {
     fn new(external: bool) -> Self {
-        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
-        let c =
-            unsafe { fmi2Instantiate(c"d".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
-        assert!(!c.is_null());
-        let f = Fmu(c);
-        assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, OK);
+        let f = Fmu::initializing(c"d");
         if external {
             f.set_int("road.generator", Generator::External as i32);
         }
@@ -61,29 +56,7 @@ impl Fmu {
     fn ddv(&self, unknowns: &[&str], knowns: &[&str], seed: &[f64]) -> Result<Vec<f64>, fmi2Status> {
         let u: Vec<u32> = unknowns.iter().map(|n| vr(n)).collect();
         let k: Vec<u32> = knowns.iter().map(|n| vr(n)).collect();
-        let mut out = vec![f64::NAN; u.len()];
-        let s = unsafe {
-            fmi2GetDirectionalDerivative(
-                self.0,
-                u.as_ptr(),
-                u.len(),
-                k.as_ptr(),
-                k.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        if s == OK {
-            Ok(out)
-        } else {
-            Err(s)
-        }
-    }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.0) };
+        self.directional(&u, &k, seed)
     }
 }
 

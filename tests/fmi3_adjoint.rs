@@ -2,11 +2,17 @@
 //! ⟨Jᵀ v, u⟩ for random seeds) and against a central difference of the outputs, in initialization and step
 //! mode; and its refusals of bad calls.
 
-use std::ffi::{c_char, c_void, CStr};
-use std::ptr::null;
+#[path = "common/fmi3_calls.rs"]
+mod fmi3_calls;
+#[path = "common/fmi3_instance.rs"]
+mod fmi3_instance;
+#[path = "common/seeds.rs"]
+mod seeds;
+use fmi3_calls::vr;
+use seeds::Seeds;
 
 use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
-use fmi_cs::fmi3::types::{fmi3Instance, fmi3Status};
+use fmi_cs::fmi3::types::fmi3Status;
 use vehicle_ride::exports::*;
 use vehicle_ride::fmu::RideModel;
 use vehicle_ride::ride::Generator;
@@ -14,72 +20,16 @@ use vehicle_ride::ride::Generator;
 const OK: fmi3Status = fmi3Status::fmi3OK;
 const ERROR: fmi3Status = fmi3Status::fmi3Error;
 
-/// An instance and the messages it logged (the Vec boxed: the instance holds the address of the Vec itself).
-#[allow(clippy::box_collection)]
-struct Fmu(fmi3Instance, Box<Vec<String>>);
-
-unsafe extern "C" fn capture(env: *mut c_void, _status: fmi3Status, _category: *const c_char, message: *const c_char) {
-    let log = unsafe { &mut *(env as *mut Vec<String>) };
-    log.push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
-}
+type Fmu = fmi3_instance::Instance;
 
 impl Fmu {
     /// An instance in initialization mode at t = 0.
     fn new() -> Self {
-        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
-        let mut log = Box::new(Vec::new());
-        let env = (&mut *log as *mut Vec<String>).cast::<c_void>();
-        let c = unsafe {
-            fmi3InstantiateCoSimulation(
-                c"adj".as_ptr(),
-                guid.as_ptr(),
-                null(),
-                false,
-                true,
-                false,
-                false,
-                null(),
-                0,
-                env,
-                Some(capture),
-                None,
-            )
-        };
-        assert!(!c.is_null());
-        assert_eq!(unsafe { fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) }, OK);
+        let f = Fmu::initializing(c"adj");
         // The road from road.heightInput, so that the outputs depend on it.
         let external = Generator::External as i64;
-        assert_eq!(unsafe { fmi3SetInt64(c, &vr("road.generator"), 1, &external, 1) }, OK);
-        Fmu(c, log)
-    }
-    fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut y = vec![f64::NAN; vrs.len()];
-        assert_eq!(unsafe { fmi3GetFloat64(self.0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr(), y.len()) }, OK);
-        y
-    }
-    fn set(&self, vr: u32, x: f64) {
-        assert_eq!(unsafe { fmi3SetFloat64(self.0, &vr, 1, &x, 1) }, OK, "set {vr} = {x}");
-    }
-    /// `J · seed` (`adjoint` false) or `seedᵀ · J` (true), with explicit seed and sensitivity lengths.
-    fn derivative(
-        &self,
-        adjoint: bool,
-        unknowns: &[u32],
-        knowns: &[u32],
-        seed: &[f64],
-        n_sensitivity: usize,
-    ) -> Result<Vec<f64>, fmi3Status> {
-        let mut out = vec![f64::NAN; n_sensitivity];
-        let f = if adjoint { fmi3GetAdjointDerivative } else { fmi3GetDirectionalDerivative };
-        let (u, k) = (unknowns, knowns);
-        let s = unsafe {
-            f(self.0, u.as_ptr(), u.len(), k.as_ptr(), k.len(), seed.as_ptr(), seed.len(), out.as_mut_ptr(), out.len())
-        };
-        if s == OK {
-            Ok(out)
-        } else {
-            Err(s)
-        }
+        assert_eq!(unsafe { fmi3SetInt64(f.0, &vr("road.generator"), 1, &external, 1) }, OK);
+        f
     }
     fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, fmi3Status> {
         self.derivative(false, unknowns, knowns, seed, unknowns.len())
@@ -87,16 +37,6 @@ impl Fmu {
     fn adjoint(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, fmi3Status> {
         self.derivative(true, unknowns, knowns, seed, knowns.len())
     }
-}
-
-impl Drop for Fmu {
-    fn drop(&mut self) {
-        unsafe { fmi3FreeInstance(self.0) };
-    }
-}
-
-fn vr(name: &str) -> u32 {
-    fmi3_value_reference(RideModel::variable_named(name).unwrap())
 }
 
 /// The Real inputs, and in initialization mode also two parameters with initial exact on which much depends
@@ -120,22 +60,6 @@ fn unknowns(init: bool) -> Vec<u32> {
         .collect()
 }
 
-/// Deterministic seeds in [−1, 1] (xorshift64*), so a failure replays.
-struct Seeds(u64);
-
-impl Seeds {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        2.0 * (bits as f64 / (1u64 << 53) as f64) - 1.0
-    }
-    fn vector(&mut self, n: usize) -> Vec<f64> {
-        (0..n).map(|_| self.next()).collect()
-    }
-}
-
 fn dot(a: &[f64], b: &[f64]) -> f64 {
     a.iter().zip(b).map(|(x, y)| x * y).sum()
 }
@@ -143,14 +67,7 @@ fn dot(a: &[f64], b: &[f64]) -> f64 {
 /// An instance in initialization mode (`steps` = 0) or in step mode after `steps` steps of 0.25 s.
 fn at(steps: usize) -> Fmu {
     let f = Fmu::new();
-    if steps > 0 {
-        assert_eq!(unsafe { fmi3ExitInitializationMode(f.0) }, OK);
-    }
-    for k in 0..steps {
-        let (mut a, mut b, mut e, mut last) = (0u8, 0u8, 0u8, 0.0);
-        let s = unsafe { fmi3DoStep(f.0, 0.25 * k as f64, 0.25, true, &mut a, &mut b, &mut e, &mut last) };
-        assert!(s == OK || s == fmi3Status::fmi3Warning, "{s:?}");
-    }
+    f.advance(steps);
     f
 }
 

@@ -1,8 +1,11 @@
 //! `road.crg.data` (FMI 3.0 Binary): the bytes of an OpenCRG file give the run the file gives, bit for bit, and
 //! bytes that are no CRG file are refused at fmi3ExitInitializationMode with one sentence naming the variable.
 
-use std::ffi::{c_char, c_void, CStr, CString};
-use std::ptr::null;
+use std::ffi::{c_void, CString};
+
+#[path = "common/fmi3_calls.rs"]
+mod fmi3_calls;
+use fmi3_calls::{instantiate, vr};
 
 use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Model};
 use fmi_cs::fmi3::types::fmi3Status::{self, fmi3Error, fmi3OK};
@@ -11,40 +14,15 @@ use vehicle_ride::fmu::RideModel;
 
 const OPENCRG: i64 = 5;
 
-unsafe extern "C" fn capture(env: *mut c_void, _status: fmi3Status, _category: *const c_char, message: *const c_char) {
-    let log = unsafe { &mut *(env as *mut Vec<String>) };
-    log.push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
-}
-
-fn vr(name: &str) -> u32 {
-    fmi3_value_reference(RideModel::variable_named(name).unwrap())
-}
-
 /// A 3.0 instance on the OpenCRG road, in initialization mode; `resources` is the resource path (or none).
 fn crg_instance(resources: Option<&str>, log: &mut Vec<String>) -> *mut c_void {
-    let token = CString::new(RideModel::guid()).unwrap();
     let path = resources.map(|r| CString::new(r).unwrap());
-    let env = (log as *mut Vec<String>).cast::<c_void>();
+    let c = instantiate(c"crg", path.as_deref(), false, log);
     unsafe {
-        let c = fmi3InstantiateCoSimulation(
-            c"crg".as_ptr(),
-            token.as_ptr(),
-            path.as_ref().map_or(null(), |p| p.as_ptr()),
-            false,
-            false,
-            false,
-            false,
-            null(),
-            0,
-            env,
-            Some(capture),
-            None,
-        );
-        assert!(!c.is_null());
         assert_eq!(fmi3SetInt64(c, &vr("road.generator"), 1, &OPENCRG, 1), fmi3OK);
         assert_eq!(fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0), fmi3OK);
-        c
     }
+    c
 }
 
 fn set_data(c: *mut c_void, bytes: &[u8]) -> fmi3Status {

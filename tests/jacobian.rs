@@ -4,13 +4,20 @@
 //! rest on a raised road), equal to central differences of the outputs where the model is linear, and still refused
 //! for a dependence that is not affine.
 
-use std::ffi::{c_char, c_void, CStr};
-use std::ptr::null;
+#[path = "common/fmi2_instance.rs"]
+mod fmi2_instance;
+#[path = "common/fmi3_calls.rs"]
+mod fmi3_calls;
+#[path = "common/fmi3_instance.rs"]
+mod fmi3_instance;
+#[path = "common/seeds.rs"]
+mod seeds;
+use seeds::Seeds;
 
-use fmi_cs::fmi2::{fmi3_value_reference, BaseType, Causality, Kind, Model, Variable};
-use fmi_cs::fmi3::types::{fmi3Instance, fmi3Status};
+use fmi_cs::fmi2::{BaseType, Causality, Kind, Model, Variable};
+use fmi_cs::fmi3::types::fmi3Status;
 use vehicle_ride::exports::*;
-use vehicle_ride::fmi2::types::{fmi2Component, fmi2Status, fmi2Type};
+use vehicle_ride::fmi2::types::fmi2Status;
 use vehicle_ride::fmu::RideModel;
 use vehicle_ride::ride::Generator;
 
@@ -41,177 +48,103 @@ fn setups() -> Vec<Setup> {
 /// An FMI face of the FMU: instances set up by name, values got and set, `J · seed` by value references of its own.
 trait Face: Sized {
     fn vr(v: &Variable<RideModel>) -> u32;
-    fn new(setup: Setup) -> Self;
+    /// An instance in initialization mode at t = 0.
+    fn initializing() -> Self;
+    fn set_enumeration(&self, vr: u32, x: i64);
+    fn set_false(&self, vr: u32);
+    /// Stays in initialization mode for `steps` = 0; else leaves it and takes `steps` steps of 0.25 s.
+    fn advance(&self, steps: usize);
     fn get(&self, vrs: &[u32]) -> Vec<f64>;
     fn set(&self, vr: u32, x: f64);
     /// `J · seed`, or the failed call's status with the sentence it logged (where the face captures it).
     fn directional(&self, unknowns: &[u32], knowns: &[u32], seed: &[f64]) -> Result<Vec<f64>, String>;
+
+    /// An instance started as `s` says.
+    fn new(s: Setup) -> Self {
+        let f = Self::initializing();
+        let vr = |n| Self::vr(named(n));
+        f.set_enumeration(vr("road.generator"), Generator::External as i64);
+        for n in ["tire.unilateralContact", "suspension.stops"].iter().filter(|_| s.linear) {
+            f.set_false(vr(n));
+        }
+        f.set(vr("road.heightInput"), s.height);
+        if !s.engine {
+            f.set(vr("engine.unbalance"), 0.0);
+        }
+        f.advance(s.steps);
+        f
+    }
 }
 
 fn named(name: &str) -> &'static Variable<RideModel> {
     RideModel::variable_named(name).unwrap_or_else(|| panic!("no variable {name}"))
 }
 
-struct Fmi2(fmi2Component);
+struct Fmi2(fmi2_instance::Instance);
 
 impl Face for Fmi2 {
     fn vr(v: &Variable<RideModel>) -> u32 {
         v.value_reference
     }
-    fn new(s: Setup) -> Self {
-        use vehicle_ride::fmi2::types::fmi2Status::fmi2OK as OK;
-        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
-        let c =
-            unsafe { fmi2Instantiate(c"j".as_ptr(), fmi2Type::fmi2CoSimulation, guid.as_ptr(), null(), null(), 0, 0) };
-        assert!(!c.is_null());
-        let f = Fmi2(c);
-        assert_eq!(unsafe { fmi2SetupExperiment(c, 0, 0.0, 0.0, 0, 0.0) }, OK);
-        assert_eq!(unsafe { fmi2EnterInitializationMode(c) }, OK);
-        let vr = |n| named(n).value_reference;
-        assert_eq!(unsafe { fmi2SetInteger(c, &vr("road.generator"), 1, &(Generator::External as i32)) }, OK);
-        for n in ["tire.unilateralContact", "suspension.stops"].iter().filter(|_| s.linear) {
-            assert_eq!(unsafe { fmi2SetBoolean(c, &vr(n), 1, &0) }, OK);
+    fn initializing() -> Self {
+        Fmi2(fmi2_instance::Instance::initializing(c"j"))
+    }
+    fn set_enumeration(&self, vr: u32, x: i64) {
+        assert_eq!(unsafe { fmi2SetInteger(self.0 .0, &vr, 1, &(x as i32)) }, fmi2Status::fmi2OK);
+    }
+    fn set_false(&self, vr: u32) {
+        assert_eq!(unsafe { fmi2SetBoolean(self.0 .0, &vr, 1, &0) }, fmi2Status::fmi2OK);
+    }
+    fn advance(&self, steps: usize) {
+        if steps > 0 {
+            assert_eq!(unsafe { fmi2ExitInitializationMode(self.0 .0) }, fmi2Status::fmi2OK);
         }
-        f.set(vr("road.heightInput"), s.height);
-        if !s.engine {
-            f.set(vr("engine.unbalance"), 0.0);
+        for k in 0..steps {
+            let status = unsafe { fmi2DoStep(self.0 .0, 0.25 * k as f64, 0.25, 1) };
+            assert!(status == fmi2Status::fmi2OK || status == fmi2Status::fmi2Warning, "{status:?}");
         }
-        if s.steps > 0 {
-            assert_eq!(unsafe { fmi2ExitInitializationMode(c) }, OK);
-        }
-        for k in 0..s.steps {
-            let status = unsafe { fmi2DoStep(c, 0.25 * k as f64, 0.25, 1) };
-            assert!(status == OK || status == fmi2Status::fmi2Warning, "{status:?}");
-        }
-        f
     }
     fn get(&self, vrs: &[u32]) -> Vec<f64> {
         let mut y = vec![f64::NAN; vrs.len()];
-        assert_eq!(unsafe { fmi2GetReal(self.0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr()) }, fmi2Status::fmi2OK);
+        assert_eq!(unsafe { fmi2GetReal(self.0 .0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr()) }, fmi2Status::fmi2OK);
         y
     }
     fn set(&self, vr: u32, x: f64) {
-        assert_eq!(unsafe { fmi2SetReal(self.0, &vr, 1, &x) }, fmi2Status::fmi2OK, "set {vr} = {x}");
+        assert_eq!(unsafe { fmi2SetReal(self.0 .0, &vr, 1, &x) }, fmi2Status::fmi2OK, "set {vr} = {x}");
     }
     fn directional(&self, u: &[u32], k: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
-        let mut out = vec![f64::NAN; u.len()];
-        let s = unsafe {
-            fmi2GetDirectionalDerivative(
-                self.0,
-                u.as_ptr(),
-                u.len(),
-                k.as_ptr(),
-                k.len(),
-                seed.as_ptr(),
-                out.as_mut_ptr(),
-            )
-        };
-        if s == fmi2Status::fmi2OK {
-            Ok(out)
-        } else {
-            Err(format!("{s:?}"))
-        }
+        self.0.directional(u, k, seed).map_err(|s| format!("{s:?}"))
     }
 }
 
-impl Drop for Fmi2 {
-    fn drop(&mut self) {
-        unsafe { fmi2FreeInstance(self.0) };
-    }
-}
-
-/// An FMI 3.0 instance and the messages it logged (the Vec boxed: the instance holds the address of the Vec itself).
-#[allow(clippy::box_collection)]
-struct Fmi3(fmi3Instance, Box<Vec<String>>);
-
-unsafe extern "C" fn capture(env: *mut c_void, _status: fmi3Status, _category: *const c_char, message: *const c_char) {
-    let log = unsafe { &mut *(env as *mut Vec<String>) };
-    log.push(unsafe { CStr::from_ptr(message) }.to_string_lossy().into_owned());
-}
+/// An FMI 3.0 instance and the messages it logged.
+struct Fmi3(fmi3_instance::Instance);
 
 impl Face for Fmi3 {
     fn vr(v: &Variable<RideModel>) -> u32 {
-        fmi3_value_reference(v)
+        fmi3_calls::vr(v.name)
     }
-    fn new(s: Setup) -> Self {
-        const OK: fmi3Status = fmi3Status::fmi3OK;
-        let guid = std::ffi::CString::new(RideModel::guid()).unwrap();
-        let mut log = Box::new(Vec::new());
-        let env = (&mut *log as *mut Vec<String>).cast::<c_void>();
-        let c = unsafe {
-            fmi3InstantiateCoSimulation(
-                c"j".as_ptr(),
-                guid.as_ptr(),
-                null(),
-                false,
-                true,
-                false,
-                false,
-                null(),
-                0,
-                env,
-                Some(capture),
-                None,
-            )
-        };
-        assert!(!c.is_null());
-        let f = Fmi3(c, log);
-        assert_eq!(unsafe { fmi3EnterInitializationMode(c, false, 0.0, 0.0, false, 0.0) }, OK);
-        let vr = |n| fmi3_value_reference(named(n));
-        assert_eq!(unsafe { fmi3SetInt64(c, &vr("road.generator"), 1, &(Generator::External as i64), 1) }, OK);
-        for n in ["tire.unilateralContact", "suspension.stops"].iter().filter(|_| s.linear) {
-            assert_eq!(unsafe { fmi3SetBoolean(c, &vr(n), 1, &0, 1) }, OK);
-        }
-        f.set(vr("road.heightInput"), s.height);
-        if !s.engine {
-            f.set(vr("engine.unbalance"), 0.0);
-        }
-        if s.steps > 0 {
-            assert_eq!(unsafe { fmi3ExitInitializationMode(c) }, OK);
-        }
-        for k in 0..s.steps {
-            let (mut a, mut b, mut e, mut last) = (0u8, 0u8, 0u8, 0.0);
-            let status = unsafe { fmi3DoStep(c, 0.25 * k as f64, 0.25, true, &mut a, &mut b, &mut e, &mut last) };
-            assert!(status == OK || status == fmi3Status::fmi3Warning, "{status:?}");
-        }
-        f
+    fn initializing() -> Self {
+        Fmi3(fmi3_instance::Instance::initializing(c"j"))
+    }
+    fn set_enumeration(&self, vr: u32, x: i64) {
+        assert_eq!(unsafe { fmi3SetInt64(self.0 .0, &vr, 1, &x, 1) }, fmi3Status::fmi3OK);
+    }
+    fn set_false(&self, vr: u32) {
+        assert_eq!(unsafe { fmi3SetBoolean(self.0 .0, &vr, 1, &0, 1) }, fmi3Status::fmi3OK);
+    }
+    fn advance(&self, steps: usize) {
+        self.0.advance(steps);
     }
     fn get(&self, vrs: &[u32]) -> Vec<f64> {
-        let mut y = vec![f64::NAN; vrs.len()];
-        let s = unsafe { fmi3GetFloat64(self.0, vrs.as_ptr(), vrs.len(), y.as_mut_ptr(), y.len()) };
-        assert_eq!(s, fmi3Status::fmi3OK);
-        y
+        self.0.get(vrs)
     }
     fn set(&self, vr: u32, x: f64) {
-        assert_eq!(unsafe { fmi3SetFloat64(self.0, &vr, 1, &x, 1) }, fmi3Status::fmi3OK, "set {vr} = {x}");
+        self.0.set(vr, x);
     }
     fn directional(&self, u: &[u32], k: &[u32], seed: &[f64]) -> Result<Vec<f64>, String> {
-        let mut out = vec![f64::NAN; u.len()];
-        let (n, ptr) = (out.len(), out.as_mut_ptr());
-        let s = unsafe {
-            fmi3GetDirectionalDerivative(
-                self.0,
-                u.as_ptr(),
-                u.len(),
-                k.as_ptr(),
-                k.len(),
-                seed.as_ptr(),
-                k.len(),
-                ptr,
-                n,
-            )
-        };
-        if s == fmi3Status::fmi3OK {
-            Ok(out)
-        } else {
-            Err(format!("{s:?}: {}", self.1.last().map_or("", String::as_str)))
-        }
-    }
-}
-
-impl Drop for Fmi3 {
-    fn drop(&mut self) {
-        unsafe { fmi3FreeInstance(self.0) };
+        let last = || self.0 .1.last().map_or("", String::as_str).to_owned();
+        self.0.derivative(false, u, k, seed, u.len()).map_err(|s| format!("{s:?}: {}", last()))
     }
 }
 
@@ -234,22 +167,6 @@ fn unknowns(init: bool) -> Vec<&'static Variable<RideModel>> {
 
 fn vrs<F: Face>(vars: &[&Variable<RideModel>]) -> Vec<u32> {
     vars.iter().map(|v| F::vr(v)).collect()
-}
-
-/// Deterministic seeds in [−1, 1] (xorshift64*), so a failure replays.
-struct Seeds(u64);
-
-impl Seeds {
-    fn next(&mut self) -> f64 {
-        self.0 ^= self.0 >> 12;
-        self.0 ^= self.0 << 25;
-        self.0 ^= self.0 >> 27;
-        let bits = self.0.wrapping_mul(0x2545_f491_4f6c_dd1d) >> 11;
-        2.0 * (bits as f64 / (1u64 << 53) as f64) - 1.0
-    }
-    fn vector(&mut self, n: usize) -> Vec<f64> {
-        (0..n).map(|_| self.next()).collect()
-    }
 }
 
 /// Every output with respect to every input along `n` random seeds in each setup, on a fresh instance each (a
