@@ -3,10 +3,13 @@
 
 use fmi_cs::description;
 use fmi_cs::fmi2::{
-    fmi3_value_reference, BaseType, Capabilities, Causality, DefaultExperiment, Experiment, Kind, Log, Model,
-    ModelInfo, ModelResult, Variability, Variable, FMI3_TIME_VALUE_REFERENCE, FMI3_VR_STRIDE,
+    fmi3_value_reference, BaseType, Capabilities, Causality, Experiment, Kind, Log, Model, ModelInfo, ModelResult,
+    Variability, Variable, FMI3_TIME_VALUE_REFERENCE, FMI3_VR_STRIDE,
 };
 use serde::{Deserialize, Serialize};
+
+mod common;
+use common::toy_info;
 
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 pub struct State {
@@ -16,20 +19,7 @@ pub struct State {
     t: f64,
 }
 
-const INFO: ModelInfo = ModelInfo {
-    model_name: "Blob",
-    model_identifier: "Blob",
-    description: "",
-    author: "",
-    version: "1",
-    license: "",
-    capabilities: Capabilities::LAYER,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
-    units: &[],
-    enum_types: &[],
-    generation_tool: fmi_cs::description::GENERATION_TOOL,
-    log_categories: &[],
-};
+const INFO: ModelInfo = toy_info("Blob", Capabilities::LAYER);
 
 macro_rules! toy {
     ($ty:ident, $count_vr:expr, [$($extra:expr),*]) => {

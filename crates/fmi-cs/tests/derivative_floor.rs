@@ -9,11 +9,13 @@ use std::ffi::{c_char, c_void, CStr};
 use std::ptr::null;
 
 use fmi_cs::fmi2::{
-    Capabilities, Causality, DefaultExperiment, Experiment, Kind, Log, Model, ModelInfo, ModelResult, Variability,
-    Variable,
+    Capabilities, Causality, Experiment, Kind, Log, Model, ModelInfo, ModelResult, Variability, Variable,
 };
 use fmi_cs::fmi3::types::fmi3Status::{self, *};
 use serde::{Deserialize, Serialize};
+
+mod common;
+use common::toy_info;
 
 /// The large term the cancelling output adds and takes away again.
 const BIG: f64 = 1e3;
@@ -61,20 +63,8 @@ static VARIABLES: &[Variable<Toy>] = &[
     },
 ];
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Floor",
-    model_identifier: "Floor",
-    description: "",
-    author: "",
-    version: "1",
-    license: "",
-    capabilities: Capabilities { provides_directional_derivative: true, ..Capabilities::LAYER },
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
-    units: &[],
-    enum_types: &[],
-    generation_tool: fmi_cs::description::GENERATION_TOOL,
-    log_categories: &[],
-};
+static INFO: ModelInfo =
+    toy_info("Floor", Capabilities { provides_directional_derivative: true, ..Capabilities::LAYER });
 
 impl Model for Toy {
     fn info() -> &'static ModelInfo {

@@ -9,14 +9,17 @@ use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
 
 use fmi_cs::fmi2::{
-    fmi3_value_reference, Capabilities, Causality, DefaultExperiment, EnumItem, EnumType, Experiment, Kind, Log, Model,
-    ModelInfo, ModelResult, Variability, Variable, FMI3_TIME_VALUE_REFERENCE,
+    fmi3_value_reference, Capabilities, Causality, EnumItem, EnumType, Experiment, Kind, Log, Model, ModelInfo,
+    ModelResult, Variability, Variable, FMI3_TIME_VALUE_REFERENCE,
 };
 use fmi_cs::fmi3::boundary::instance_mut;
 use fmi_cs::fmi3::types::fmi3Status::{self, *};
 use fmi_cs::fmi3::types::*;
 use fmi_cs::fmi3::{Func, State};
 use serde::{Deserialize, Serialize};
+
+mod common;
+use common::toy_info;
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 struct Toy {
@@ -91,26 +94,19 @@ static VARIABLES: &[Variable<Toy>] = &[
 ];
 
 static INFO: ModelInfo = ModelInfo {
-    model_name: "Toy3",
-    model_identifier: "Toy3",
-    description: "",
-    author: "",
-    version: "1",
-    license: "",
-    capabilities: Capabilities {
-        provides_directional_derivative: true,
-        provides_adjoint_derivatives: true,
-        ..Capabilities::LAYER
-    },
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
-    units: &[],
     enum_types: &[EnumType {
         name: "Mode",
         description: "",
         items: &[EnumItem { name: "a", value: 1, description: "" }, EnumItem { name: "b", value: 2, description: "" }],
     }],
-    generation_tool: fmi_cs::description::GENERATION_TOOL,
-    log_categories: &[],
+    ..toy_info(
+        "Toy3",
+        Capabilities {
+            provides_directional_derivative: true,
+            provides_adjoint_derivatives: true,
+            ..Capabilities::LAYER
+        },
+    )
 };
 
 impl Model for Toy {

@@ -9,13 +9,16 @@
 use std::ffi::{c_char, c_void, CStr};
 use std::ptr::{null, null_mut};
 
-use fmi_cs::fmi2::{Capabilities, Causality, DefaultExperiment, Experiment, Log, Model, ModelInfo, ModelResult};
+use fmi_cs::fmi2::{Capabilities, Causality, Experiment, Log, Model, ModelInfo, ModelResult};
 use fmi_cs::fmi2::{Variability, Variable};
 use fmi_cs::fmi3::boundary::instance_mut;
 use fmi_cs::fmi3::types::fmi3Status::{self, *};
 use fmi_cs::fmi3::types::*;
 use fmi_cs::fmi3::{Func, State};
 use serde::{Deserialize, Serialize};
+
+mod common;
+use common::toy_info;
 
 const H: f64 = 0.1;
 
@@ -60,24 +63,17 @@ static VARIABLES: &[Variable<Grid>] = &[
 ];
 
 static INFO: ModelInfo = ModelInfo {
-    model_name: "Grid",
-    model_identifier: "Grid",
-    description: "",
-    author: "",
     version: "",
-    license: "",
-    capabilities: Capabilities {
-        might_return_early_from_do_step: true,
-        provides_intermediate_update: true,
-        can_return_early_after_intermediate_update: true,
-        has_event_mode: true,
-        ..Capabilities::LAYER
-    },
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
-    units: &[],
-    enum_types: &[],
-    generation_tool: fmi_cs::description::GENERATION_TOOL,
-    log_categories: &[],
+    ..toy_info(
+        "Grid",
+        Capabilities {
+            might_return_early_from_do_step: true,
+            provides_intermediate_update: true,
+            can_return_early_after_intermediate_update: true,
+            has_event_mode: true,
+            ..Capabilities::LAYER
+        },
+    )
 };
 
 impl Model for Grid {

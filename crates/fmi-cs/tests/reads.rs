@@ -8,6 +8,9 @@ use fmi_cs::fmi2::types::{fmi2Boolean, fmi2Status, fmi2StatusKind, fmi2Type};
 use fmi_cs::fmi2::*;
 use serde::{Deserialize, Serialize};
 
+mod common;
+use common::toy_info;
+
 #[derive(Clone, Debug, Default, Serialize, Deserialize)]
 struct Decay {
     gain: f64,
@@ -73,20 +76,7 @@ static VARIABLES: &[Variable<Decay>] = &[
     },
 ];
 
-static INFO: ModelInfo = ModelInfo {
-    model_name: "Decay",
-    model_identifier: "Decay",
-    description: "x' = -x",
-    author: "",
-    version: "1",
-    license: "",
-    capabilities: Capabilities::LAYER,
-    default_experiment: DefaultExperiment { start_time: 0.0, stop_time: 1.0, step_size: 0.1 },
-    units: &[],
-    enum_types: &[],
-    generation_tool: fmi_cs::description::GENERATION_TOOL,
-    log_categories: &[],
-};
+static INFO: ModelInfo = ModelInfo { description: "x' = -x", ..toy_info("Decay", Capabilities::LAYER) };
 
 impl Model for Decay {
     fn info() -> &'static ModelInfo {
