@@ -8,6 +8,7 @@
 //!     --quick        the quick profile: 0.2 km (27 MB, a few seconds)
 //!     --dir DIR      where the file goes (default the system's temporary directory)
 //!     --linear       tyre contact and stops off (the linear model)
+//!     --point-contact  tire.enveloping = PointContact instead of the default enveloping tyre (TandemCam)
 //!
 //! The pavé: stones of 16 cm (along u) × 12 cm, every other row shifted by half a stone, each stone's height drawn
 //! uniformly in ±8 mm from a seeded hash of its indices (deterministic), joints 1 cm wide 5 mm deep. Peak RSS is
@@ -19,6 +20,7 @@ use std::path::{Path, PathBuf};
 use std::time::Instant;
 
 use vehicle_ride::fmu::{DEFAULT_INTERNAL_STEP, DEFAULT_SPEED};
+use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Generator, RoadParams, Simulation, VehicleParams};
 
 #[path = "support/peak_rss.rs"]
@@ -97,6 +99,7 @@ fn main() {
     let mut km: f64 = 10.0;
     let mut dir = std::env::temp_dir();
     let mut linear = false;
+    let mut point_contact = false;
     let mut args = std::env::args().skip(1);
     while let Some(a) = args.next() {
         match a.as_str() {
@@ -104,8 +107,9 @@ fn main() {
             "--quick" => km = 0.2,
             "--dir" => dir = args.next().expect("--dir DIR").into(),
             "--linear" => linear = true,
+            "--point-contact" => point_contact = true,
             "-h" | "--help" => {
-                println!("usage: crg_long_drive [--km KM | --quick] [--dir DIR] [--linear]");
+                println!("usage: crg_long_drive [--km KM | --quick] [--dir DIR] [--linear] [--point-contact]");
                 return;
             }
             other => panic!("unknown argument {other} (see --help)"),
@@ -131,6 +135,9 @@ fn main() {
     let mut vehicle = VehicleParams::default();
     vehicle.limits.unilateral_contact = !linear;
     vehicle.limits.stops = !linear;
+    if point_contact {
+        vehicle.tire.enveloping = Enveloping::PointContact;
+    }
     let mut road = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
     road.crg.file = path.display().to_string();
     let t = Instant::now();
@@ -154,11 +161,13 @@ fn main() {
     let steps = (n_comm as f64 * comm / h).round();
     let rss = peak_rss_mib();
     println!(
-        "  drive                    {:.1} s simulated at {:.0} km/h ({}), {steps} internal steps of {h} s in {run:.3} s: \
+        "  drive                    {:.1} s simulated at {:.0} km/h ({}, {:?}), {steps} internal steps of {h} s in \
+         {run:.3} s: \
          {:.1} ns per internal step",
         n_comm as f64 * comm,
         speed * 3.6,
         if linear { "contact and stops off" } else { "contact and stops on" },
+        vehicle.tire.enveloping,
         run / steps * 1e9
     );
     println!(
