@@ -74,11 +74,19 @@ impl Cells {
         let (i1, _) = grid_split(hi / self.dx);
         let (n0, n1) = ((i0 - self.first) as usize, (i1 - self.first) as usize);
         let (dx, inv_dx, inv_dx2) = (self.dx, 1.0 / self.dx, 1.0 / (self.dx * self.dx));
-        for (n, &p) in self.cubics[n0..=n1].iter().enumerate() {
+        let cells = &self.cubics[n0..=n1];
+        // Every cell's count first: its chain of divisions and a root then overlaps the others', where inside the
+        // loop each cell's points waited for it.
+        let counts: Vec<(usize, f64)> = cells
+            .iter()
+            .map(|&p| {
+                let k = points(cell_bend(p) * inv_dx2);
+                (k, 1.0 / k as f64)
+            })
+            .collect();
+        for (n, (&p, &(k, inv_k))) in cells.iter().zip(&counts).enumerate() {
             let i = (self.first + (n0 + n) as i64) as f64;
             let [_, b, c, d] = p;
-            let k = points(cell_bend(p) * inv_dx2);
-            let inv_k = 1.0 / k as f64;
             for j in 0..k {
                 let t = j as f64 * inv_k;
                 let slope = 0.5 * (b + t * (2.0 * c + 3.0 * d * t)) * inv_dx;
