@@ -16,7 +16,9 @@
 //! bits. An instance holds the blocks from the rear wheel's rear cam to the front wheel's front cam: its memory
 //! grows with the wheelbase, not with the distance driven. OpenCRG: w of the whole track, once per track and cam
 //! (track_envelope.rs), and from it each axle's q_eff, once per track, cam and spacing (track_effective.rs), which
-//! each instance on it holds and reads with one lookup per wheel: memory grows with the track's length.
+//! each instance on it holds and reads with one lookup per wheel: memory grows with the track's length. A long track
+//! (w over [`TRACK_LISTS_LIMIT`] bytes) keeps w alone, read twice per wheel: the two axles' q_eff would hold four
+//! times its memory.
 use std::collections::VecDeque;
 use std::sync::Arc;
 
@@ -35,6 +37,8 @@ use crate::ride::tyre::{cam_envelope, interpolate_near, Cam, EnvelopeParams, Lin
 pub const BLOCK: f64 = 8.0;
 /// Largest distance (m) of a sampled smooth road's chords from the road.
 pub const SAMPLE_TOLERANCE: f64 = 2e-5;
+/// Largest w (bytes) of an OpenCRG track for which each axle's q_eff is made (about 280 m of a 1 cm pavé track).
+pub const TRACK_LISTS_LIMIT: usize = 2 << 20;
 /// Most samples per block of a smooth road (a spacing of 0.1 mm).
 const MAX_SAMPLES: usize = 10_000 * BLOCK as usize;
 
@@ -52,7 +56,7 @@ pub(super) struct Envelope {
 #[derive(Clone, Debug, Default)]
 struct Held {
     blocks: Blocks,
-    /// An OpenCRG track's q_eff per axle, whole.
+    /// An OpenCRG track's q_eff per axle, or its w, whole.
     track: Option<HeldTrack>,
     /// Each cam's block and piece of w on a generated road (a read from them is a read from its block).
     readers: [BlockReader; 4],
@@ -60,13 +64,22 @@ struct Held {
     tangents: Option<Option<Arc<TangentTable>>>,
 }
 
-/// Each axle's q_eff on an OpenCRG track [front, rear] (its own copy of the store's, sharing the breakpoints),
-/// the spacings they were made for (bits), and where each read its period last.
+/// What an instance reads on an OpenCRG track (its own copies of the store's, sharing their breakpoints), the
+/// spacings it is for (bits), and where each read its period last.
 #[derive(Clone, Debug)]
 struct HeldTrack {
-    effective: [TrackProfile; 2],
+    reads: TrackReads,
     spacing: [u64; 2],
-    periods: [crg::Cursor; 2],
+    /// [front, rear] for q_eff; [front's rear cam, front's front cam, rear's rear cam, rear's front cam] for w.
+    periods: [crg::Cursor; 4],
+}
+
+#[derive(Clone, Debug)]
+enum TrackReads {
+    /// Each axle's q_eff [front, rear]: one read per wheel.
+    Effective([TrackProfile; 2]),
+    /// w (a long track): two reads per wheel.
+    Rest(TrackProfile),
 }
 
 #[derive(Clone, Debug, Default)]
@@ -114,15 +127,26 @@ impl Envelope {
         }
         let u_start = road.track().2;
         let held = self.held.track.as_mut().expect("set above");
-        let mut out = [0.0; 2];
-        for ((o, x), (q, period)) in out.iter_mut().zip(x).zip(held.effective.iter().zip(&mut held.periods)) {
-            *o = q.at(u_start + x, period);
+        let p = &mut held.periods;
+        match &held.reads {
+            TrackReads::Effective([front, rear]) => {
+                let [pf, pr, ..] = p;
+                [front.at(u_start + x[0], pf), rear.at(u_start + x[1], pr)]
+            }
+            TrackReads::Rest(w) => {
+                let half = self.params.spacing.map(|l| 0.5 * l);
+                let [a, b, c, d] = p;
+                let (u_front, u_rear) = (u_start + x[0], u_start + x[1]);
+                [
+                    0.5 * (w.at(u_front - half[0], a) + w.at(u_front + half[0], b)),
+                    0.5 * (w.at(u_rear - half[1], c) + w.at(u_rear + half[1], d)),
+                ]
+            }
         }
-        out
     }
 
     /// Each axle's q_eff on the track of `road` for the cams' `spacing` (bits), from the shared store (made there
-    /// from the track's w, itself made or found there).
+    /// from the track's w, itself made or found there); or w alone, if it is over [`TRACK_LISTS_LIMIT`] bytes.
     #[cold]
     fn track_effective(&self, road: &OpenCrg, spacing: [u64; 2]) -> HeldTrack {
         let (track, border, _) = road.track();
@@ -133,19 +157,16 @@ impl Envelope {
             cam: cam_bits(&cam),
             spacing: spacing.to_bits(),
         };
-        // w made or found once for both axles (with sharing off the store keeps nothing)
-        let w = std::cell::OnceCell::new();
-        let effective = spacing.map(|bits| {
-            let spacing = f64::from_bits(bits);
-            let make = || {
-                let w = w.get_or_init(|| {
-                    TRACKS.get_or_insert_with(key(0.0), || track_envelope(road, &cam), TrackProfile::bytes)
-                });
-                w.effective(spacing)
-            };
-            TrackProfile::clone(&TRACKS.get_or_insert_with(key(spacing), make, TrackProfile::bytes))
-        });
-        HeldTrack { effective, spacing, periods: [crg::Cursor::default(); 2] }
+        let w = TRACKS.get_or_insert_with(key(0.0), || track_envelope(road, &cam), TrackProfile::bytes);
+        let reads = if w.bytes() > TRACK_LISTS_LIMIT {
+            TrackReads::Rest(TrackProfile::clone(&w))
+        } else {
+            TrackReads::Effective(spacing.map(|bits| {
+                let make = || w.effective(f64::from_bits(bits));
+                TrackProfile::clone(&TRACKS.get_or_insert_with(key(f64::from_bits(bits)), make, TrackProfile::bytes))
+            }))
+        };
+        HeldTrack { reads, spacing, periods: [crg::Cursor::default(); 4] }
     }
 
     /// w at the cams' distances `y` on a generated road, from its blocks (made or found as the wheels reach them).
@@ -206,7 +227,10 @@ impl Envelope {
     /// Samples of w and profile held, as f64 (two per point; an OpenCRG track's q_eff by its bytes).
     pub fn cached_samples(&self) -> usize {
         let b = &self.held.blocks;
-        let track = self.held.track.as_ref().map_or(0, |t| t.effective.iter().map(|q| q.bytes()).sum::<usize>());
+        let track = self.held.track.as_ref().map_or(0, |t| match &t.reads {
+            TrackReads::Effective(q) => q.iter().map(TrackProfile::bytes).sum::<usize>(),
+            TrackReads::Rest(w) => w.bytes(),
+        });
         let vertices = 2 * b.vertices.iter().map(Vec::len).sum::<usize>();
         b.w.iter().map(|w| w.samples()).sum::<usize>() + vertices + track / 8
     }
@@ -371,4 +395,43 @@ fn sample_evenly(x0: f64, x1: f64, m2: f64, mut q: impl FnMut(f64) -> f64) -> Ve
 fn grid_points(x0: f64, x1: f64, offset: f64, dx: f64) -> impl Iterator<Item = f64> {
     let i0 = ((x0 - offset) / dx).ceil() as i64;
     (i0..).map(move |i| offset + i as f64 * dx).skip_while(move |x| *x < x0).take_while(move |x| *x < x1)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use crate::ride::{Generator, VehicleParams};
+
+    /// A long track's two reads of w per wheel give what each axle's q_eff list gives (the lists are exact to
+    /// rounding), on the Belgian block end to end, both axles with their own spacings.
+    #[test]
+    fn reads_of_w_equal_the_q_eff_lists() {
+        let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
+        p.crg.border = crg::BorderMode::Repeat;
+        p.crg
+            .load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg")))
+            .unwrap();
+        let vehicle = VehicleParams::default();
+        let params = vehicle.envelope().expect("the default tyre envelops");
+        assert_ne!(params.spacing[0], params.spacing[1], "the axles' spacings differ, so a swap would show");
+        let road = crate::ride::road::Road::new(&p, vehicle.wheelbase()).unwrap();
+        let Source::OpenCrg(track) = &road.source else { panic!("an OpenCRG road") };
+        let mut lists = Envelope::new(params);
+        let mut rest = Envelope::new(params);
+        let spacing = params.spacing.map(f64::to_bits);
+        let held = lists.track_effective(track, spacing);
+        assert!(matches!(held.reads, TrackReads::Effective(_)), "the Belgian block is short: its lists are made");
+        let w = track_envelope(track, &params.cam);
+        rest.held.track = Some(HeldTrack { reads: TrackReads::Rest(w), spacing, periods: [crg::Cursor::default(); 4] });
+        let mut worst: f64 = 0.0;
+        for i in 0..30_000 {
+            let x = 0.001 * i as f64 + 0.000_37;
+            let x = [x, x - vehicle.wheelbase()];
+            let (a, b) = (lists.track_heights(track, x), rest.track_heights(track, x));
+            for k in 0..2 {
+                worst = worst.max((a[k] - b[k]).abs());
+            }
+        }
+        assert!(worst <= 1e-15, "q_eff from w differs from the lists by {worst:e} m");
+    }
 }

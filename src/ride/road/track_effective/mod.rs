@@ -53,11 +53,15 @@ impl TrackProfile {
             "a profile needs from two to u32::MAX breakpoints"
         );
         let slope = |(u0, h0): Vertex, (u1, h1): Vertex| if u1 > u0 { (h1 - h0) / (u1 - u0) } else { 0.0 };
-        let mut knots: Vec<Knot> = Vec::with_capacity(points.len() + PAST);
-        knots.extend(points.windows(2).map(|p| Knot { u: p[0].0, height: p[0].1, slope: slope(p[0], p[1]) }));
         let (hi, h_last) = points[points.len() - 1];
-        knots.push(Knot { u: hi, height: h_last, slope: 0.0 });
-        knots.extend([Knot { u: f64::INFINITY, height: f64::NAN, slope: 0.0 }; PAST]);
+        // Collected straight into the shared slice (an iterator of known length: one allocation, no copy of a Vec,
+        // which on a long track would double the memory for a moment).
+        let knots: Arc<[Knot]> = points
+            .windows(2)
+            .map(|p| Knot { u: p[0].0, height: p[0].1, slope: slope(p[0], p[1]) })
+            .chain(std::iter::once(Knot { u: hi, height: h_last, slope: 0.0 }))
+            .chain(std::iter::repeat_n(Knot { u: f64::INFINITY, height: f64::NAN, slope: 0.0 }, PAST))
+            .collect();
         let lo = points[0].0;
         let span = hi - lo;
         let count = BUCKETS_PER_PIECE * (points.len() - 1);
@@ -75,7 +79,7 @@ impl TrackProfile {
             before += *b;
             *b = before;
         }
-        TrackProfile { knots: knots.into(), lo, hi, period, outside, buckets: buckets.into(), per_unit }
+        TrackProfile { knots, lo, hi, period, outside, buckets: buckets.into(), per_unit }
     }
 
     /// The effective height of cams `spacing` apart on the w `self` is: a function of the same kind, its breakpoints
