@@ -9,6 +9,8 @@
 //! * `step/simulation_10ms_linear`, `step/simulation_10ms_opencrg_linear`: Spectral and OpenCRG (Belgian block,
 //!   Repeat) with contact and stops off, same speed: the CRG road's cost per step against the spectral one's;
 //!   `_linear_cam`, `_opencrg_linear_cam`: the same two with `tire.enveloping = TandemCam`, against them.
+//! * `pairs/cam_spectral`, `pairs/cam_opencrg`: the same two ratios again, from pairs of 10 s runs taken in turn
+//!   (benches/support/pairs.rs): their median and quartiles, which a drifting machine moves less.
 //! * `step/envelope_generation_spectral`, `_opencrg`: a first instance making the tandem cam's w along 100 m of
 //!   each road (the shared envelope blocks emptied before each), per metre.
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).
@@ -47,6 +49,8 @@ use vehicle_ride::fmu::DEFAULT_INTERNAL_STEP;
 mod capi;
 #[path = "support/floor.rs"]
 mod floor;
+#[path = "support/pairs.rs"]
+mod pairs;
 #[path = "support/param_io.rs"]
 mod param_io;
 #[path = "support/setup.rs"]
@@ -89,5 +93,14 @@ fn main() {
     param_io::bench_param(&mut c);
     param_io::bench_io(&mut c);
     c.final_summary();
+    // Pairs of runs in turn: one pair in criterion's test mode, 400 in the short profile, 2000 in the full one.
+    let quick = std::env::args().any(|a| a == "--quick");
+    pairs::bench_pairs(if test_mode {
+        1
+    } else if quick {
+        400
+    } else {
+        2000
+    });
     summary::summary(test_mode);
 }

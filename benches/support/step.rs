@@ -217,7 +217,7 @@ fn bench_envelope_generation(g: &mut criterion::BenchmarkGroup<'_, criterion::me
 }
 
 /// The OpenCRG road on the shipped Belgian block, track v = 0, repeated end to end.
-fn belgian_block() -> RoadParams {
+pub(super) fn belgian_block() -> RoadParams {
     let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
     p.crg.border = crg::BorderMode::Repeat;
     p.crg

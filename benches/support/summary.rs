@@ -1,7 +1,14 @@
 //! The closing summary: the targets against the medians measured above, printed, never asserted.
 
 use super::capi::real_output_vrs;
-use super::{median, H, RUN};
+use super::{median, H, RUN, SAMPLES};
+
+/// The quartiles of the samples of `id` (at least four of them).
+fn quartiles(id: &str) -> Option<[f64; 3]> {
+    let mut v = SAMPLES.lock().unwrap().get(id)?.clone();
+    v.sort_by(f64::total_cmp);
+    (v.len() >= 4).then(|| [v[v.len() / 4], v[v.len() / 2], v[3 * v.len() / 4]])
+}
 
 fn verdict(ok: bool) -> &'static str {
     if ok {
@@ -50,6 +57,13 @@ pub(super) fn summary(test_mode: bool) {
         cam_crg / lin_crg,
         verdict(cam <= 1.1 * lin),
         verdict(cam_crg <= 1.1 * lin_crg)
+    );
+    let quartiles =
+        |id: &str| quartiles(id).map_or("-".into(), |[a, b, c]| format!("{b:.2} × (quartiles {a:.2}–{c:.2})"));
+    println!(
+        "   the same from pairs of 10 s runs in turn, median of the ratios: Spectral {}, Belgian block {}",
+        quartiles("pairs/cam_spectral"),
+        quartiles("pairs/cam_opencrg")
     );
     println!(
         "   the cam's w made by a first instance, per metre driven: Spectral {:.0} ns/m, Belgian block {:.0} ns/m",
