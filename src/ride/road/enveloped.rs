@@ -400,22 +400,17 @@ fn grid_points(x0: f64, x1: f64, offset: f64, dx: f64) -> impl Iterator<Item = f
 #[cfg(test)]
 mod tests {
     use super::*;
-    use crate::ride::{Generator, VehicleParams};
+    use crate::ride::road::test_tracks::belgian_block;
+    use crate::ride::VehicleParams;
 
     /// A long track's two reads of w per wheel give what each axle's q_eff list gives (the lists are exact to
     /// rounding), on the Belgian block end to end, both axles with their own spacings.
     #[test]
     fn reads_of_w_equal_the_q_eff_lists() {
-        let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
-        p.crg.border = crg::BorderMode::Repeat;
-        p.crg
-            .load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg")))
-            .unwrap();
+        let track = &belgian_block(crg::BorderMode::Repeat);
         let vehicle = VehicleParams::default();
         let params = vehicle.envelope().expect("the default tyre envelops");
         assert_ne!(params.spacing[0], params.spacing[1], "the axles' spacings differ, so a swap would show");
-        let road = crate::ride::road::Road::new(&p, vehicle.wheelbase()).unwrap();
-        let Source::OpenCrg(track) = &road.source else { panic!("an OpenCRG road") };
         let mut lists = Envelope::new(params);
         let mut rest = Envelope::new(params);
         let spacing = params.spacing.map(f64::to_bits);

@@ -33,6 +33,8 @@ mod rng;
 mod segment_store;
 mod smooth_block;
 mod spectral;
+#[cfg(test)]
+mod test_tracks;
 mod track_effective;
 mod track_envelope;
 mod w_block;

@@ -1,21 +1,11 @@
 use crg::{BorderMode, Cursor};
 
 use super::TrackProfile;
-use crate::ride::road::opencrg::OpenCrg;
+use crate::ride::road::test_tracks::belgian_block;
 use crate::ride::road::track_envelope::track_envelope;
-use crate::ride::road::{Generator, RoadParams};
 use crate::ride::tyre::envelope::interpolate;
 use crate::ride::tyre::Vertex;
 use crate::ride::VehicleParams;
-
-fn belgian_block(border: BorderMode) -> OpenCrg {
-    let mut p = RoadParams { generator: Generator::OpenCrg, ..RoadParams::default() };
-    p.crg.border = border;
-    p.crg
-        .load(std::path::Path::new(concat!(env!("CARGO_MANIFEST_DIR"), "/resources/opencrg/belgian_block.crg")))
-        .unwrap();
-    OpenCrg::new(&p.crg).unwrap()
-}
 
 /// [`TrackProfile::at`] with the piece found by a binary search over all breakpoints.
 fn at_searched(f: &TrackProfile, u: f64) -> f64 {
