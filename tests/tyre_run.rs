@@ -3,7 +3,7 @@
 //! results do not depend on how the run is cut into communication steps.
 use std::path::PathBuf;
 
-use vehicle_ride::ride::road::{Generator, RoadParams};
+use vehicle_ride::ride::road::{Generator, Road, RoadParams};
 use vehicle_ride::ride::tyre::Enveloping;
 use vehicle_ride::ride::{Simulation, VehicleParams};
 
@@ -115,6 +115,27 @@ fn the_communication_step_does_not_change_the_run() {
             for (x, y) in fine.effective_heights().iter().zip(coarse.effective_heights()) {
                 assert!((x - y).abs() <= 1e-12, "{generator:?} t = {target}: {x} vs {y}");
             }
+        }
+    }
+}
+
+#[test]
+fn the_road_outputs_are_the_roads_own_heights_at_any_communication_point() {
+    let (road_params, vehicle, h, v) = (RoadParams::default(), tandem(), 0.001, 60.0 / 3.6);
+    let mut road = Road::new(&road_params, vehicle.wheelbase()).unwrap();
+    let mut own = |x: f64| [road.profile(x), road.profile(x - vehicle.wheelbase())];
+    let mut sim = Simulation::new(&vehicle, &road_params, h, 0.0, v, 0.0).unwrap();
+    // Uneven steps of 1.37 ms on the 1 ms grid: most end inside a cell, every hundredth on a grid point.
+    for k in 1..=3000 {
+        let t = k as f64 * 0.00137;
+        sim.advance_to(t);
+        // On the straight line in time between the road's own heights at the cell's two grid points.
+        let t0 = (t / h).floor() * h;
+        let (before, after) = (own(sim.distance() - v * (t - t0)), own(sim.distance() + v * (t0 + h - t)));
+        let got = sim.road_heights();
+        for w in 0..2 {
+            let line = before[w] + (after[w] - before[w]) * (t - t0) / h;
+            assert!((got[w] - line).abs() <= 1e-12, "t = {t}, wheel {w}: {} m, the line {line} m", got[w]);
         }
     }
 }

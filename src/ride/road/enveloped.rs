@@ -46,8 +46,6 @@ const MAX_SAMPLES: usize = 10_000 * BLOCK as usize;
 #[derive(Clone, Debug, Serialize, Deserialize)]
 pub(super) struct Envelope {
     pub params: EnvelopeParams,
-    /// The raw road heights [front, rear] at the last [`Envelope::heights`], m.
-    pub raw: [f64; 2],
     #[serde(skip)]
     held: Held,
 }
@@ -94,7 +92,7 @@ struct Blocks {
 
 impl Envelope {
     pub fn new(params: EnvelopeParams) -> Envelope {
-        Envelope { params, raw: [f64::NAN; 2], held: Held::default() }
+        Envelope { params, held: Held::default() }
     }
 
     /// Takes new parameters; what is held stays if the cam is the same (only the spacing moved).

@@ -120,24 +120,25 @@ impl Road {
     /// rear wheel the rear sees the first recorded height (flat road behind the start).
     ///
     /// With a tandem cam ([`Road::set_envelope`]) the heights are those the tyres see, `q_eff` at each wheel;
-    /// the road's own heights there are then [`Road::raw_heights`].
+    /// the road's own heights there are then [`Road::own_heights`].
     #[inline(never)]
     pub fn heights(&mut self, x_front: f64, external_front: f64) -> [f64; 2] {
         if self.envelope.is_some() {
-            return self.enveloped_heights(x_front, external_front);
+            return self.enveloped_heights(x_front);
         }
         self.road_heights(x_front, external_front)
     }
 
     #[inline(never)]
-    fn enveloped_heights(&mut self, x_front: f64, external_front: f64) -> [f64; 2] {
-        let raw = self.road_heights(x_front, external_front);
+    fn enveloped_heights(&mut self, x_front: f64) -> [f64; 2] {
         let x_rear = x_front - self.wheelbase;
+        // The road's own heights are read only when wanted ([`Road::own_heights`]): the Wiener road's buffer is
+        // released here, as there, so that it holds no more than a wheelbase behind.
+        if let Source::Wiener(w) = &mut self.source {
+            w.release_before(x_rear);
+        }
         let envelope = self.envelope.as_mut().expect("checked by the caller");
-        let heights = envelope.heights(&mut self.source, &self.params, [x_front, x_rear]);
-        // Stored after the reads, so that the raw heights' stores have left before they are copied.
-        envelope.raw = raw;
-        heights
+        envelope.heights(&mut self.source, &self.params, [x_front, x_rear])
     }
 
     /// The tyres see the road through the tandem cam `params` from now on (`None`: point contact). External
@@ -156,10 +157,12 @@ impl Road {
         self.envelope.is_some()
     }
 
-    /// The road's own heights [front, rear] at the last [`Road::heights`] (m): what it returned, but with a
-    /// tandem cam, where it returned the effective heights.
-    pub fn raw_heights(&self) -> Option<[f64; 2]> {
-        self.envelope.as_ref().map(|e| e.raw)
+    /// The road's own heights [front, rear] (m) with the front wheel at `x_front`, where [`Road::heights`] gives
+    /// the effective ones: a function of distance alone, read when wanted (outputs only, not the tyres' input).
+    /// Never External: that road takes no cam.
+    pub fn own_heights(&mut self, x_front: f64) -> [f64; 2] {
+        debug_assert!(self.envelope.is_some(), "a road without a cam returns its own heights from `heights`");
+        self.road_heights(x_front, f64::NAN)
     }
 
     #[inline(always)]

@@ -16,6 +16,12 @@ use crate::ride::mode::{Boundary, DamperRegion, Event, EventKind, Mode, StopStat
 impl Simulation {
     /// Advance to `target` (≥ the current time, checked by [`Self::check_target`]).
     pub fn advance_to(&mut self, target: f64) -> StepReport {
+        let report = self.advance_on_grid(target);
+        self.read_raw();
+        report
+    }
+
+    fn advance_on_grid(&mut self, target: f64) -> StepReport {
         let mut report = StepReport::default();
         // A target this close to a grid point is that grid point, whatever the importer's rounding of time
         // (fmpy passes k·H, libcosim whole nanoseconds, others accumulate t += H).
@@ -32,8 +38,8 @@ impl Simulation {
                     None => {
                         let x_next = self.distance + self.speed.integral(self.t, t_grid);
                         let u = Input::from(self.road.heights(x_next, self.height_input.at(t_grid)));
-                        if let Some(raw) = self.road.raw_heights() {
-                            self.raw_next = raw;
+                        if self.road.envelops() {
+                            self.raw_next_at = Some(x_next);
                         }
                         self.u_next = Some(u);
                         u
@@ -91,11 +97,26 @@ impl Simulation {
     /// The road's own heights along the same line in time as the tyres' (`fraction` of the way to grid point n+1).
     #[inline(never)]
     fn advance_raw(&mut self, reaches_grid: bool, fraction: f64) {
-        self.raw_t = if reaches_grid {
-            self.raw_next
+        if reaches_grid {
+            (self.raw_t, self.raw_t_at) = (self.raw_next, self.raw_next_at);
         } else {
-            [0, 1].map(|k| self.raw_t[k] + (self.raw_next[k] - self.raw_t[k]) * fraction)
-        };
+            self.read_raw();
+            self.raw_t = [0, 1].map(|k| self.raw_t[k] + (self.raw_next[k] - self.raw_t[k]) * fraction);
+        }
+    }
+
+    /// Reads the road's own heights still to be read (once for both where they are at the same distance).
+    fn read_raw(&mut self) {
+        let now = self.raw_t_at.take().map(|x| (x, self.road.own_heights(x)));
+        if let Some((_, raw)) = now {
+            self.raw_t = raw;
+        }
+        if let Some(x) = self.raw_next_at.take() {
+            self.raw_next = match now {
+                Some((x_now, raw)) if x_now == x => raw,
+                _ => self.road.own_heights(x),
+            };
+        }
     }
 
     /// [`Self::integrate_switching`]'s answer for a whole grid cell that its first piece covers, taken without the

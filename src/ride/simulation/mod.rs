@@ -61,6 +61,12 @@ pub struct Simulation {
     /// [front, rear] now and at grid point n+1, on the same straight line in time.
     raw_t: [f64; 2],
     raw_next: [f64; 2],
+    /// The front wheel's distance where `raw_t` / `raw_next` are still to be read: outputs alone need them, so they
+    /// are read once a run returns ([`Self::read_raw`]), or where a partial cell interpolates them.
+    #[serde(skip)]
+    raw_t_at: Option<f64>,
+    #[serde(skip)]
+    raw_next_at: Option<f64>,
     /// Distance travelled by the front wheel, m.
     distance: f64,
     /// Speed, m/s (input, held or ramped).
@@ -121,7 +127,7 @@ impl Simulation {
         let mut road = Road::new(road, params.wheelbase())?;
         road.set_envelope(params.envelope());
         let u0 = Input::from(road.heights(0.0, height_input));
-        let raw0 = road.raw_heights().unwrap_or([u0[0], u0[1]]);
+        let raw0 = if road.envelops() { road.own_heights(0.0) } else { [u0[0], u0[1]] };
         let derived = Derived::new(params, internal_step);
         let x = initial_state(params, &derived.base().ss, &u0, t0);
         Ok(Self {
@@ -138,6 +144,8 @@ impl Simulation {
             w: Input::zeros(),
             raw_t: raw0,
             raw_next: raw0,
+            raw_t_at: None,
+            raw_next_at: None,
             distance: 0.0,
             speed: Ramp::new(speed, t0, 0.0),
             height_input: Ramp::new(height_input, t0, f64::NEG_INFINITY),
@@ -304,6 +312,8 @@ impl Simulation {
             w: Input::zeros(),
             raw_t: [self.w[0], self.w[1]],
             raw_next: [self.w[0], self.w[1]],
+            raw_t_at: None,
+            raw_next_at: None,
             distance: self.speed.at(self.t),
             speed: self.speed,
             height_input: self.height_input,
