@@ -873,11 +873,11 @@ def test_deserialize_other_version_and_other_fmu(new, blob):
     """A blob with another layout version, another version of the model's state, or of another FMU (another
     GUID), with a consistent CRC: refused with a sentence naming the version / the GUID."""
     i = new()
-    assert struct.unpack_from("<II", blob, 4) == (4, 9)  # the layout's version; the model's (9: tire.enveloping's twin memory)
+    assert struct.unpack_from("<II", blob, 4) == (4, 10)  # the layout's version; the model's (10: the run alone holds the raw heights)
     for v in (0, 1, 2, 3, 5, 0xFFFFFFFF):
         data = fix_crc(blob[:4] + struct.pack("<I", v) + blob[8:])
         _deserialize_bad(i, data, "deserialize other version", "format version", str(v))
-    for v in (0, 1, 2, 3, 4, 5, 7, 0xFFFFFFFF):
+    for v in (0, 1, 2, 3, 4, 5, 7, 9, 0xFFFFFFFF):
         data = fix_crc(blob[:8] + struct.pack("<I", v) + blob[12:])
         _deserialize_bad(i, data, "deserialize other model version", "the model's state in version", str(v))
     glen = struct.unpack_from("<I", blob, 12)[0]
