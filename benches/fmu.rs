@@ -10,7 +10,8 @@
 //!   Repeat) with contact and stops off, same speed: the CRG road's cost per step against the spectral one's;
 //!   `_linear_cam`, `_opencrg_linear_cam`: the same two with `tire.enveloping = TandemCam`, against them.
 //! * `pairs/cam_spectral`, `pairs/cam_opencrg`: the same two ratios again, from pairs of 10 s runs taken in turn
-//!   (benches/support/pairs.rs): their median and quartiles, which a drifting machine moves less.
+//!   (benches/support/pairs.rs): their median and quartiles, which a drifting machine moves less;
+//!   `pairs/cam_spectral_store` for a second cam instance on the Spectral road, reading w from the store.
 //! * `step/envelope_generation_spectral`, `_opencrg`: a first instance making the tandem cam's w along 100 m of
 //!   each road (the shared envelope blocks emptied before each), per metre.
 //! * `step/road_heights`: `Road::heights` alone, once per internal step at 60 km/h (the default Spectral road).

@@ -1,6 +1,8 @@
 //! `pairs/*`: the tandem cam's cost per internal step against the point contact's, as the ratio of two runs
 //! taken in turn, many times (contact and stops off, Spectral and the Belgian block). The machine's drift moves both
 //! runs of a pair alike, so the ratios' median holds where two benchmarks' medians, minutes apart, do not.
+//! `pairs/cam_spectral_store`: the same for a second cam instance a run behind the first on the same road, which
+//! reads w from the process's store (as every run after the first of a study does) instead of making it.
 use std::time::Instant;
 
 use vehicle_ride::fmu::DEFAULT_SPEED;
@@ -21,14 +23,24 @@ pub(super) fn bench_pairs(pairs: usize) {
     point.tire.enveloping = Enveloping::PointContact;
     let mut cam = point.clone();
     cam.tire.enveloping = Enveloping::TandemCam;
-    for (id, road) in [("pairs/cam_spectral", RoadParams::default()), ("pairs/cam_opencrg", belgian_block())] {
+    let cases = [
+        ("pairs/cam_spectral", RoadParams::default(), false),
+        ("pairs/cam_spectral_store", RoadParams::default(), true),
+        ("pairs/cam_opencrg", belgian_block(), false),
+    ];
+    for (id, road, from_store) in cases {
         let new = |v: &VehicleParams| Simulation::new(v, &road, H, 0.0, DEFAULT_SPEED, 0.0).unwrap();
         let mut runs = [(new(&point), 0u64), (new(&cam), 0u64)];
-        for (sim, k) in runs.iter_mut() {
+        // The instance that makes w, a run ahead of the timed one (which then finds every block in the store).
+        let mut leader = from_store.then(|| (new(&cam), 0u64));
+        for (sim, k) in runs.iter_mut().chain(leader.as_mut()) {
             run(sim, k, 2 * RUN_STEPS);
         }
         let mut ratios = Vec::with_capacity(pairs);
         for n in 0..pairs {
+            if let Some((sim, k)) = leader.as_mut() {
+                run(sim, k, RUN_STEPS);
+            }
             // Each order half the time, so that what the first run leaves in the caches favours neither.
             let first = n % 2;
             let t_first = run(&mut runs[first].0, &mut runs[first].1, RUN_STEPS);

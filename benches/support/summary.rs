@@ -66,6 +66,10 @@ pub(super) fn summary(test_mode: bool) {
         quartiles("pairs/cam_opencrg")
     );
     println!(
+        "   the same for a second instance on the Spectral road, reading w from the store: {}",
+        quartiles("pairs/cam_spectral_store")
+    );
+    println!(
         "   the cam's w made by a first instance, per metre driven: Spectral {:.0} ns/m, Belgian block {:.0} ns/m",
         m("step/envelope_generation_spectral"),
         m("step/envelope_generation_opencrg")
