@@ -17,8 +17,8 @@
 //! (lift-offs, stop contacts) and the extra cost per event, (wall time − linear wall time) / switches. On a road
 //! with no events the two should cost the same. The costs are printed, never asserted.
 //!
-//! Peak memory is getrusage(RUSAGE_SELF).ru_maxrss (the whole process, binary and libc included); the same figure
-//! as `/usr/bin/time -v`'s "Maximum resident set size". Targets (printed, not asserted): one hour < 0.5 s wall,
+//! Peak memory is the program's peak resident set size, binary and libc included (VmHWM: under `cargo run` too, the
+//! figure `/usr/bin/time -v` gives for the binary alone). Targets (printed, not asserted): one hour < 0.5 s wall,
 //! peak RSS < 50 MB.
 use std::time::Instant;
 
