@@ -12,8 +12,8 @@
 //!
 //! The pavé: stones of 16 cm (along u) × 12 cm, every other row shifted by half a stone, each stone's height drawn
 //! uniformly in ±8 mm from a seeded hash of its indices (deterministic), joints 1 cm wide 5 mm deep. Peak RSS is
-//! the program's peak resident set size (VmHWM), binary included; the target (printed, not asserted) is < 150 MB for 10 km:
-//! the reader keeps only the two long sections around the track, the road only the track's heights.
+//! the program's peak resident set size (VmHWM), binary included; the target (printed, not asserted) is < 150 MB
+//! for 10 km: the reader keeps only the two long sections around the track, the road only the track's heights.
 use std::fs::File;
 use std::io::{BufWriter, Write};
 use std::path::{Path, PathBuf};

@@ -2,7 +2,7 @@
 //! taken in turn, many times (contact and stops off, Spectral and the Belgian block). The machine's drift moves both
 //! runs of a pair alike, so the ratios' median holds where two benchmarks' medians, minutes apart, do not.
 //! `pairs/cam_spectral_store`: the same for a second cam instance a run behind the first on the same road, which
-//! reads w from the process's store (as every run after the first of a study does) instead of making it.
+//! reads w from the process's store (as a study's drives after the first on each road do) instead of making it.
 use std::time::Instant;
 
 use vehicle_ride::fmu::DEFAULT_SPEED;

@@ -44,8 +44,8 @@ impl Model for RideModel {
     /// damper curves and each damper's piece of its curve; 4: the run statistics of the outputs; 5: the OpenCRG
     /// parameters and track; 6: the pitch's comfort as its a_w sums alone; 7: the OpenCRG data bytes; 8: the enveloping
     /// tyre (its parameters, the cams' spacing and the raw road heights beside the effective ones); 9: which member of
-    /// tire.enveloping's pair chose a value other than its start; 10: the enveloping tyre holds no raw heights (the
-    /// run's own are all).
+    /// tire.enveloping's pair chose a value other than its start; 10: the raw road heights are the run's alone (the
+    /// enveloping tyre keeps no copy).
     const STATE_VERSION: u32 = 10;
 
     fn instantiated(&mut self, context: &InstantiationContext) {
